@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(taskgrasp VERSION 0.1.0 LANGUAGES CXX)
+
+# taskgrasp: compiles grasp-task specs into polynomial equation systems (Rosales 2012, ch.3)
+# and runs them through a staged solver pipeline. Layers: runtime -> compiler -> grammar.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TASKGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TASKGRASP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(TASKGRASP_BENCH "Build the benchmarks" ON)
+
+add_library(taskgrasp_warnings INTERFACE)
+target_compile_options(taskgrasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(TASKGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(GTest REQUIRED)
+
+add_compile_definitions(TASKGRASP_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(grammar)
+add_subdirectory(compiler)
+add_subdirectory(runtime)
+
+enable_testing()
+add_subdirectory(tests)
+if(TASKGRASP_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(TASKGRASP_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,23 @@
+# taskgrasp::compiler — spec -> equation-system IR (thesis ch.3) and planner configuration.
+add_library(taskgrasp_compiler
+  src/compile_task.cpp
+  src/ir_diff.cpp
+  src/ir_text.cpp
+  src/kinematics.cpp
+  src/planner_config.cpp
+  src/polynomial.cpp
+  src/system.cpp
+  src/transforms.cpp
+)
+add_library(taskgrasp::compiler ALIAS taskgrasp_compiler)
+target_include_directories(taskgrasp_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(taskgrasp_compiler PUBLIC taskgrasp::grammar PRIVATE taskgrasp_warnings)
+
+# URDF import: its own library, because it is the only user of urdfdom.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/urdf_import.cpp)
+  add_library(taskgrasp_urdf src/urdf_import.cpp)
+  add_library(taskgrasp::urdf ALIAS taskgrasp_urdf)
+  target_include_directories(taskgrasp_urdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(taskgrasp_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(taskgrasp_urdf PUBLIC taskgrasp::grammar PRIVATE ${urdfdom_LIBRARIES} taskgrasp_warnings)
+endif()

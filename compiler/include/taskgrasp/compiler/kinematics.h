@@ -1,0 +1,37 @@
+// Forward kinematics of a hand spec, with the joint conventions of docs/spec-language.md.
+//
+// Used to place hands for tests and planted problems, to derive variable values for a known
+// configuration, and by later stages (solve, plan) to turn joint angles into link poses.
+#pragma once
+
+#include "taskgrasp/grammar/spec.h"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::compiler {
+
+struct LinkPose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< link frame in the palm frame
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+};
+
+/// Rotation by `angle` (rad) about the unit axis `axis`.
+Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& axis, double angle);
+
+/// Pose of every hand link for the given joint angles (full angle names; missing ones are 0).
+/// Links are returned for every link of the hand, the root at the identity.
+std::map<std::string, LinkPose> forward_kinematics(const grammar::HandSpec& hand,
+                                                   const std::map<std::string, double>& angles);
+
+/// The angle names of a hand in joint order (universal joints contribute two).
+std::vector<std::string> angle_names(const grammar::HandSpec& hand);
+
+/// Joint angles drawn uniformly within their limits (continuous joints: [-pi, pi]), with
+/// couplings applied; deterministic for a seed.
+std::map<std::string, double> random_angles(const grammar::HandSpec& hand, unsigned seed);
+
+}  // namespace taskgrasp::compiler

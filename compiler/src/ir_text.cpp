@@ -1,0 +1,332 @@
+#include "taskgrasp/compiler/ir_text.h"
+
+#include "taskgrasp/grammar/diagnostics.h"
+#include "taskgrasp/grammar/expression.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace taskgrasp::compiler {
+namespace {
+
+using grammar::format_number;
+using grammar::SpecError;
+
+constexpr std::string_view kMagic = "taskgrasp-eqs 1";
+
+void check_name(const std::string& n) {
+  if (n.empty() || n.find_first_of(" \t*^;()") != std::string::npos || n[0] == '-' || n[0] == '+')
+    throw std::invalid_argument("variable name '" + n + "' cannot be printed in the IR");
+}
+
+std::string monomial_text(const Monomial& m, const System& s) {
+  std::vector<std::string> parts;
+  for (const auto& [v, e] : m) parts.push_back(s.variable(v).name + (e == 1 ? "" : "^" + std::to_string(e)));
+  std::sort(parts.begin(), parts.end());
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "*" : "") + parts[i];
+  return out;
+}
+
+const char* kind_word(Equation::Kind k) {
+  switch (k) {
+    case Equation::Kind::kPolynomial: return "eq";
+    case Equation::Kind::kSquare: return "sq";
+    case Equation::Kind::kProduct: return "mul";
+    case Equation::Kind::kBernstein: return "bern";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string print_polynomial(const Polynomial& p, const System& s) {
+  struct T {
+    int degree;
+    std::string mono;
+    double c;
+  };
+  std::vector<T> terms;
+  for (const auto& [m, c] : p.terms()) {
+    int d = 0;
+    for (const auto& f : m) d += f.second;
+    terms.push_back({d, monomial_text(m, s), c});
+  }
+  std::sort(terms.begin(), terms.end(), [](const T& a, const T& b) {
+    return a.degree != b.degree ? a.degree > b.degree : a.mono < b.mono;
+  });
+  if (terms.empty()) return "0";
+  std::string out;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const T& t = terms[i];
+    const bool negative = t.c < 0;
+    const double mag = negative ? -t.c : t.c;
+    if (i == 0) out += negative ? "-" : "";
+    else out += negative ? " - " : " + ";
+    if (t.mono.empty()) out += format_number(mag);
+    else if (mag == 1.0) out += t.mono;
+    else out += format_number(mag) + "*" + t.mono;
+  }
+  return out;
+}
+
+std::string print_system(const System& s) {
+  std::ostringstream o;
+  o << kMagic << "\n";
+  o << "tool " << s.tool_version << "\n";
+  o << "spec " << s.spec_hash << "\n";
+  o << "task " << s.task << "\n";
+  o << "form " << (s.form == Form::kOriginal ? "original" : "canonical") << "\n";
+  o << "redundant " << s.redundant << "\n";
+  for (const auto& v : s.variables) {
+    check_name(v.name);
+    o << "var " << v.name << " [" << format_number(v.range.lo) << ", " << format_number(v.range.hi) << "]\n";
+  }
+  for (const auto& e : s.equations) {
+    o << kind_word(e.kind) << " " << e.tag << " @" << e.origin << ": ";
+    auto name = [&](int i) { return s.variable(i).name; };
+    switch (e.kind) {
+      case Equation::Kind::kPolynomial: o << print_polynomial(e.poly, s) << " = 0"; break;
+      case Equation::Kind::kSquare: o << name(e.target) << " = " << name(e.a) << "^2"; break;
+      case Equation::Kind::kProduct: o << name(e.target) << " = " << name(e.a) << "*" << name(e.b); break;
+      case Equation::Kind::kBernstein: {
+        o << name(e.target) << " = B(" << name(e.a);
+        if (e.b >= 0) o << ", " << name(e.b);
+        o << "; " << e.f.degree_u;
+        if (e.b >= 0) o << ", " << e.f.degree_v;
+        o << ";";
+        for (int i = 0; i <= e.f.degree_u; ++i) {
+          if (i) o << ";";
+          for (int j = 0; j <= e.f.degree_v; ++j) o << " " << format_number(e.f.coefficient(i, j));
+        }
+        o << ")";
+        break;
+      }
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+namespace {
+
+class LineParser {
+ public:
+  LineParser(std::string_view line, const std::string& file, int number) : line_(line), file_(file), number_(number) {}
+
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw SpecError({file_, number_, static_cast<int>(pos_) + 1}, msg);
+  }
+  void skip() {
+    while (pos_ < line_.size() && line_[pos_] == ' ') ++pos_;
+  }
+  bool at_end() const { return pos_ >= line_.size(); }
+  std::string word() {
+    skip();
+    const std::size_t start = pos_;
+    while (pos_ < line_.size() && line_[pos_] != ' ') ++pos_;
+    if (start == pos_) fail("expected a word");
+    return std::string(line_.substr(start, pos_ - start));
+  }
+  /// A token up to one of the stop characters.
+  std::string until(std::string_view stops) {
+    skip();
+    const std::size_t start = pos_;
+    while (pos_ < line_.size() && stops.find(line_[pos_]) == std::string_view::npos) ++pos_;
+    std::string out(line_.substr(start, pos_ - start));
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+  }
+  void expect(std::string_view s) {
+    skip();
+    if (line_.substr(pos_, s.size()) != s) fail("expected '" + std::string(s) + "'");
+    pos_ += s.size();
+  }
+  double number() {
+    const std::string w = until(" ,;]");
+    auto x = grammar::parse_number(w);
+    if (!x) fail("expected a number, got '" + w + "'");
+    return *x;
+  }
+  std::string_view rest() const { return line_.substr(pos_); }
+  std::size_t pos() const { return pos_; }
+
+ private:
+  std::string_view line_;
+  const std::string& file_;
+  int number_;
+  std::size_t pos_ = 0;
+};
+
+int lookup(const System& s, const std::string& name, LineParser& p) {
+  const int i = s.index_of(name);
+  if (i < 0) p.fail("unknown variable '" + name + "'");
+  return i;
+}
+
+Polynomial parse_polynomial(std::string_view text, const System& s, LineParser& p) {
+  Polynomial out;
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && text[i] == ' ') ++i;
+    const std::size_t start = i;
+    while (i < text.size() && text[i] != ' ') ++i;
+    if (start < i) tokens.emplace_back(text.substr(start, i - start));
+  }
+  if (tokens.size() == 1 && tokens[0] == "0") return out;
+  double sign = 1.0;
+  bool expect_term = true;
+  for (const auto& tok : tokens) {
+    if (!expect_term) {
+      if (tok == "+") sign = 1.0;
+      else if (tok == "-") sign = -1.0;
+      else p.fail("expected '+' or '-' between terms, got '" + tok + "'");
+      expect_term = true;
+      continue;
+    }
+    std::string t = tok;
+    double c = sign;
+    if (!t.empty() && t[0] == '-') {
+      c = -c;
+      t = t.substr(1);
+    }
+    Monomial m;
+    std::size_t a = 0;
+    bool first = true;
+    while (a <= t.size()) {
+      std::size_t b = t.find('*', a);
+      if (b == std::string::npos) b = t.size();
+      const std::string factor = t.substr(a, b - a);
+      if (factor.empty()) p.fail("empty factor in '" + tok + "'");
+      if (first && grammar::parse_number(factor)) {
+        c *= *grammar::parse_number(factor);
+      } else {
+        int e = 1;
+        std::string name = factor;
+        if (auto hat = factor.rfind('^'); hat != std::string::npos) {
+          auto ex = grammar::parse_number(factor.substr(hat + 1));
+          if (!ex || *ex < 1 || *ex != static_cast<int>(*ex)) p.fail("bad exponent in '" + factor + "'");
+          e = static_cast<int>(*ex);
+          name = factor.substr(0, hat);
+        }
+        m = multiply(m, {{lookup(s, name, p), e}});
+      }
+      first = false;
+      a = b + 1;
+    }
+    out.add_term(m, c);
+    expect_term = false;
+  }
+  if (expect_term && !tokens.empty()) p.fail("polynomial ends with an operator");
+  return out;
+}
+
+}  // namespace
+
+System parse_system(std::string_view text, const std::string& file) {
+  System s;
+  int line_no = 0;
+  std::size_t pos = 0;
+  bool header_done[6] = {false, false, false, false, false, false};
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    LineParser p(line, file, line_no);
+    if (line_no == 1) {
+      if (line != kMagic) p.fail("not a taskgrasp equation file (expected '" + std::string(kMagic) + "')");
+      header_done[0] = true;
+      continue;
+    }
+    const std::string kw = p.word();
+    if (kw == "tool") s.tool_version = p.word(), header_done[1] = true;
+    else if (kw == "spec") s.spec_hash = p.word(), header_done[2] = true;
+    else if (kw == "task") s.task = std::string(p.rest().substr(1)), header_done[3] = true;
+    else if (kw == "form") {
+      const std::string f = p.word();
+      if (f == "original") s.form = Form::kOriginal;
+      else if (f == "canonical") s.form = Form::kCanonical;
+      else p.fail("unknown form '" + f + "'");
+      header_done[4] = true;
+    } else if (kw == "redundant") {
+      s.redundant = static_cast<int>(p.number());
+      header_done[5] = true;
+    } else if (kw == "var") {
+      const std::string name = p.word();
+      p.expect("[");
+      const double lo = p.number();
+      p.expect(",");
+      const double hi = p.number();
+      p.expect("]");
+      if (s.index_of(name) >= 0) p.fail("duplicate variable '" + name + "'");
+      s.add_variable(name, {lo, hi});
+    } else if (kw == "eq" || kw == "sq" || kw == "mul" || kw == "bern") {
+      Equation e;
+      e.tag = p.word();
+      p.expect("@");
+      e.origin = p.until(":");
+      p.expect(":");
+      if (kw == "eq") {
+        e.kind = Equation::Kind::kPolynomial;
+        const std::string_view rest = p.rest();
+        const std::size_t eqpos = rest.rfind(" = 0");
+        if (eqpos == std::string_view::npos || eqpos + 4 != rest.size()) p.fail("expected '... = 0'");
+        e.poly = parse_polynomial(rest.substr(0, eqpos), s, p);
+      } else {
+        e.target = lookup(s, p.until("="), p);
+        p.expect("=");
+        if (kw == "sq") {
+          e.kind = Equation::Kind::kSquare;
+          const std::string a = p.until("^");
+          p.expect("^2");
+          e.a = lookup(s, a, p);
+        } else if (kw == "mul") {
+          e.kind = Equation::Kind::kProduct;
+          e.a = lookup(s, p.until("*"), p);
+          p.expect("*");
+          e.b = lookup(s, p.until(" "), p);
+        } else {
+          e.kind = Equation::Kind::kBernstein;
+          p.expect("B(");
+          e.a = lookup(s, p.until(",;"), p);
+          bool bivariate = false;
+          p.skip();
+          if (p.rest().substr(0, 1) == ",") {
+            p.expect(",");
+            e.b = lookup(s, p.until(";"), p);
+            bivariate = true;
+          }
+          p.expect(";");
+          e.f.degree_u = static_cast<int>(p.number());
+          if (bivariate) {
+            p.expect(",");
+            e.f.degree_v = static_cast<int>(p.number());
+          }
+          if (e.f.degree_u < 0 || e.f.degree_u > 64 || e.f.degree_v < 0 || e.f.degree_v > 64) p.fail("bad degree");
+          p.expect(";");
+          for (int i = 0; i <= e.f.degree_u; ++i) {
+            if (i) p.expect(";");
+            for (int j = 0; j <= e.f.degree_v; ++j) e.f.coefficients.push_back(p.number());
+          }
+          p.expect(")");
+        }
+      }
+      if (!p.at_end() && kw != "eq") {
+        p.skip();
+        if (!p.at_end()) p.fail("unexpected text at end of line");
+      }
+      s.equations.push_back(std::move(e));
+    } else {
+      p.fail("unknown line kind '" + kw + "'");
+    }
+  }
+  if (!header_done[0]) throw SpecError({file, 1, 1}, "not a taskgrasp equation file (empty)");
+  return s;
+}
+
+}  // namespace taskgrasp::compiler

@@ -1,0 +1,61 @@
+#include "taskgrasp/compiler/planner_config.h"
+
+#include "taskgrasp/compiler/kinematics.h"
+#include "taskgrasp/grammar/expression.h"
+
+#include <sstream>
+
+namespace taskgrasp::compiler {
+
+const std::map<std::string, std::string>& planner_defaults() {
+  static const std::map<std::string, std::string> d = {
+      {"rho_a", "0.001"}, {"neighbours", "10"}, {"samples", "1000"}, {"n_a", "10"},
+      {"n_h", "10"},      {"strategy", "linear"}, {"seed", "1"},     {"pmds", "2"},
+  };
+  return d;
+}
+
+namespace {
+std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose& p) {
+  using grammar::format_number;
+  o << indent << "position_mm: [" << format_number(p.position_mm.x()) << ", " << format_number(p.position_mm.y()) << ", "
+    << format_number(p.position_mm.z()) << "]\n";
+  o << indent << "rotation:\n";
+  for (int i = 0; i < 3; ++i)
+    o << indent << "  - [" << format_number(p.rotation(i, 0)) << ", " << format_number(p.rotation(i, 1)) << ", "
+      << format_number(p.rotation(i, 2)) << "]\n";
+}
+}  // namespace
+
+std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash) {
+  std::ostringstream o;
+  o << "# taskgrasp planner configuration (thesis ch.7); defaults from Table 7.1\n";
+  o << "task: " << quote(task.name) << "\n";
+  o << "spec: " << spec_hash << "\n";
+  o << "hand:\n  name: " << quote(task.hand.name) << "\n  root: " << quote(task.hand.root) << "\n  joints:\n";
+  for (const auto& n : angle_names(task.hand)) o << "    - " << quote(n) << "\n";
+  o << "object: " << quote(task.object.name) << "\n";
+  if (task.arm) {
+    o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(task.arm->urdf_path) << "\n  base_link: "
+      << quote(task.arm->base_link) << "\n  flange_link: " << quote(task.arm->flange_link) << "\n  hand_mount:\n";
+    pose(o, "    ", task.arm->hand_mount);
+  } else {
+    o << "arm: null\n";
+  }
+  if (task.scene) {
+    o << "scene:\n  name: " << quote(task.scene->name) << "\n  obstacles: " << task.scene->obstacles.size() << "\n  object_pose:\n";
+    pose(o, "    ", task.scene->object_pose);
+  } else {
+    o << "scene: null\n";
+  }
+  std::map<std::string, std::string> params = planner_defaults();
+  if (const auto* plan = task.stage("plan"))
+    for (const auto& [k, v] : plan->parameters) params[k] = v;
+  o << "parameters:\n";
+  for (const auto& [k, v] : params) o << "  " << k << ": " << v << "\n";
+  return o.str();
+}
+
+}  // namespace taskgrasp::compiler

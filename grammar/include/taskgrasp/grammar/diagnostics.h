@@ -1,0 +1,69 @@
+// Diagnostics for the task-spec language: where in which file something is wrong, and why.
+//
+// Misuse and bad input are reported as a SpecError exception carrying a SourceLocation
+// (file:line:col, 1-based) and the chain of `use:` references that led to the file, so the
+// CLI can print `file:line:col: error: message` once, at the top. Suspicious but legal input
+// goes to a DiagnosticSink as a warning and loading continues.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::grammar {
+
+/// A position in a spec file. line and column are 1-based; 0 means "whole file".
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+
+  /// "file:line:col" (or "file" when line is 0).
+  std::string str() const;
+  friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
+};
+
+/// One link of an include chain: `location` is where `use:` names the next file.
+using IncludeChain = std::vector<SourceLocation>;
+
+/// Bad input: a message anchored at a source location. Caught once, at the CLI.
+class SpecError : public std::runtime_error {
+ public:
+  SpecError(SourceLocation where, std::string message, IncludeChain chain = {});
+
+  const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }
+  const IncludeChain& chain() const { return chain_; }
+  /// The full report: "file:line:col: error: message" plus one "  included from" line per link.
+  std::string report() const;
+
+ private:
+  SourceLocation where_;
+  std::string message_;
+  IncludeChain chain_;
+};
+
+enum class Severity { kWarning, kNote };
+
+struct Diagnostic {
+  Severity severity = Severity::kWarning;
+  SourceLocation where;
+  std::string message;
+  std::string str() const;  ///< "file:line:col: warning: message"
+};
+
+/// Collects warnings in the order they were raised.
+class DiagnosticSink {
+ public:
+  void warn(SourceLocation where, std::string message);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  bool empty() const { return diagnostics_.empty(); }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// Closest candidate by edit distance, for "did you mean" hints; empty when nothing is close.
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace taskgrasp::grammar

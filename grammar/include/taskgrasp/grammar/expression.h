@@ -1,0 +1,28 @@
+// Template expressions: the `${...}` of the spec language (docs/spec-language.md, Templates).
+//
+// Arithmetic over numbers and named parameters, evaluated in double precision at load time.
+// Kept deliberately small: no assignment, no strings, no loops; a spec stays data.
+#pragma once
+
+#include "taskgrasp/grammar/diagnostics.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace taskgrasp::grammar {
+
+/// Looks a parameter up by dotted name; nullopt when it does not exist or is not a number.
+using NumberLookup = std::function<std::optional<double>(const std::string& name)>;
+
+/// Evaluates one expression (the text between `${` and `}`). Errors throw SpecError at `where`.
+double evaluate_expression(std::string_view expression, const NumberLookup& lookup, const SourceLocation& where);
+
+/// Shortest decimal text that parses back to exactly `x` (std::to_chars), e.g. 0.1, 145.43, 1e-07.
+std::string format_number(double x);
+
+/// Parses a decimal number (whole text); nullopt when it is not one.
+std::optional<double> parse_number(std::string_view text);
+
+}  // namespace taskgrasp::grammar

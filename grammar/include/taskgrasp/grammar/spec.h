@@ -1,0 +1,189 @@
+// The task-spec language's value types: what a hand, object, arm, scene or task document says,
+// after references are resolved, templates expanded and units converted (lengths in mm, angles
+// in radians). Every element remembers where it was written, so later layers can still report
+// errors as file:line:col. Produced by load_spec() (loader.h); consumed by the compiler.
+#pragma once
+
+#include "taskgrasp/grammar/bezier.h"
+#include "taskgrasp/grammar/diagnostics.h"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace taskgrasp::grammar {
+
+/// A closed interval [lo, hi] of joint values (radians, or mm for prismatic joints).
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  friend bool operator==(const Range&, const Range&) = default;
+};
+
+/// A rigid transform: `rotation` maps child-frame coordinates to parent-frame ones.
+struct Pose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+};
+
+/// A Bézier contact region fixed to a link (hand) or to the object.
+struct PatchSpec {
+  std::string name;   ///< e.g. "index.tip", "handle.top"
+  std::string link;   ///< hand link carrying it; empty for object patches
+  BezierPatch patch;  ///< control points in the link (or object) frame, mm
+  SourceLocation where;
+};
+
+/// A link of a hand or arm. The frame's origin is the point of the joint that carries it.
+struct LinkSpec {
+  std::string name;
+  SourceLocation where;
+};
+
+enum class JointType { kRevolute, kUniversal, kPrismatic, kFixed };
+const char* to_string(JointType);
+
+/// One rotation (or translation) of a joint, with its limits.
+struct JointAngleSpec {
+  std::string name;  ///< full name: "<joint>" for revolute, "<joint>.<angle>" for universal
+  Range limits;      ///< radians (mm for prismatic)
+  bool limited = true;  ///< false for URDF `continuous` joints
+  SourceLocation where;
+};
+
+/// Assembly of `child` to `parent` (thesis §3.2.2, Fig. 3.4).
+/// Revolute: P = point (in F_parent) coincides with the child origin, R_parent u = R_child v.
+/// Universal: the same point, and (R_parent u) . (R_child v) = 0; the first angle turns about u,
+/// the second about v. At zero angles the child frame has orientation `reference` in F_parent.
+struct JointSpec {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  std::string parent;
+  std::string child;
+  Eigen::Vector3d point_mm = Eigen::Vector3d::Zero();  ///< p in F_parent
+  Eigen::Vector3d axis_parent = Eigen::Vector3d::UnitZ();  ///< u in F_parent, unit
+  Eigen::Vector3d axis_child = Eigen::Vector3d::UnitZ();   ///< v in F_child, unit
+  Eigen::Matrix3d reference = Eigen::Matrix3d::Identity();  ///< R_parent^T R_child at zero angles
+  std::vector<JointAngleSpec> angles;  ///< 1 (revolute, prismatic), 2 (universal), 0 (fixed)
+  SourceLocation where;
+};
+
+/// Angle `follower` = `ratio` * angle `leader` + `offset` (thesis §3.4.1: equal distal angles).
+struct CouplingSpec {
+  std::string leader;    ///< full angle name
+  std::string follower;  ///< full angle name
+  double ratio = 1.0;
+  double offset = 0.0;  ///< radians
+  SourceLocation where;
+};
+
+/// Collision geometry: a mesh file or a primitive, placed in its link frame.
+struct GeometrySpec {
+  enum class Shape { kMesh, kBox, kCylinder, kSphere, kCapsule, kPatches };
+  Shape shape = Shape::kMesh;
+  std::string link;          ///< hand/arm link (empty for objects and scenes)
+  std::string mesh_path;     ///< absolute path, for kMesh
+  Eigen::Vector3d size_mm = Eigen::Vector3d::Zero();  ///< box edges; cylinder/capsule (radius, length, 0); sphere (radius, 0, 0)
+  double mesh_scale = 1.0;   ///< to mm
+  Pose pose;                 ///< in the link frame
+  SourceLocation where;
+};
+
+struct HandSpec {
+  std::string name;
+  std::string root;  ///< the palm link; its frame is the absolute frame
+  std::vector<LinkSpec> links;
+  std::vector<JointSpec> joints;
+  std::vector<CouplingSpec> couplings;
+  std::vector<PatchSpec> patches;
+  std::vector<GeometrySpec> collision;
+  std::string source_file;  ///< absolute path of the document that defined it
+  SourceLocation where;
+};
+
+struct ObjectSpec {
+  std::string name;
+  std::vector<PatchSpec> patches;  ///< in the object frame
+  std::vector<GeometrySpec> collision;
+  std::string source_file;
+  SourceLocation where;
+};
+
+/// A serial arm (6R), from URDF or from the same joint grammar as hands.
+struct ArmSpec {
+  std::string name;
+  std::string urdf_path;  ///< absolute, when given as URDF
+  std::string base_link;
+  std::string flange_link;
+  Pose hand_mount;  ///< palm frame in the flange frame
+  std::string source_file;
+  SourceLocation where;
+};
+
+/// Static obstacles and the object's placement, for approach planning (ch.7).
+struct SceneSpec {
+  std::string name;
+  std::vector<GeometrySpec> obstacles;  ///< in the world frame
+  Pose object_pose;                     ///< object frame in the world frame
+  Pose arm_base;                        ///< arm base in the world frame
+  std::string source_file;
+  SourceLocation where;
+};
+
+/// A required contact between a hand patch and an object patch (thesis §3.1.2).
+struct ContactSpec {
+  std::string hand_patch;
+  std::string object_patch;
+  /// Optional sub-region of the object patch: [s0,s1] x [t0,t1] of its parameters.
+  Range object_s{0.0, 1.0};
+  Range object_t{0.0, 1.0};
+  std::string name() const { return hand_patch + "~" + object_patch; }
+  SourceLocation where;
+};
+
+/// One quality index of ch.4 with its threshold l_i and weight w_i.
+struct QualityCriterionSpec {
+  std::string index;  ///< "force_closure", "manipulability", ...
+  std::map<std::string, double> parameters;
+  double threshold = 0.0;
+  double weight = 1.0;
+  SourceLocation where;
+};
+
+struct QualitySpec {
+  enum class Combination { kSerial, kParallel };
+  Combination combination = Combination::kSerial;
+  std::vector<QualityCriterionSpec> criteria;
+};
+
+/// A stage's parameters: scalars as written (after unit conversion) plus nested text.
+struct StageSpec {
+  std::string name;  ///< "solve", "optimize", "comply", "plan"
+  std::map<std::string, std::string> parameters;  ///< canonical text of each value
+  SourceLocation where;
+};
+
+struct TaskSpec {
+  std::string name;
+  std::string description;
+  HandSpec hand;
+  ObjectSpec object;
+  std::vector<ContactSpec> contacts;
+  QualitySpec quality;
+  std::vector<StageSpec> stages;  ///< in pipeline order
+  std::optional<ArmSpec> arm;
+  std::optional<SceneSpec> scene;
+  std::string source_file;
+  SourceLocation where;
+
+  const StageSpec* stage(const std::string& name) const;
+};
+
+/// Whatever a document defines, by its `kind:`.
+using Spec = std::variant<HandSpec, ObjectSpec, ArmSpec, SceneSpec, TaskSpec>;
+
+}  // namespace taskgrasp::grammar

@@ -1,0 +1,189 @@
+#include "taskgrasp/grammar/bezier.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace taskgrasp::grammar {
+
+double binomial(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+double bernstein(int i, int n, double t) {
+  if (i < 0 || i > n) return 0.0;
+  return binomial(n, i) * std::pow(t, i) * std::pow(1.0 - t, n - i);
+}
+
+namespace {
+
+// Coefficients of a degree-n Bernstein polynomial restricted to [a, b], reparametrised to [0,1].
+template <typename T>
+std::vector<T> restrict_1d(std::vector<T> c, double a, double b) {
+  const std::size_t n = c.size();
+  if (n <= 1) return c;
+  // Left part of a split at b: the first element of every de Casteljau level.
+  std::vector<T> left(n);
+  std::vector<T> work = c;
+  for (std::size_t level = 0; level < n; ++level) {
+    left[level] = work[0];
+    for (std::size_t k = 0; k + 1 < n - level; ++k) work[k] = (1.0 - b) * work[k] + b * work[k + 1];
+  }
+  // Right part of a split of [0,b] at a/b: the last element of every level.
+  const double t = b > 0.0 ? a / b : 0.0;
+  std::vector<T> right(n);
+  work = left;
+  for (std::size_t level = 0; level < n; ++level) {
+    right[n - 1 - level] = work[n - 1 - level];
+    for (std::size_t k = 0; k + 1 < n - level; ++k) work[k] = (1.0 - t) * work[k] + t * work[k + 1];
+  }
+  return right;
+}
+
+template <typename T>
+std::vector<T> restrict_2d(const std::vector<T>& c, int m, int n, double u0, double u1, double v0, double v1) {
+  std::vector<T> out = c;
+  const std::size_t rows = static_cast<std::size_t>(m + 1), cols = static_cast<std::size_t>(n + 1);
+  for (std::size_t j = 0; j < cols; ++j) {  // along u, column by column
+    std::vector<T> line(rows);
+    for (std::size_t i = 0; i < rows; ++i) line[i] = out[i * cols + j];
+    line = restrict_1d(line, u0, u1);
+    for (std::size_t i = 0; i < rows; ++i) out[i * cols + j] = line[i];
+  }
+  for (std::size_t i = 0; i < rows; ++i) {  // along v, row by row
+    std::vector<T> line(out.begin() + static_cast<std::ptrdiff_t>(i * cols),
+                        out.begin() + static_cast<std::ptrdiff_t>((i + 1) * cols));
+    line = restrict_1d(line, v0, v1);
+    std::copy(line.begin(), line.end(), out.begin() + static_cast<std::ptrdiff_t>(i * cols));
+  }
+  return out;
+}
+
+}  // namespace
+
+double BernsteinPoly::evaluate(double u, double v) const {
+  double s = 0.0;
+  for (int i = 0; i <= degree_u; ++i) {
+    const double bu = bernstein(i, degree_u, u);
+    for (int j = 0; j <= degree_v; ++j) s += coefficient(i, j) * bu * bernstein(j, degree_v, v);
+  }
+  return s;
+}
+
+BernsteinPoly BernsteinPoly::restricted(double u0, double u1, double v0, double v1) const {
+  BernsteinPoly out = *this;
+  out.coefficients = restrict_2d(coefficients, degree_u, degree_v, u0, u1, v0, v1);
+  return out;
+}
+
+BezierPatch::BezierPatch(int degree_u, int degree_v, std::vector<Eigen::Vector3d> control_points)
+    : degree_u_(degree_u), degree_v_(degree_v), points_(std::move(control_points)) {
+  if (degree_u < 0 || degree_v < 0 ||
+      points_.size() != static_cast<std::size_t>((degree_u + 1) * (degree_v + 1))) {
+    throw std::invalid_argument("BezierPatch: control point count does not match the degree");
+  }
+}
+
+Eigen::Vector3d BezierPatch::evaluate(double u, double v) const {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int i = 0; i <= degree_u_; ++i) {
+    const double bu = bernstein(i, degree_u_, u);
+    for (int j = 0; j <= degree_v_; ++j) p += control_point(i, j) * (bu * bernstein(j, degree_v_, v));
+  }
+  return p;
+}
+
+Eigen::Vector3d BezierPatch::derivative_u(double u, double v) const {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (int i = 0; i < degree_u_; ++i) {
+    const double bu = bernstein(i, degree_u_ - 1, u);
+    for (int j = 0; j <= degree_v_; ++j)
+      d += (control_point(i + 1, j) - control_point(i, j)) * (degree_u_ * bu * bernstein(j, degree_v_, v));
+  }
+  return d;
+}
+
+Eigen::Vector3d BezierPatch::derivative_v(double u, double v) const {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (int i = 0; i <= degree_u_; ++i) {
+    const double bu = bernstein(i, degree_u_, u);
+    for (int j = 0; j < degree_v_; ++j)
+      d += (control_point(i, j + 1) - control_point(i, j)) * (degree_v_ * bu * bernstein(j, degree_v_ - 1, v));
+  }
+  return d;
+}
+
+Eigen::Vector3d BezierPatch::normal(double u, double v) const {
+  return derivative_u(u, v).cross(derivative_v(u, v));
+}
+
+BezierPatch BezierPatch::normal_patch() const {
+  if (!is_surface()) throw std::logic_error("normal_patch: only surfaces have a normal patch");
+  const int m = degree_u_, n = degree_v_;
+  const int dm = 2 * m - 1, dn = 2 * n - 1;
+  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>((dm + 1) * (dn + 1)), Eigen::Vector3d::Zero());
+  // p_u = m * sum (b_{i+1,j} - b_ij) B_{i,m-1}(u) B_{j,n}(v); p_v likewise with degrees (m, n-1).
+  for (int i1 = 0; i1 < m; ++i1) {
+    for (int j1 = 0; j1 <= n; ++j1) {
+      const Eigen::Vector3d a = m * (control_point(i1 + 1, j1) - control_point(i1, j1));
+      for (int i2 = 0; i2 <= m; ++i2) {
+        for (int j2 = 0; j2 < n; ++j2) {
+          const Eigen::Vector3d b = n * (control_point(i2, j2 + 1) - control_point(i2, j2));
+          const double wu = binomial(m - 1, i1) * binomial(m, i2) / binomial(dm, i1 + i2);
+          const double wv = binomial(n, j1) * binomial(n - 1, j2) / binomial(dn, j1 + j2);
+          out[static_cast<std::size_t>((i1 + i2) * (dn + 1) + (j1 + j2))] += (wu * wv) * a.cross(b);
+        }
+      }
+    }
+  }
+  return BezierPatch(dm, dn, std::move(out));
+}
+
+BernsteinPoly BezierPatch::component(int axis) const {
+  BernsteinPoly f{degree_u_, degree_v_, {}};
+  f.coefficients.reserve(points_.size());
+  for (const auto& p : points_) f.coefficients.push_back(p[axis]);
+  return f;
+}
+
+BezierPatch BezierPatch::restricted(double u0, double u1, double v0, double v1) const {
+  return BezierPatch(degree_u_, degree_v_, restrict_2d(points_, degree_u_, degree_v_, u0, u1, v0, v1));
+}
+
+BezierPatch BezierPatch::transformed(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) const {
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(points_.size());
+  for (const auto& p : points_) pts.push_back(rotation * p + translation);
+  return BezierPatch(degree_u_, degree_v_, std::move(pts));
+}
+
+std::array<Eigen::Vector3d, 2> BezierPatch::control_bounds() const {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const auto& p : points_) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return {lo, hi};
+}
+
+double BezierPatch::max_control_norm() const {
+  double r = 0.0;
+  for (const auto& p : points_) r = std::max(r, p.norm());
+  return r;
+}
+
+double BezierPatch::min_normal_norm_on_grid(int k) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a <= k; ++a)
+    for (int b = 0; b <= k; ++b) best = std::min(best, normal(double(a) / k, double(b) / k).norm());
+  return best;
+}
+
+}  // namespace taskgrasp::grammar

@@ -1,0 +1,72 @@
+#include "taskgrasp/grammar/diagnostics.h"
+
+#include <algorithm>
+
+namespace taskgrasp::grammar {
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+SpecError::SpecError(SourceLocation where, std::string message, IncludeChain chain)
+    : std::runtime_error(where.str() + ": error: " + message),
+      where_(std::move(where)),
+      message_(std::move(message)),
+      chain_(std::move(chain)) {}
+
+std::string SpecError::report() const {
+  std::string out = where_.str() + ": error: " + message_;
+  for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
+    out += "\n  included from " + it->str();
+  }
+  return out;
+}
+
+std::string Diagnostic::str() const {
+  return where.str() + (severity == Severity::kWarning ? ": warning: " : ": note: ") + message;
+}
+
+void DiagnosticSink::warn(SourceLocation where, std::string message) {
+  diagnostics_.push_back({Severity::kWarning, std::move(where), std::move(message)});
+}
+
+namespace {
+// Optimal-string-alignment distance: insertions, deletions, substitutions and swaps of two
+// adjacent letters each cost 1, so the common typo "axsi" is as close to "axis" as "axes".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t w = b.size() + 1;
+  std::vector<std::size_t> d((a.size() + 1) * w);
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i * w] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = d[(i - 1) * w + j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      std::size_t best = std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, sub});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) best = std::min(best, d[(i - 2) * w + j - 2] + 1);
+      d[i * w + j] = best;
+    }
+  }
+  return d[a.size() * w + b.size()];
+}
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  constexpr std::size_t kMaxLength = 256;  // no hints for absurdly long names (the table is quadratic)
+  if (word.size() > kMaxLength) return best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    if (c.size() > kMaxLength) continue;
+    const std::size_t longer = std::max(word.size(), c.size()), shorter = std::min(word.size(), c.size());
+    if (longer - shorter >= best_distance) continue;  // the distance is at least the length difference
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace taskgrasp::grammar

@@ -1,0 +1,527 @@
+#include "document_store.h"
+
+#include "taskgrasp/grammar/expression.h"
+
+#include <openssl/evp.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace taskgrasp::grammar::detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool all_named_maps(const Value& seq) {
+  if (!seq.is_sequence() || seq.items.empty()) return false;
+  for (const auto& item : seq.items) {
+    const Value* n = item.is_map() ? item.find("name") : nullptr;
+    if (!n || !n->is_scalar()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Units read_units(const Value& doc) {
+  Units u;
+  const Value* units = doc.find("units");
+  if (!units) return u;
+  if (!units->is_map()) throw SpecError(units->where, "'units' must be a map like {length: mm, angle: deg}");
+  for (const auto& e : units->entries) {
+    if (!e.value.is_scalar()) throw SpecError(e.value.where, "unit must be a name");
+    const std::string& t = e.value.text;
+    if (e.key == "length") {
+      if (t == "mm") u.to_mm = 1.0;
+      else if (t == "cm") u.to_mm = 10.0;
+      else if (t == "m") u.to_mm = 1000.0;
+      else throw SpecError(e.value.where, "unknown length unit '" + t + "' (use mm, cm or m)");
+    } else if (e.key == "angle") {
+      if (t == "deg") u.to_rad = 3.14159265358979323846 / 180.0;
+      else if (t == "rad") u.to_rad = 1.0;
+      else throw SpecError(e.value.where, "unknown angle unit '" + t + "' (use deg or rad)");
+    } else {
+      std::string hint = closest_match(e.key, {"length", "angle"});
+      throw SpecError(e.key_where, "unknown unit kind '" + e.key + "'" +
+                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  }
+  return u;
+}
+
+namespace {
+
+// ---- templates ------------------------------------------------------------------------------
+
+// Upper bound on the values that template expansion may create (`for:` copies and whole-value
+// `${path}` replacements), so that small inputs cannot expand into gigabytes.
+constexpr long kMaxExpandedNodes = 2'000'000;
+
+long node_count(const Value& v) {
+  long n = 1;
+  for (const auto& item : v.items) n += node_count(item);
+  for (const auto& e : v.entries) n += node_count(e.value);
+  return n;
+}
+
+struct Scope {
+  const Value* parameters = nullptr;  // map
+  std::vector<std::pair<std::string, double>> loop;
+  long expanded = 0;  // nodes created by expansion so far
+
+  void charge(long nodes, const SourceLocation& where) {
+    expanded += nodes;
+    if (expanded > kMaxExpandedNodes)
+      throw SpecError(where, "template expansion creates too many values (more than " +
+                                 std::to_string(kMaxExpandedNodes) + ")");
+  }
+  bool is_loop(const std::string& name) const {
+    for (const auto& l : loop)
+      if (l.first == name) return true;
+    return false;
+  }
+
+  const Value* find_value(const std::string& path) const {
+    if (!parameters) return nullptr;
+    const Value* v = parameters;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = path.find('.', start);
+      const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (!v->is_map()) return nullptr;
+      v = v->find(part);
+      if (!v) return nullptr;
+      if (dot == std::string::npos) return v;
+      start = dot + 1;
+    }
+  }
+  std::optional<double> number(const std::string& name) const {
+    for (auto it = loop.rbegin(); it != loop.rend(); ++it)
+      if (it->first == name) return it->second;
+    const Value* v = find_value(name);
+    if (!v || !v->is_scalar()) return std::nullopt;
+    return parse_number(v->text);
+  }
+};
+
+bool is_identifier_path(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return !std::isdigit(static_cast<unsigned char>(s[0]));
+}
+
+void substitute(Value& v, Scope& scope);
+
+void substitute_scalar(Value& v, Scope& scope) {
+  const std::string& t = v.text;
+  if (t.find("${") == std::string::npos) return;
+  // Whole-value reference to a structured parameter.
+  if (t.size() > 3 && t.rfind("${", 0) == 0 && t.back() == '}' && t.find("${", 2) == std::string::npos) {
+    const std::string inner = t.substr(2, t.size() - 3);
+    if (is_identifier_path(inner)) {
+      bool is_loop = false;
+      for (const auto& l : scope.loop) is_loop |= l.first == inner;
+      const Value* p = is_loop ? nullptr : scope.find_value(inner);
+      if (p && !p->is_scalar()) {
+        scope.charge(node_count(*p), v.where);
+        v = *p;
+        return;
+      }
+    }
+  }
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < t.size()) {
+    const std::size_t open = t.find("${", pos);
+    if (open == std::string::npos) {
+      out += t.substr(pos);
+      break;
+    }
+    out += t.substr(pos, open - pos);
+    const std::size_t close = t.find('}', open + 2);
+    if (close == std::string::npos) throw SpecError(v.where, "unterminated '${' in '" + t + "'");
+    const std::string expr = t.substr(open + 2, close - open - 2);
+    const Value* p = is_identifier_path(expr) ? scope.find_value(expr) : nullptr;
+    bool is_loop = false;
+    for (const auto& l : scope.loop) is_loop |= l.first == expr;
+    if (!is_loop && p && p->is_scalar() && !parse_number(p->text)) {
+      out += p->text;  // a name-valued parameter
+    } else {
+      if (!is_loop && p && !p->is_scalar())
+        throw SpecError(v.where, "parameter '" + expr + "' is " + p->kind_name() + ", not a number");
+      const auto lookup = [&](const std::string& n) -> std::optional<double> {
+        if (auto x = scope.number(n)) return x;
+        // Exists, but is not a number: say so rather than "unknown parameter".
+        if (const Value* q = scope.is_loop(n) ? nullptr : scope.find_value(n))
+          throw SpecError(v.where, "in expression '${" + expr + "}': parameter '" + n + "' is " +
+                                       (q->is_scalar() ? "'" + q->text + "'" : std::string(q->kind_name())) +
+                                       ", not a number");
+        return std::nullopt;
+      };
+      out += format_number(evaluate_expression(expr, lookup, v.where));
+    }
+    pos = close + 1;
+  }
+  v.text = out;
+}
+
+std::vector<Value> expand_for(const Value& item, Scope& scope) {
+  const Value* spec = item.find("for");
+  const Value* body = item.find("item");
+  if (!spec->is_map() || spec->entries.empty())
+    throw SpecError(spec->where, "'for' needs a map of loop variables, e.g. {i: [1, 6]}");
+  struct Loop {
+    std::string name;
+    std::vector<double> values;
+  };
+  std::vector<Loop> loops;
+  for (const auto& e : spec->entries) {
+    Loop l{e.key, {}};
+    Value range = e.value;
+    substitute(range, scope);
+    if (range.is_sequence() && range.items.size() == 2 && range.items[0].is_scalar() && range.items[1].is_scalar()) {
+      auto a = parse_number(range.items[0].text), b = parse_number(range.items[1].text);
+      if (!a || !b || *a != std::floor(*a) || *b != std::floor(*b) || std::abs(*a) > 1e9 || std::abs(*b) > 1e9)
+        throw SpecError(range.where, "loop variable '" + e.key + "' needs two integers [first, last]");
+      if (*b < *a)
+        throw SpecError(range.where, "loop variable '" + e.key + "' has an empty range [" + format_number(*a) + ", " +
+                                         format_number(*b) + "] (first > last)");
+      if (*b - *a > 10000) throw SpecError(range.where, "loop variable '" + e.key + "' has a range longer than 10000");
+      // Count in integers: with doubles, x += 1 stalls at large magnitudes.
+      const long first = static_cast<long>(*a), count = static_cast<long>(*b - *a) + 1;
+      for (long k = 0; k < count; ++k) l.values.push_back(static_cast<double>(first + k));
+    } else if (const Value* vals = range.is_map() ? range.find("values") : nullptr; vals && vals->is_sequence()) {
+      for (const auto& x : vals->items) {
+        auto n = x.is_scalar() ? parse_number(x.text) : std::nullopt;
+        if (!n) throw SpecError(x.where, "loop values must be numbers");
+        l.values.push_back(*n);
+      }
+    } else {
+      throw SpecError(range.where, "loop variable '" + e.key + "' needs [first, last] or {values: [...]}");
+    }
+    loops.push_back(std::move(l));
+  }
+  std::vector<Value> out;
+  std::vector<std::size_t> idx(loops.size(), 0);
+  const long body_nodes = node_count(*body);
+  for (;;) {
+    scope.charge(body_nodes, item.where);
+    const std::size_t mark = scope.loop.size();
+    for (std::size_t k = 0; k < loops.size(); ++k) scope.loop.emplace_back(loops[k].name, loops[k].values[idx[k]]);
+    Value copy = *body;
+    substitute(copy, scope);
+    out.push_back(std::move(copy));
+    scope.loop.resize(mark);
+    std::size_t k = loops.size();
+    while (k > 0) {
+      --k;
+      if (++idx[k] < loops[k].values.size()) break;
+      idx[k] = 0;
+      if (k == 0) return out;
+    }
+    if (loops.empty()) return out;
+  }
+}
+
+void substitute(Value& v, Scope& scope) {
+  switch (v.kind) {
+    case Value::Kind::kNull: return;
+    case Value::Kind::kScalar: substitute_scalar(v, scope); return;
+    case Value::Kind::kMap:
+      for (auto& e : v.entries) substitute(e.value, scope);
+      return;
+    case Value::Kind::kSequence: {
+      std::vector<Value> items;
+      for (auto& item : v.items) {
+        if (item.is_map() && item.entries.size() == 2 && item.find("for") && item.find("item")) {
+          for (auto& x : expand_for(item, scope)) items.push_back(std::move(x));
+        } else if (item.is_map() && item.find("for")) {
+          throw SpecError(item.where, "a 'for' item must have exactly the keys 'for' and 'item'");
+        } else {
+          substitute(item, scope);
+          items.push_back(std::move(item));
+        }
+      }
+      v.items = std::move(items);
+      return;
+    }
+  }
+}
+
+std::string read_text_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+void deep_merge(Value& base, const Value& over) {
+  if (base.is_map() && over.is_map()) {
+    for (const auto& e : over.entries) {
+      if (Value* b = base.find(e.key)) deep_merge(*b, e.value);
+      else base.entries.push_back(e);
+    }
+    return;
+  }
+  if (all_named_maps(base) && all_named_maps(over)) {
+    for (const auto& item : over.items) {
+      const std::string& name = item.find("name")->text;
+      bool merged = false;
+      for (auto& b : base.items) {
+        if (b.find("name")->text == name) {
+          deep_merge(b, item);
+          merged = true;
+          break;
+        }
+      }
+      if (!merged) base.items.push_back(item);
+    }
+    return;
+  }
+  base = over;
+}
+
+namespace {
+bool is_file(const fs::path& p) {
+  std::error_code ec;  // e.g. ENAMETOOLONG, EACCES: treat as "not there" rather than throw
+  return fs::is_regular_file(p, ec);
+}
+fs::path canonical_or_self(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? p : c;
+}
+// "did you mean" for a misspelt file name: the closest entry of the directories tried.
+std::string file_hint(const fs::path& ref, const std::vector<fs::path>& tried) {
+  const std::string leaf = ref.filename().string();
+  for (const auto& candidate : tried) {
+    std::error_code ec;
+    std::vector<std::string> names;
+    fs::directory_iterator it(candidate.parent_path(), ec), end;
+    for (int n = 0; !ec && it != end && n < 2000; it.increment(ec), ++n) names.push_back(it->path().filename().string());
+    const std::string best = closest_match(leaf, names);
+    if (!best.empty()) return " (did you mean '" + (ref.parent_path() / best).generic_string() + "'?)";
+  }
+  return "";
+}
+}  // namespace
+
+fs::path DocumentStore::resolve(const std::string& name, const std::string& from_file, const SourceLocation& where) const {
+  if (name.empty()) throw SpecError(where, "empty file reference");
+  const fs::path ref(name);
+  std::vector<fs::path> tried;
+  if (ref.is_absolute()) {
+    if (is_file(ref)) return canonical_or_self(ref);
+    throw SpecError(where, "no such file '" + name + "'" + file_hint(ref, {ref}));
+  }
+  std::error_code ec;
+  const fs::path start = from_file.empty() ? fs::current_path(ec) : fs::path(from_file).parent_path();
+  fs::path dir = start;
+  const bool explicit_relative = name.rfind("./", 0) == 0 || name.rfind("../", 0) == 0;
+  for (;;) {
+    const fs::path candidate = dir / ref;
+    if (is_file(candidate)) return canonical_or_self(candidate);
+    tried.push_back(candidate);
+    if (explicit_relative || !dir.has_parent_path() || dir.parent_path() == dir) break;
+    dir = dir.parent_path();
+  }
+  for (const auto& inc : options_.include_dirs) {
+    const fs::path candidate = inc / ref;
+    if (is_file(candidate)) return canonical_or_self(candidate);
+    tried.push_back(candidate);
+  }
+  std::string msg = "cannot find '" + name + "'";
+  msg += explicit_relative ? " relative to " + start.string() : " in " + start.string() + " or its ancestors";
+  if (!options_.include_dirs.empty()) msg += " or the -I directories";
+  throw SpecError(where, msg + file_hint(ref, tried));
+}
+
+void DocumentStore::rethrow_with_chain(const SpecError& e) const {
+  if (!e.chain().empty() || chain_.empty()) throw e;
+  throw SpecError(e.where(), e.message(), chain_);
+}
+
+void DocumentStore::within(const SourceLocation& use_site, const std::function<void()>& fn) {
+  chain_.push_back(use_site);
+  try {
+    fn();
+  } catch (const SpecError& e) {
+    const auto saved = e;
+    try {
+      rethrow_with_chain(saved);
+    } catch (...) {
+      chain_.pop_back();
+      throw;
+    }
+  }
+  chain_.pop_back();
+}
+
+Value DocumentStore::raw(const fs::path& path, std::string_view text, Value* with_out) {
+  const std::string file = path.string();
+  files_.push_back(file);
+  hashed_.append(text);
+  hashed_.push_back('\0');
+  Value doc = parse_yaml(text, file);
+  if (doc.is_null()) throw SpecError({file, 1, 1}, "empty document");
+  if (!doc.is_map()) throw SpecError(doc.where, "a spec document must be a map (kind: ..., name: ...)");
+  Units units = read_units(doc);
+  Value* use = doc.find("use");
+  if (!use) {
+    units_[file] = units;
+    return doc;
+  }
+  if (!use->is_scalar()) throw SpecError(use->where, "'use' must name a file");
+  // Copies: `use` points into doc.entries, which the erase below shifts.
+  const std::string use_text = use->text;
+  const SourceLocation use_where = use->where;
+  const fs::path base_path = resolve(use_text, file, use_where);
+  Value base_with;
+  Value base = raw_file(base_path, use_where, &base_with);
+  const Units& base_units = units_[base_path.string()];
+  if (units.to_mm == 0.0) units.to_mm = base_units.to_mm;
+  if (units.to_rad == 0.0) units.to_rad = base_units.to_rad;
+  units_[file] = units;
+  // Arguments this document passes to its base become defaults for the merged parameters.
+  Value args;
+  if (const Value* w = doc.find("with")) {
+    if (!w->is_map()) throw SpecError(w->where, "'with' must be a map of parameter values");
+    args = *w;
+  }
+  doc.erase("use");
+  doc.erase("with");
+  deep_merge(base, doc);
+  if (args.is_map()) {
+    const Value* params = base.find("parameters");
+    for (const auto& e : args.entries) {
+      if (!params || !params->is_map() || !params->find(e.key)) {
+        std::vector<std::string> names;
+        if (params && params->is_map())
+          for (const auto& p : params->entries) names.push_back(p.key);
+        const std::string hint = closest_match(e.key, names);
+        throw SpecError(e.key_where, "'" + use_text + "' has no parameter '" + e.key + "'" +
+                                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      }
+    }
+    Value& p = *base.find("parameters");
+    deep_merge(p, args);
+  }
+  if (with_out) *with_out = Value{};
+  return base;
+}
+
+Value DocumentStore::raw_file(const fs::path& path, const SourceLocation& use_site, Value* with_out) {
+  const std::string file = path.string();
+  for (const auto& open : open_) {
+    if (open == file) {
+      std::string cycle;
+      for (const auto& f : open_) cycle += fs::path(f).filename().string() + " -> ";
+      throw SpecError(use_site, "include cycle: " + cycle + path.filename().string());
+    }
+  }
+  if (!is_file(path)) throw SpecError(use_site, "no such file '" + file + "'");
+  open_.push_back(file);
+  if (!use_site.file.empty()) chain_.push_back(use_site);
+  Value v;
+  try {
+    v = raw(path, read_text_file(path), with_out);
+  } catch (const SpecError& e) {
+    const auto saved = e;
+    open_.pop_back();
+    try {
+      rethrow_with_chain(saved);
+    } catch (...) {
+      if (!use_site.file.empty()) chain_.pop_back();
+      throw;
+    }
+  }
+  open_.pop_back();
+  if (!use_site.file.empty()) chain_.pop_back();
+  return v;
+}
+
+Value DocumentStore::finish(Value tree, const Value* with, const SourceLocation& use_site) {
+  Value params;
+  if (const Value* p = tree.find("parameters")) {
+    if (!p->is_map()) throw SpecError(p->where, "'parameters' must be a map of names to default values");
+    params = *p;
+  } else {
+    params.kind = Value::Kind::kMap;
+  }
+  if (with) {
+    if (!with->is_map()) throw SpecError(with->where, "'with' must be a map of parameter values");
+    for (const auto& e : with->entries) {
+      if (!params.find(e.key)) {
+        std::vector<std::string> names;
+        for (const auto& p : params.entries) names.push_back(p.key);
+        const std::string hint = closest_match(e.key, names);
+        throw SpecError(e.key_where, "no parameter '" + e.key + "' to set" +
+                                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      }
+    }
+    deep_merge(params, *with);
+  }
+  (void)use_site;
+  tree.erase("parameters");
+  Scope scope{&params, {}};
+  substitute(tree, scope);
+  return tree;
+}
+
+Value DocumentStore::load(const fs::path& path, const Value* with, const SourceLocation& use_site) {
+  Value tree = raw_file(path, use_site, nullptr);
+  if (!use_site.file.empty()) chain_.push_back(use_site);
+  Value out;
+  try {
+    out = finish(std::move(tree), with, use_site);
+  } catch (const SpecError& e) {
+    const auto saved = e;
+    try {
+      rethrow_with_chain(saved);
+    } catch (...) {
+      if (!use_site.file.empty()) chain_.pop_back();
+      throw;
+    }
+  }
+  if (!use_site.file.empty()) chain_.pop_back();
+  return out;
+}
+
+Value DocumentStore::load_text(std::string_view text, const fs::path& virtual_path) {
+  const std::string file = virtual_path.string();
+  open_.push_back(file);
+  Value tree;
+  try {
+    tree = raw(virtual_path, text, nullptr);
+  } catch (...) {
+    open_.pop_back();
+    throw;
+  }
+  open_.pop_back();
+  return finish(std::move(tree), nullptr, {});
+}
+
+const Units& DocumentStore::units(const std::string& file) const {
+  static const Units none;
+  auto it = units_.find(file);
+  return it == units_.end() ? none : it->second;
+}
+
+std::string DocumentStore::content_hash() const {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(hashed_.data(), hashed_.size(), digest, &len, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) {
+    out.push_back(hex[digest[i] >> 4]);
+    out.push_back(hex[digest[i] & 15]);
+  }
+  return out;
+}
+
+}  // namespace taskgrasp::grammar::detail

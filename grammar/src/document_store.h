@@ -1,0 +1,69 @@
+// Internal: reading spec files and resolving them into Value trees.
+//
+// DocumentStore owns everything that crosses file boundaries: path resolution, include-cycle
+// detection, the include chain for error reports, per-file units, inheritance (`use:` at the
+// top of a document), templates (`parameters:`, `with:`, `${...}`, `for:`) and the content hash.
+#pragma once
+
+#include "taskgrasp/grammar/loader.h"
+#include "taskgrasp/grammar/value.h"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::grammar::detail {
+
+/// The units a file declared (factors to mm and rad); 0 where it declared none.
+struct Units {
+  double to_mm = 0.0;
+  double to_rad = 0.0;
+};
+
+/// The units the `units:` map of `doc` declares (0 where it declares none). Throws on bad units.
+Units read_units(const Value& doc);
+
+class DocumentStore {
+ public:
+  explicit DocumentStore(const LoadOptions& options) : options_(options) {}
+
+  /// Absolute path of the document `name` referenced from `from_file` (see spec-language.md).
+  std::filesystem::path resolve(const std::string& name, const std::string& from_file, const SourceLocation& where) const;
+
+  /// Reads, merges and expands a document. `with` (may be null) holds template arguments;
+  /// `use_site` is where the reference was written (empty file for the top document).
+  Value load(const std::filesystem::path& path, const Value* with, const SourceLocation& use_site);
+  /// The same for in-memory text standing for `virtual_path`.
+  Value load_text(std::string_view text, const std::filesystem::path& virtual_path);
+
+  /// Runs `fn` as if inside the document referenced at `use_site`, so errors carry the chain.
+  void within(const SourceLocation& use_site, const std::function<void()>& fn);
+
+  const Units& units(const std::string& file) const;
+  /// Replaces the units of `file`: for a document written inline in it (`hand: {units: ...}`),
+  /// whose values carry that file's name. The caller restores the previous units afterwards.
+  void set_units(const std::string& file, const Units& units) { units_[file] = units; }
+  std::string content_hash() const;
+  const std::vector<std::string>& files() const { return files_; }
+  const LoadOptions& options() const { return options_; }
+
+ private:
+  Value raw(const std::filesystem::path& path, std::string_view text, Value* with_out);
+  Value raw_file(const std::filesystem::path& path, const SourceLocation& use_site, Value* with_out);
+  Value finish(Value tree, const Value* with, const SourceLocation& use_site);
+  [[noreturn]] void rethrow_with_chain(const SpecError& e) const;
+
+  const LoadOptions& options_;
+  std::map<std::string, Units> units_;
+  std::vector<std::string> files_;
+  std::string hashed_;  // concatenated contents, hashed on demand
+  std::vector<std::string> open_;      // files being resolved (cycle detection)
+  std::vector<SourceLocation> chain_;  // use sites leading to the current file
+};
+
+/// Deep merge of `over` into `base` (maps by key, named lists by name, else replace).
+void deep_merge(Value& base, const Value& over);
+
+}  // namespace taskgrasp::grammar::detail

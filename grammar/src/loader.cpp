@@ -1,0 +1,738 @@
+#include "taskgrasp/grammar/loader.h"
+
+#include "document_store.h"
+#include "reader.h"
+#include "taskgrasp/grammar/expression.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+namespace taskgrasp::grammar {
+
+const char* to_string(JointType t) {
+  switch (t) {
+    case JointType::kRevolute: return "revolute";
+    case JointType::kUniversal: return "universal";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kFixed: return "fixed";
+  }
+  return "?";
+}
+
+const StageSpec* TaskSpec::stage(const std::string& stage_name) const {
+  for (const auto& s : stages)
+    if (s.name == stage_name) return &s;
+  return nullptr;
+}
+
+std::string kind_of(const Spec& spec) {
+  static const char* names[] = {"hand", "object", "arm", "scene", "task"};
+  return names[spec.index()];
+}
+
+namespace detail {
+namespace {
+
+std::string hint(const std::string& word, const std::vector<std::string>& names) {
+  const std::string h = closest_match(word, names);
+  return h.empty() ? "" : " (did you mean '" + h + "'?)";
+}
+
+Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::string& what) {
+  Eigen::Vector3d a = read_vector(v, what);
+  const double n = a.norm();
+  if (!(n > 1e-12)) throw SpecError(v.where, what + " has zero length");
+  if (std::abs(n - 1.0) > 1e-9) {
+    ctx.sink.warn(v.where, what + " is not a unit vector (length " + format_number(n) + "); normalised");
+    a /= n;
+  }
+  return a;
+}
+
+Eigen::Matrix3d read_rotation_rows(const Value& v, ReadContext& ctx, const std::string& what) {
+  if (!v.is_sequence() || v.items.size() != 3) throw SpecError(v.where, what + " must be three rows of three numbers");
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) r.row(i) = read_vector(v.items[static_cast<std::size_t>(i)], what).transpose();
+  const double err = (r.transpose() * r - Eigen::Matrix3d::Identity()).norm();
+  if (err > 1e-6 || r.determinant() < 0) throw SpecError(v.where, what + " is not a rotation matrix");
+  if (err > 1e-12) {
+    ctx.sink.warn(v.where, what + " is not exactly orthonormal; re-orthonormalised");
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    r = svd.matrixU() * svd.matrixV().transpose();
+  }
+  return r;
+}
+
+Pose read_pose(const Value& v, ReadContext& ctx, const std::string& what) {
+  MapReader r(v, what, keys_of("pose"));
+  Pose p;
+  if (const Value* pos = r.get("position")) p.position_mm = read_point(*pos, ctx, what + " position");
+  const Value* rpy = r.get("rpy");
+  const Value* rot = r.get("rotation");
+  if (rpy && rot) throw SpecError(rot->where, what + " gives both 'rpy' and 'rotation'");
+  if (rpy) {
+    if (!rpy->is_sequence() || rpy->items.size() != 3) throw SpecError(rpy->where, "rpy must be [roll, pitch, yaw]");
+    const double a = read_angle(rpy->items[0], ctx, "roll"), b = read_angle(rpy->items[1], ctx, "pitch"),
+                 c = read_angle(rpy->items[2], ctx, "yaw");
+    p.rotation = (Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  if (rot) p.rotation = read_rotation_rows(*rot, ctx, what + " rotation");
+  return p;
+}
+
+Range read_range(const Value& v, ReadContext& ctx, const std::string& what, bool angle) {
+  if (!v.is_sequence() || v.items.size() != 2) throw SpecError(v.where, what + " must be [lower, upper]");
+  Range r;
+  r.lo = angle ? read_angle(v.items[0], ctx, what) : read_length(v.items[0], ctx, what);
+  r.hi = angle ? read_angle(v.items[1], ctx, what) : read_length(v.items[1], ctx, what);
+  if (r.lo > r.hi) throw SpecError(v.where, "empty joint range: lower limit " + v.items[0].text + " > upper limit " + v.items[1].text);
+  if (r.lo == r.hi) throw SpecError(v.where, "empty joint range: lower and upper limits are both " + v.items[0].text);
+  if (angle && r.hi - r.lo > 2 * std::numbers::pi + 1e-12)
+    throw SpecError(v.where, what + " spans more than a full turn");
+  return r;
+}
+
+Range read_unit_range(const Value& v, const std::string& what) {
+  if (!v.is_sequence() || v.items.size() != 2) throw SpecError(v.where, what + " must be [first, last]");
+  Range r{read_number(v.items[0], what), read_number(v.items[1], what)};
+  if (r.lo < 0.0 || r.hi > 1.0 || !(r.lo < r.hi))
+    throw SpecError(v.where, what + " must satisfy 0 <= first < last <= 1");
+  return r;
+}
+
+PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
+  MapReader r(v, "a patch", keys_of("patch"));
+  PatchSpec p;
+  p.where = v.where;
+  p.name = read_string(r.require("name"), "patch name");
+  if (on_hand) p.link = read_string(r.require("link"), "patch link");
+  else if (const Value* l = r.get("link")) throw SpecError(l->where, "object patches have no 'link' (they are in the object frame)");
+  const Value& deg = r.require("degree");
+  if (!deg.is_sequence() || deg.items.size() != 2) throw SpecError(deg.where, "degree must be [M, N]");
+  const int m = read_int(deg.items[0], "degree"), n = read_int(deg.items[1], "degree");
+  if (m < 0 || n < 0 || m > 12 || n > 12) throw SpecError(deg.where, "patch degrees must be between 0 and 12");
+  const Value& cps = require_sequence(r.require("control_points"), "control_points");
+  if (cps.items.size() != static_cast<std::size_t>(m + 1))
+    throw SpecError(cps.where, "a degree [" + std::to_string(m) + ", " + std::to_string(n) + "] patch needs " +
+                                   std::to_string(m + 1) + " rows of control points, not " +
+                                   std::to_string(cps.items.size()));
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& row : cps.items) {
+    require_sequence(row, "a row of control points");
+    if (row.items.size() != static_cast<std::size_t>(n + 1))
+      throw SpecError(row.where, "each row needs " + std::to_string(n + 1) + " control points, not " +
+                                     std::to_string(row.items.size()));
+    for (const auto& pt : row.items) pts.push_back(read_point(pt, ctx, "a control point"));
+  }
+  p.patch = BezierPatch(m, n, std::move(pts));
+  if (p.patch.is_surface()) {
+    const auto b = p.patch.control_bounds();
+    const double scale = (b[1] - b[0]).squaredNorm();
+    constexpr int k = 32;
+    for (int a = 0; a <= k; ++a) {
+      for (int c = 0; c <= k; ++c) {
+        const double u = double(a) / k, w = double(c) / k;
+        if (!(p.patch.normal(u, w).norm() > 1e-9 * scale))
+          throw SpecError(v.where, "the normal p_u x p_v of patch '" + p.name + "' vanishes at (u, v) = (" +
+                                       format_number(u) + ", " + format_number(w) +
+                                       "); a contact patch needs a normal everywhere on [0,1]^2");
+      }
+    }
+  } else if (p.patch.is_curve()) {
+    const int deg_c = std::max(m, n);
+    for (int a = 0; a <= 32; ++a) {
+      const double t = a / 32.0;
+      const Eigen::Vector3d d = m > 0 ? p.patch.derivative_u(t, 0) : p.patch.derivative_v(0, t);
+      if (!(d.norm() > 1e-12)) throw SpecError(v.where, "curve patch '" + p.name + "' has a vanishing tangent");
+    }
+    (void)deg_c;
+  }
+  return p;
+}
+
+GeometrySpec read_geometry(const Value& v, ReadContext& ctx, bool on_links) {
+  MapReader r(v, "a collision geometry", keys_of("geometry"));
+  GeometrySpec g;
+  g.where = v.where;
+  if (const Value* l = r.get("link")) {
+    if (!on_links) throw SpecError(l->where, "'link' is only for hand and arm geometry");
+    g.link = read_string(*l, "geometry link");
+  } else if (on_links) {
+    throw SpecError(v.where, "hand collision geometry needs a 'link'");
+  }
+  int shapes = 0;
+  if (const Value* m = r.get("mesh")) {
+    ++shapes;
+    g.shape = GeometrySpec::Shape::kMesh;
+    g.mesh_path = ctx.store.resolve(read_string(*m, "mesh path"), m->where.file, m->where).string();
+  }
+  if (const Value* b = r.get("box")) {
+    ++shapes;
+    g.shape = GeometrySpec::Shape::kBox;
+    g.size_mm = read_point(*b, ctx, "box size");
+    if ((g.size_mm.array() <= 0).any()) throw SpecError(b->where, "box edges must be positive");
+  }
+  for (const char* key : {"cylinder", "capsule"}) {
+    if (const Value* c = r.get(key)) {
+      ++shapes;
+      g.shape = std::string(key) == "cylinder" ? GeometrySpec::Shape::kCylinder : GeometrySpec::Shape::kCapsule;
+      MapReader cr(*c, std::string("a ") + key, keys_of("cylinder"));
+      g.size_mm = {read_length(cr.require("radius"), ctx, "radius"), read_length(cr.require("length"), ctx, "length"), 0};
+      if (g.size_mm[0] <= 0 || g.size_mm[1] <= 0) throw SpecError(c->where, std::string(key) + " radius and length must be positive");
+    }
+  }
+  if (const Value* s = r.get("sphere")) {
+    ++shapes;
+    g.shape = GeometrySpec::Shape::kSphere;
+    const Value* rad = s;
+    if (s->is_map()) rad = &MapReader(*s, "a sphere", keys_of("sphere")).require("radius");
+    g.size_mm = {read_length(*rad, ctx, "sphere radius"), 0, 0};
+    if (g.size_mm[0] <= 0) throw SpecError(s->where, "sphere radius must be positive");
+  }
+  if (const Value* p = r.get("patches")) {
+    ++shapes;
+    g.shape = GeometrySpec::Shape::kPatches;
+    if (!read_bool(*p, "patches")) throw SpecError(p->where, "'patches: false' describes no geometry");
+  }
+  if (shapes != 1) throw SpecError(v.where, "a collision geometry needs exactly one of mesh, box, cylinder, capsule, sphere, patches");
+  if (const Value* s = r.get("scale")) {
+    g.mesh_scale = read_number(*s, "mesh scale");
+    if (g.mesh_scale <= 0) throw SpecError(s->where, "mesh scale must be positive");
+  }
+  if (const Value* p = r.get("pose")) g.pose = read_pose(*p, ctx, "geometry pose");
+  return g;
+}
+
+template <typename T>
+void check_unique(const std::vector<T>& items, const std::string& what) {
+  std::map<std::string, SourceLocation> seen;
+  for (const auto& it : items) {
+    auto [pos, fresh] = seen.emplace(it.name, it.where);
+    if (!fresh) throw SpecError(it.where, "duplicate " + what + " '" + it.name + "' (first defined at " + pos->second.str() + ")");
+  }
+}
+
+JointSpec read_joint(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a joint", keys_of("joint"));
+  JointSpec j;
+  j.where = v.where;
+  j.name = read_string(r.require("name"), "joint name");
+  const Value& type = r.require("type");
+  const std::string t = read_string(type, "joint type");
+  if (t == "revolute") j.type = JointType::kRevolute;
+  else if (t == "universal") j.type = JointType::kUniversal;
+  else if (t == "prismatic") j.type = JointType::kPrismatic;
+  else if (t == "fixed") j.type = JointType::kFixed;
+  else throw SpecError(type.where, "unknown joint type '" + t + "'" + hint(t, {"revolute", "universal", "prismatic", "fixed"}));
+  j.parent = read_string(r.require("parent"), "joint parent");
+  j.child = read_string(r.require("child"), "joint child");
+  if (j.parent == j.child) throw SpecError(v.where, "joint '" + j.name + "' connects link '" + j.parent + "' to itself");
+  if (const Value* p = r.get("point")) j.point_mm = read_point(*p, ctx, "joint point");
+  if (const Value* ref = r.get("reference")) {
+    MapReader rr(*ref, "a joint reference", keys_of("reference"));
+    Eigen::Vector3d x = read_unit_vector(rr.require("x"), ctx, "reference x");
+    Eigen::Vector3d y = read_unit_vector(rr.require("y"), ctx, "reference y");
+    if (std::abs(x.dot(y)) > 1e-6) throw SpecError(ref->where, "reference axes x and y are not orthogonal");
+    y = (y - x.dot(y) * x).normalized();
+    j.reference.col(0) = x;
+    j.reference.col(1) = y;
+    j.reference.col(2) = x.cross(y);
+  }
+  const bool moving = j.type != JointType::kFixed;
+  const Value* axis = r.get("axis");
+  if (moving && !axis) throw SpecError(v.where, "joint '" + j.name + "' is missing required key 'axis'");
+  if (axis) j.axis_parent = read_unit_vector(*axis, ctx, "joint axis");
+  const Value* child_axis = r.get("child_axis");
+  if (child_axis) {
+    j.axis_child = read_unit_vector(*child_axis, ctx, "joint child_axis");
+  } else {
+    if (j.type == JointType::kUniversal) throw SpecError(v.where, "universal joint '" + j.name + "' needs 'child_axis' (v)");
+    j.axis_child = j.reference.transpose() * j.axis_parent;
+  }
+  const Eigen::Vector3d v_in_parent = j.reference * j.axis_child;
+  if (j.type == JointType::kRevolute || j.type == JointType::kPrismatic) {
+    if ((v_in_parent - j.axis_parent).norm() > 1e-6)
+      throw SpecError(child_axis ? child_axis->where : v.where,
+                      "joint '" + j.name + "': child_axis does not match axis at the reference (reference * child_axis != axis)");
+  } else if (j.type == JointType::kUniversal) {
+    if (std::abs(v_in_parent.dot(j.axis_parent)) > 1e-6)
+      throw SpecError(child_axis->where, "universal joint '" + j.name + "': axis and child_axis must be orthogonal at the reference");
+  }
+  const Value* limits = r.get("limits");
+  const Value* angles = r.get("angles");
+  const bool angular = j.type == JointType::kRevolute || j.type == JointType::kUniversal;
+  if (j.type == JointType::kUniversal) {
+    if (limits) throw SpecError(limits->where, "a universal joint gives its limits per angle, under 'angles'");
+    if (!angles) throw SpecError(v.where, "universal joint '" + j.name + "' needs 'angles' (two: about axis, then child_axis)");
+    require_sequence(*angles, "angles");
+    if (angles->items.size() != 2) throw SpecError(angles->where, "a universal joint has exactly two angles");
+    for (const auto& a : angles->items) {
+      MapReader ar(a, "a joint angle", keys_of("angle"));
+      JointAngleSpec s;
+      s.where = a.where;
+      s.name = j.name + "." + read_string(ar.require("name"), "angle name");
+      s.limits = read_range(ar.require("limits"), ctx, "angle limits", true);
+      j.angles.push_back(s);
+    }
+    if (j.angles[0].name == j.angles[1].name) throw SpecError(angles->items[1].where, "duplicate angle name");
+  } else if (moving) {
+    if (angles) throw SpecError(angles->where, "only universal joints have 'angles'; use 'limits'");
+    if (!limits) throw SpecError(v.where, "joint '" + j.name + "' is missing required key 'limits'");
+    JointAngleSpec s;
+    s.where = limits->where;
+    s.name = j.name;
+    s.limits = read_range(*limits, ctx, "joint limits", angular);
+    j.angles.push_back(s);
+  } else if (limits || angles) {
+    throw SpecError((limits ? limits : angles)->where, "a fixed joint has no limits");
+  }
+  return j;
+}
+
+void validate_hand(HandSpec& h, ReadContext& ctx) {
+  (void)ctx;
+  check_unique(h.links, "link");
+  check_unique(h.joints, "joint");
+  check_unique(h.patches, "patch");
+  std::vector<std::string> link_names;
+  for (const auto& l : h.links) link_names.push_back(l.name);
+  auto has_link = [&](const std::string& n) { return std::find(link_names.begin(), link_names.end(), n) != link_names.end(); };
+  if (h.root.empty()) h.root = h.links.empty() ? "" : h.links.front().name;
+  if (!has_link(h.root)) throw SpecError(h.where, "root link '" + h.root + "' is not among the links" + hint(h.root, link_names));
+  std::map<std::string, const JointSpec*> parent_of;
+  std::map<std::string, SourceLocation> angle_seen;
+  for (const auto& j : h.joints) {
+    if (!has_link(j.parent)) throw SpecError(j.where, "joint '" + j.name + "': unknown parent link '" + j.parent + "'" + hint(j.parent, link_names));
+    if (!has_link(j.child)) throw SpecError(j.where, "joint '" + j.name + "': unknown child link '" + j.child + "'" + hint(j.child, link_names));
+    if (j.child == h.root) throw SpecError(j.where, "joint '" + j.name + "' moves the root link '" + h.root + "'");
+    if (auto it = parent_of.find(j.child); it != parent_of.end())
+      throw SpecError(j.where, "link '" + j.child + "' is already the child of joint '" + it->second->name + "' (" + it->second->where.str() + ")");
+    parent_of[j.child] = &j;
+    for (const auto& a : j.angles) {
+      auto [pos, fresh] = angle_seen.emplace(a.name, a.where);
+      if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' (first at " + pos->second.str() + ")");
+    }
+  }
+  for (const auto& l : h.links) {
+    // Walk to the root; a cycle or a dangling link never gets there.
+    std::string at = l.name;
+    std::set<std::string> visited;
+    while (at != h.root) {
+      if (!visited.insert(at).second) throw SpecError(l.where, "link '" + l.name + "' is in a kinematic cycle");
+      auto it = parent_of.find(at);
+      if (it == parent_of.end()) throw SpecError(l.where, "link '" + l.name + "' is not connected to the root '" + h.root + "'");
+      at = it->second->parent;
+    }
+  }
+  std::vector<std::string> angle_names;
+  for (const auto& [n, w] : angle_seen) angle_names.push_back(n);
+  std::set<std::string> followers;
+  for (const auto& c : h.couplings) {
+    for (const auto* n : {&c.leader, &c.follower})
+      if (!angle_seen.count(*n)) throw SpecError(c.where, "coupling names unknown joint angle '" + *n + "'" + hint(*n, angle_names));
+    if (c.leader == c.follower) throw SpecError(c.where, "a joint angle cannot be coupled to itself");
+    if (!followers.insert(c.follower).second) throw SpecError(c.where, "joint angle '" + c.follower + "' already follows another coupling");
+    if (c.ratio == 0.0) throw SpecError(c.where, "coupling ratio must not be zero");
+  }
+  for (const auto& p : h.patches)
+    if (!has_link(p.link)) throw SpecError(p.where, "patch '" + p.name + "' is on unknown link '" + p.link + "'" + hint(p.link, link_names));
+  for (const auto& g : h.collision)
+    if (!has_link(g.link)) throw SpecError(g.where, "collision geometry on unknown link '" + g.link + "'" + hint(g.link, link_names));
+}
+
+// Checks item[key] (a name already read) against `names`, reporting at the name itself.
+void check_name_at(const Value& item, const char* key, const std::vector<std::string>& names, const std::string& what) {
+  const Value* x = item.is_map() ? item.find(key) : nullptr;
+  if (!x || !x->is_scalar()) return;
+  if (std::find(names.begin(), names.end(), x->text) == names.end())
+    throw SpecError(x->where, what + " '" + x->text + "'" + hint(x->text, names));
+}
+
+void read_common(const MapReader& r, std::string& name, std::string* description) {
+  name = read_string(r.require("name"), "name");
+  if (description)
+    if (const Value* d = r.get("description")) *description = read_string(*d, "description");
+}
+
+HandSpec read_hand(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a hand", keys_of("hand"));
+  HandSpec h;
+  h.where = v.where;
+  h.source_file = v.where.file;
+  read_common(r, h.name, nullptr);
+  if (const Value* u = r.get("urdf")) {
+    for (const char* k : {"links", "joints", "couplings"})
+      if (const Value* x = r.get(k)) throw SpecError(x->where, std::string("a URDF hand takes its ") + k + " from the URDF file");
+    if (!ctx.store.options().urdf_importer) throw SpecError(u->where, "URDF hands need the URDF importer (not linked into this program)");
+    UrdfRequest req;
+    req.path = ctx.store.resolve(read_string(*u, "urdf path"), u->where.file, u->where);
+    req.where = u->where;
+    if (const Value* root = r.get("root")) req.root = read_string(*root, "root");
+    if (const Value* uni = r.get("universal"))
+      for (const auto& x : require_sequence(*uni, "universal").items) req.universal.push_back(read_string(x, "universal joint name"));
+    HandSpec imported = ctx.store.options().urdf_importer(req);
+    h.root = imported.root;
+    h.links = std::move(imported.links);
+    h.joints = std::move(imported.joints);
+    h.couplings = std::move(imported.couplings);
+    h.collision = std::move(imported.collision);
+  } else {
+    if (const Value* uni = r.get("universal")) throw SpecError(uni->where, "'universal' fuses URDF joints; it needs 'urdf'");
+    if (const Value* root = r.get("root")) h.root = read_string(*root, "root");
+    for (const auto& l : require_sequence(r.require("links"), "links").items) {
+      LinkSpec link;
+      link.where = l.where;
+      if (l.is_map()) {
+        MapReader lr(l, "a link", keys_of("link"));
+        link.name = read_string(lr.require("name"), "link name");
+      } else {
+        link.name = read_string(l, "link name");
+      }
+      h.links.push_back(link);
+    }
+    if (h.links.empty()) throw SpecError(r.require("links").where, "a hand needs at least one link (its root, the palm)");
+    std::vector<std::string> link_names;
+    for (const auto& l : h.links) link_names.push_back(l.name);
+    std::vector<std::string> angle_names;
+    if (const Value* js = r.get("joints")) {
+      for (const auto& j : require_sequence(*js, "joints").items) {
+        h.joints.push_back(read_joint(j, ctx));
+        const JointSpec& js_ = h.joints.back();
+        check_name_at(j, "parent", link_names, "joint '" + js_.name + "': unknown parent link");
+        check_name_at(j, "child", link_names, "joint '" + js_.name + "': unknown child link");
+        for (const auto& a : js_.angles) angle_names.push_back(a.name);
+      }
+    }
+    if (const Value* cs = r.get("couplings")) {
+      for (const auto& c : require_sequence(*cs, "couplings").items) {
+        MapReader cr(c, "a coupling", keys_of("coupling"));
+        check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
+        check_name_at(c, "follower", angle_names, "coupling names unknown joint angle");
+        CouplingSpec s;
+        s.where = c.where;
+        s.leader = read_string(cr.require("leader"), "coupling leader");
+        s.follower = read_string(cr.require("follower"), "coupling follower");
+        if (const Value* x = cr.get("ratio")) s.ratio = read_number(*x, "coupling ratio");
+        if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
+        h.couplings.push_back(s);
+      }
+    }
+  }
+  std::vector<std::string> link_names;
+  for (const auto& l : h.links) link_names.push_back(l.name);
+  if (const Value* ps = r.get("patches")) {
+    for (const auto& p : require_sequence(*ps, "patches").items) {
+      h.patches.push_back(read_patch(p, ctx, true));
+      check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
+    }
+  }
+  if (const Value* cs = r.get("collision")) {
+    for (const auto& g : require_sequence(*cs, "collision").items) {
+      h.collision.push_back(read_geometry(g, ctx, true));
+      check_name_at(g, "link", link_names, "collision geometry on unknown link");
+    }
+  }
+  validate_hand(h, ctx);
+  return h;
+}
+
+ObjectSpec read_object(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "an object", keys_of("object"));
+  ObjectSpec o;
+  o.where = v.where;
+  o.source_file = v.where.file;
+  read_common(r, o.name, nullptr);
+  for (const auto& p : require_sequence(r.require("patches"), "patches").items) o.patches.push_back(read_patch(p, ctx, false));
+  if (const Value* cs = r.get("collision"))
+    for (const auto& g : require_sequence(*cs, "collision").items) o.collision.push_back(read_geometry(g, ctx, false));
+  check_unique(o.patches, "patch");
+  return o;
+}
+
+ArmSpec read_arm(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "an arm", keys_of("arm"));
+  ArmSpec a;
+  a.where = v.where;
+  a.source_file = v.where.file;
+  read_common(r, a.name, nullptr);
+  const Value& u = r.require("urdf");
+  a.urdf_path = ctx.store.resolve(read_string(u, "urdf path"), u.where.file, u.where).string();
+  a.base_link = read_string(r.require("base_link"), "base_link");
+  a.flange_link = read_string(r.require("flange_link"), "flange_link");
+  if (const Value* m = r.get("hand_mount")) a.hand_mount = read_pose(*m, ctx, "hand_mount");
+  return a;
+}
+
+SceneSpec read_scene(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a scene", keys_of("scene"));
+  SceneSpec s;
+  s.where = v.where;
+  s.source_file = v.where.file;
+  read_common(r, s.name, nullptr);
+  if (const Value* obs = r.get("obstacles"))
+    for (const auto& g : require_sequence(*obs, "obstacles").items) s.obstacles.push_back(read_geometry(g, ctx, false));
+  if (const Value* p = r.get("object_pose")) s.object_pose = read_pose(*p, ctx, "object_pose");
+  if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
+  return s;
+}
+
+std::string expect_kind(const Value& doc, const std::string& wanted);
+
+// A `hand:`/`object:`/... value: a path, {use, with, override}, or an inline document.
+template <typename Reader>
+auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, Reader reader) {
+  const Value* path = nullptr;
+  const Value* with = nullptr;
+  const Value* over = nullptr;
+  if (v.is_scalar()) {
+    path = &v;
+  } else if (v.is_map() && v.find("use")) {
+    MapReader r(v, "a reference to a " + kind, keys_of("reference_to"));
+    path = &r.require("use");
+    with = r.get("with");
+    over = r.get("override");
+    if (!path->is_scalar()) throw SpecError(path->where, "'use' must name a file");
+  } else if (v.is_map()) {
+    Value doc = v;
+    if (!doc.find("kind")) doc.entries.insert(doc.entries.begin(), {"kind", v.where, Value::scalar(kind, v.where)});
+    expect_kind(doc, kind);
+    doc.erase("kind");
+    doc.entries.insert(doc.entries.begin(), {"kind", v.where, Value::scalar(kind, v.where)});
+    // The inline document's own `units:` apply to its values (they carry the outer file's name);
+    // what it does not declare falls back to the outer file's units.
+    const std::string file = v.where.file;
+    const Units saved = ctx.store.units(file);
+    Units inner = read_units(doc);
+    if (inner.to_mm == 0.0) inner.to_mm = saved.to_mm;
+    if (inner.to_rad == 0.0) inner.to_rad = saved.to_rad;
+    ctx.store.set_units(file, inner);
+    try {
+      auto out = reader(doc, ctx);
+      ctx.store.set_units(file, saved);
+      return out;
+    } catch (...) {
+      ctx.store.set_units(file, saved);
+      throw;
+    }
+  } else {
+    throw SpecError(v.where, kind + " must be a file name or {use: file, with: ..., override: ...}");
+  }
+  const auto file = ctx.store.resolve(path->text, path->where.file, path->where);
+  Value doc = ctx.store.load(file, with, path->where);
+  // A document of another kind: the mistake is the reference, so report it here.
+  if (const Value* k = doc.find("kind"); k && k->is_scalar() && k->text != kind) {
+    static const std::vector<std::string> kinds = {"hand", "object", "arm", "scene", "task"};
+    if (std::find(kinds.begin(), kinds.end(), k->text) != kinds.end())
+      throw SpecError(path->where, "expected a " + kind + " document, but '" + path->text + "' is " +
+                                       (k->text == "object" || k->text == "arm" ? "an " : "a ") + k->text);
+  }
+  if (over) {
+    if (!over->is_map()) throw SpecError(over->where, "'override' must be a map");
+    deep_merge(doc, *over);
+  }
+  using Result = decltype(reader(doc, ctx));
+  Result out;
+  ctx.store.within(path->where, [&] {
+    expect_kind(doc, kind);
+    out = reader(doc, ctx);
+  });
+  return out;
+}
+
+std::string expect_kind(const Value& doc, const std::string& wanted) {
+  const Value* k = doc.find("kind");
+  if (!k) throw SpecError(doc.where, "document is missing required key 'kind'");
+  const std::string kind = read_string(*k, "kind");
+  static const std::vector<std::string> kinds = {"hand", "object", "arm", "scene", "task"};
+  if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
+    throw SpecError(k->where, "unknown kind '" + kind + "'" + hint(kind, kinds));
+  if (!wanted.empty() && kind != wanted) throw SpecError(k->where, "expected a " + wanted + " document, found kind '" + kind + "'");
+  return kind;
+}
+
+std::string canonical_text(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::kNull: return "null";
+    case Value::Kind::kScalar: {
+      if (auto x = parse_number(v.text)) return format_number(*x);
+      return v.text;
+    }
+    case Value::Kind::kSequence: {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.items.size(); ++i) s += (i ? ", " : "") + canonical_text(v.items[i]);
+      return s + "]";
+    }
+    case Value::Kind::kMap: {
+      std::string s = "{";
+      for (std::size_t i = 0; i < v.entries.size(); ++i)
+        s += (i ? ", " : "") + v.entries[i].key + ": " + canonical_text(v.entries[i].value);
+      return s + "}";
+    }
+  }
+  return "";
+}
+
+void check_stage_value(const std::string& stage, const std::string& key, const Value& v, ReadContext& ctx) {
+  auto positive = [&](double x) {
+    if (!(x > 0)) throw SpecError(v.where, stage + "." + key + " must be positive");
+  };
+  if (key == "sigma" || key == "rho_a" || key == "atlas_radius" || key == "epsilon") positive(read_number(v, key));
+  else if (key == "max_time") positive(read_number(v, key));
+  else if (key == "max_boxes" || key == "threads" || key == "neighbours" || key == "samples" || key == "n_a" ||
+           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds")
+    positive(read_int(v, key));
+  else if (key == "seed") {
+    if (read_int(v, key) < 0) throw SpecError(v.where, "seed must not be negative");
+  } else if (key == "order") {
+    const std::string o = read_string(v, key);
+    if (o != "depth_first" && o != "breadth_first")
+      throw SpecError(v.where, "unknown search order '" + o + "'" + hint(o, {"depth_first", "breadth_first"}));
+  } else if (key == "strategy") {
+    const std::string s = read_string(v, key);
+    if (s != "linear" && s != "sphere") throw SpecError(v.where, "unknown sampling strategy '" + s + "'" + hint(s, {"linear", "sphere"}));
+  } else if (key == "eliminate_positions") {
+    read_bool(v, key);
+  }
+  (void)ctx;
+}
+
+TaskSpec read_task(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a task", keys_of("task"));
+  TaskSpec t;
+  t.where = v.where;
+  t.source_file = v.where.file;
+  read_common(r, t.name, &t.description);
+  t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand);
+  t.object = read_reference(r.require("object"), ctx, "object", read_object);
+  std::vector<std::string> hand_patches, object_patches;
+  for (const auto& p : t.hand.patches) hand_patches.push_back(p.name);
+  for (const auto& p : t.object.patches) object_patches.push_back(p.name);
+  const Value& cs = require_sequence(r.require("contacts"), "contacts");
+  if (cs.items.empty()) throw SpecError(cs.where, "a task needs at least one contact");
+  std::map<std::string, SourceLocation> seen;
+  for (const auto& c : cs.items) {
+    MapReader cr(c, "a contact", keys_of("contact"));
+    ContactSpec s;
+    s.where = c.where;
+    const Value& hv = cr.require("hand");
+    const Value& ov = cr.require("object");
+    s.hand_patch = read_string(hv, "contact hand patch");
+    s.object_patch = read_string(ov, "contact object patch");
+    if (s.hand_patch == s.object_patch)
+      throw SpecError(ov.where, "contact pairs patch '" + s.hand_patch + "' with itself ('object' must name a patch of object '" +
+                                    t.object.name + "')");
+    if (std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
+      const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
+      throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
+                                    (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
+    }
+    if (std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
+      const bool other_side = std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
+      throw SpecError(ov.where, "object '" + t.object.name + "' has no patch '" + s.object_patch + "'" +
+                                    (other_side ? " (it is a hand patch)" : hint(s.object_patch, object_patches)));
+    }
+    if (const Value* reg = cr.get("region")) {
+      MapReader rr(*reg, "a contact region", keys_of("region"));
+      if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
+      if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
+    }
+    auto [pos, fresh] = seen.emplace(s.name(), s.where);
+    if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' (first at " + pos->second.str() + ")");
+    t.contacts.push_back(s);
+  }
+  if (const Value* q = r.get("quality")) {
+    MapReader qr(*q, "the quality block", keys_of("quality"));
+    if (const Value* c = qr.get("combination")) {
+      const std::string s = read_string(*c, "combination");
+      if (s == "serial") t.quality.combination = QualitySpec::Combination::kSerial;
+      else if (s == "parallel") t.quality.combination = QualitySpec::Combination::kParallel;
+      else throw SpecError(c->where, "unknown combination '" + s + "'" + hint(s, {"serial", "parallel"}));
+    }
+    if (const Value* cr = qr.get("criteria")) {
+      static const std::vector<std::string> indices = {"force_closure", "manipulability", "isotropy", "grasp_volume"};
+      for (const auto& c : require_sequence(*cr, "criteria").items) {
+        MapReader ir(c, "a quality criterion", keys_of("criterion"));
+        QualityCriterionSpec s;
+        s.where = c.where;
+        const Value& iv = ir.require("index");
+        s.index = read_string(iv, "quality index");
+        if (std::find(indices.begin(), indices.end(), s.index) == indices.end())
+          throw SpecError(iv.where, "unknown quality index '" + s.index + "'" + hint(s.index, indices));
+        if (const Value* ps = ir.get("parameters")) {
+          if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
+          for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
+        }
+        if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
+        if (const Value* x = ir.get("weight")) {
+          s.weight = read_number(*x, "weight");
+          if (s.weight < 0) throw SpecError(x->where, "weight must not be negative");
+        }
+        t.quality.criteria.push_back(s);
+      }
+    }
+  }
+  if (const Value* st = r.get("stages")) {
+    MapReader sr(*st, "the stages block", keys_of("stages"));
+    for (const char* name : {"solve", "optimize", "comply", "plan"}) {
+      const Value* sv = sr.value().find(name);
+      if (!sv) continue;
+      StageSpec s;
+      s.name = name;
+      s.where = sv->where;
+      if (!sv->is_null()) {
+        MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name));
+        for (const auto& e : sv->entries) {
+          check_stage_value(name, e.key, e.value, ctx);
+          s.parameters[e.key] = canonical_text(e.value);
+        }
+      }
+      t.stages.push_back(s);
+    }
+  }
+  if (const Value* a = r.get("arm")) t.arm = read_reference(*a, ctx, "arm", read_arm);
+  if (const Value* s = r.get("scene")) t.scene = read_reference(*s, ctx, "scene", read_scene);
+  return t;
+}
+
+Spec read_document(const Value& doc, ReadContext& ctx) {
+  const std::string kind = expect_kind(doc, "");
+  if (kind == "hand") return read_hand(doc, ctx);
+  if (kind == "object") return read_object(doc, ctx);
+  if (kind == "arm") return read_arm(doc, ctx);
+  if (kind == "scene") return read_scene(doc, ctx);
+  return read_task(doc, ctx);
+}
+
+LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc) {
+  ReadContext ctx{store, sink};
+  LoadedSpec out{read_document(doc, ctx), store.content_hash(), store.files(), sink.diagnostics()};
+  return out;
+}
+
+}  // namespace
+}  // namespace detail
+
+LoadedSpec load_spec_file(const std::filesystem::path& path, const LoadOptions& options) {
+  detail::DocumentStore store(options);
+  DiagnosticSink sink;
+  std::error_code ec;
+  const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (ec || !std::filesystem::is_regular_file(abs, ec)) throw SpecError({path.string(), 0, 0}, "no such file");
+  const Value doc = store.load(abs, nullptr, {});
+  return detail::finish(store, sink, doc);
+}
+
+LoadedSpec load_spec_text(std::string_view text, const std::filesystem::path& virtual_path, const LoadOptions& options) {
+  detail::DocumentStore store(options);
+  DiagnosticSink sink;
+  const Value doc = store.load_text(text, virtual_path);
+  return detail::finish(store, sink, doc);
+}
+
+}  // namespace taskgrasp::grammar

@@ -1,0 +1,165 @@
+#include "reader.h"
+
+#include "taskgrasp/grammar/expression.h"
+
+#include <cmath>
+
+namespace taskgrasp::grammar::detail {
+
+MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> allowed)
+    : v_(v), what_(std::move(what)) {
+  if (!v.is_map()) throw SpecError(v.where, what_ + " must be a map, not " + v.kind_name());
+  for (const auto& e : v.entries) {
+    bool ok = false;
+    for (const auto& a : allowed) ok |= a == e.key;
+    if (!ok) {
+      const std::string hint = closest_match(e.key, allowed);
+      throw SpecError(e.key_where, "unknown key '" + e.key + "' in " + what_ +
+                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  }
+}
+
+const Value* MapReader::get(std::string_view key) const {
+  const Value* v = v_.find(key);
+  return v && !v->is_null() ? v : nullptr;
+}
+
+const Value& MapReader::require(std::string_view key) const {
+  const Value* v = get(key);
+  if (!v) throw SpecError(v_.where, what_ + " is missing required key '" + std::string(key) + "'");
+  return *v;
+}
+
+std::string read_string(const Value& v, const std::string& what) {
+  if (!v.is_scalar()) throw SpecError(v.where, what + " must be a name, not " + v.kind_name());
+  if (v.text.empty()) throw SpecError(v.where, what + " must not be empty");
+  return v.text;
+}
+
+double read_number(const Value& v, const std::string& what) {
+  if (!v.is_scalar()) throw SpecError(v.where, what + " must be a number, not " + v.kind_name());
+  auto x = parse_number(v.text);
+  if (!x) throw SpecError(v.where, what + " must be a number, not '" + v.text + "'");
+  return *x;
+}
+
+int read_int(const Value& v, const std::string& what) {
+  const double x = read_number(v, what);
+  if (x != std::floor(x) || std::abs(x) > 1e9) throw SpecError(v.where, what + " must be a whole number");
+  return static_cast<int>(x);
+}
+
+bool read_bool(const Value& v, const std::string& what) {
+  if (v.is_scalar() && !v.quoted) {
+    if (v.text == "true" || v.text == "yes" || v.text == "on") return true;
+    if (v.text == "false" || v.text == "no" || v.text == "off") return false;
+  }
+  throw SpecError(v.where, what + " must be true or false");
+}
+
+namespace {
+// "12.5 mm" -> (12.5, "mm"); "12.5" -> (12.5, "").
+std::pair<double, std::string> split_quantity(const Value& v, const std::string& what) {
+  if (!v.is_scalar()) throw SpecError(v.where, what + " must be a number, not " + v.kind_name());
+  const std::string& t = v.text;
+  std::size_t end = t.size();
+  while (end > 0 && std::isalpha(static_cast<unsigned char>(t[end - 1]))) --end;
+  const std::string unit = t.substr(end);
+  auto x = parse_number(std::string_view(t).substr(0, end));
+  if (!x) throw SpecError(v.where, what + " must be a number, not '" + t + "'");
+  return {*x, unit};
+}
+}  // namespace
+
+double read_length(const Value& v, const ReadContext& ctx, const std::string& what) {
+  auto [x, unit] = split_quantity(v, what);
+  if (unit.empty()) {
+    const double f = ctx.store.units(v.where.file).to_mm;
+    if (f == 0.0)
+      throw SpecError(v.where, what + " has no unit: write e.g. '" + format_number(x) +
+                                   " mm' or declare 'units: {length: mm}' at the top of the file");
+    return x * f;
+  }
+  if (unit == "mm") return x;
+  if (unit == "cm") return x * 10.0;
+  if (unit == "m") return x * 1000.0;
+  throw SpecError(v.where, "unknown length unit '" + unit + "' in " + what + " (use mm, cm or m)");
+}
+
+double read_angle(const Value& v, const ReadContext& ctx, const std::string& what) {
+  auto [x, unit] = split_quantity(v, what);
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  if (unit.empty()) {
+    const double f = ctx.store.units(v.where.file).to_rad;
+    if (f == 0.0)
+      throw SpecError(v.where, what + " has no unit: write e.g. '" + format_number(x) +
+                                   " deg' or declare 'units: {angle: deg}' at the top of the file");
+    return x * f;
+  }
+  if (unit == "deg") return x * kDeg;
+  if (unit == "rad") return x;
+  throw SpecError(v.where, "unknown angle unit '" + unit + "' in " + what + " (use deg or rad)");
+}
+
+const Value& require_sequence(const Value& v, const std::string& what) {
+  if (!v.is_sequence()) throw SpecError(v.where, what + " must be a list, not " + v.kind_name());
+  return v;
+}
+
+Eigen::Vector3d read_vector(const Value& v, const std::string& what) {
+  if (!v.is_sequence() || v.items.size() != 3)
+    throw SpecError(v.where, what + " must be a list of three numbers [x, y, z]");
+  return {read_number(v.items[0], what), read_number(v.items[1], what), read_number(v.items[2], what)};
+}
+
+Eigen::Vector3d read_point(const Value& v, const ReadContext& ctx, const std::string& what) {
+  if (!v.is_sequence() || v.items.size() != 3)
+    throw SpecError(v.where, what + " must be a list of three lengths [x, y, z]");
+  return {read_length(v.items[0], ctx, what), read_length(v.items[1], ctx, what),
+          read_length(v.items[2], ctx, what)};
+}
+
+const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
+      {"document", {"kind", "name", "description", "units", "use", "with", "parameters"}},
+      {"hand", {"kind", "name", "description", "units", "root", "links", "joints", "couplings", "patches",
+                "collision", "urdf", "universal"}},
+      {"link", {"name"}},
+      {"joint", {"name", "type", "parent", "child", "point", "axis", "child_axis", "reference", "limits", "angles"}},
+      {"reference", {"x", "y"}},
+      {"angle", {"name", "limits"}},
+      {"coupling", {"leader", "follower", "ratio", "offset"}},
+      {"patch", {"name", "link", "degree", "control_points"}},
+      {"geometry", {"link", "mesh", "scale", "box", "cylinder", "sphere", "capsule", "patches", "pose"}},
+      {"cylinder", {"radius", "length"}},
+      {"sphere", {"radius"}},
+      {"pose", {"position", "rpy", "rotation"}},
+      {"object", {"kind", "name", "description", "units", "patches", "collision"}},
+      {"arm", {"kind", "name", "description", "units", "urdf", "base_link", "flange_link", "hand_mount"}},
+      {"scene", {"kind", "name", "description", "units", "obstacles", "object_pose", "arm_base"}},
+      {"task", {"kind", "name", "description", "units", "hand", "object", "contacts", "quality", "stages", "arm",
+                "scene"}},
+      {"reference_to", {"use", "with", "override"}},
+      {"contact", {"hand", "object", "region"}},
+      {"region", {"s", "t"}},
+      {"quality", {"combination", "criteria"}},
+      {"criterion", {"index", "parameters", "threshold", "weight"}},
+      {"stages", {"solve", "optimize", "comply", "plan"}},
+      {"stage.solve", {"sigma", "order", "max_time", "max_boxes", "threads", "seed", "eliminate_positions"}},
+      {"stage.optimize", {"synergies", "atlas_radius", "epsilon", "max_charts", "threads", "seed", "max_time"}},
+      {"stage.comply", {"stiffness_joint", "stiffness_contact", "friction", "torque_min", "torque_max",
+                        "configuration", "max_time"}},
+      {"stage.plan", {"rho_a", "neighbours", "samples", "n_a", "n_h", "strategy", "seed", "max_time", "pmds",
+                      "postures", "start", "goal"}},
+  };
+  return table;
+}
+
+std::vector<std::string> keys_of(const std::string& element) {
+  for (const auto& [name, keys] : key_table())
+    if (name == element) return keys;
+  return {};
+}
+
+}  // namespace taskgrasp::grammar::detail

@@ -1,0 +1,142 @@
+#include "taskgrasp/grammar/value.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+
+namespace taskgrasp::grammar {
+
+const Value* Value::find(std::string_view key) const {
+  for (const auto& e : entries)
+    if (e.key == key) return &e.value;
+  return nullptr;
+}
+
+Value* Value::find(std::string_view key) {
+  for (auto& e : entries)
+    if (e.key == key) return &e.value;
+  return nullptr;
+}
+
+const Value::Entry* Value::find_entry(std::string_view key) const {
+  for (const auto& e : entries)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+void Value::erase(std::string_view key) {
+  std::erase_if(entries, [&](const Entry& e) { return e.key == key; });
+}
+
+const char* Value::kind_name() const {
+  switch (kind) {
+    case Kind::kNull: return "nothing";
+    case Kind::kScalar: return "a scalar";
+    case Kind::kSequence: return "a list";
+    case Kind::kMap: return "a map";
+  }
+  return "?";
+}
+
+Value Value::scalar(std::string text, SourceLocation where) {
+  Value v;
+  v.kind = Kind::kScalar;
+  v.text = std::move(text);
+  v.where = std::move(where);
+  return v;
+}
+
+namespace {
+
+constexpr int kMaxDepth = 128;
+constexpr long kMaxNodes = 2'000'000;  // guards against alias bombs
+
+struct Converter {
+  const std::string& file;
+  long nodes = 0;
+
+  SourceLocation at(const YAML::Mark& m) const {
+    if (m.is_null()) return {file, 0, 0};
+    return {file, m.line + 1, m.column + 1};
+  }
+
+  Value convert(const YAML::Node& node, int depth) {
+    if (++nodes > kMaxNodes) throw SpecError(at(node.Mark()), "document too large (alias expansion?)");
+    if (depth > kMaxDepth) throw SpecError(at(node.Mark()), "document nested too deeply");
+    Value v;
+    v.where = at(node.Mark());
+    switch (node.Type()) {
+      case YAML::NodeType::Undefined:
+      case YAML::NodeType::Null:
+        v.kind = Value::Kind::kNull;
+        break;
+      case YAML::NodeType::Scalar:
+        v.kind = Value::Kind::kScalar;
+        v.text = node.Scalar();
+        v.quoted = node.Tag() == "!";
+        break;
+      case YAML::NodeType::Sequence:
+        v.kind = Value::Kind::kSequence;
+        for (const auto& item : node) v.items.push_back(convert(item, depth + 1));
+        break;
+      case YAML::NodeType::Map: {
+        v.kind = Value::Kind::kMap;
+        std::map<std::string, SourceLocation> seen;
+        for (const auto& kv : node) {
+          const SourceLocation kw = at(kv.first.Mark());
+          if (!kv.first.IsScalar()) throw SpecError(kw, "map keys must be plain names");
+          const std::string key = kv.first.Scalar();
+          if (auto it = seen.find(key); it != seen.end())
+            throw SpecError(kw, "duplicate key '" + key + "' (first given at " + it->second.str() + ")");
+          seen.emplace(key, kw);
+          v.entries.push_back({key, kw, convert(kv.second, depth + 1)});
+        }
+        break;
+      }
+    }
+    return v;
+  }
+};
+
+// 1-based column of a tab in the leading whitespace of 1-based line `line`, or 0.
+int tab_in_indentation(std::string_view text, int line) {
+  std::size_t pos = 0;
+  for (int l = 1; l < line; ++l) {
+    pos = text.find('\n', pos);
+    if (pos == std::string_view::npos) return 0;
+    ++pos;
+  }
+  for (std::size_t i = pos; i < text.size() && (text[i] == ' ' || text[i] == '\t'); ++i)
+    if (text[i] == '\t') return static_cast<int>(i - pos) + 1;
+  return 0;
+}
+
+}  // namespace
+
+Value parse_yaml(std::string_view text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{file, e.mark.is_null() ? 1 : e.mark.line + 1, e.mark.is_null() ? 1 : e.mark.column + 1};
+    // yaml-cpp's messages name the parser state; add the usual cause where it is clear.
+    for (int line : {where.line, where.line - 1}) {
+      if (const int col = line > 0 ? tab_in_indentation(text, line) : 0) {
+        throw SpecError({file, line, col}, "YAML syntax: tab character in indentation (indent with spaces)");
+      }
+    }
+    std::string msg = e.msg;
+    if (msg == "end of sequence flow not found") msg += " (a '[' is not closed by ']')";
+    else if (msg == "end of map flow not found") msg += " (a '{' is not closed by '}')";
+    else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";
+    throw SpecError(where, "YAML syntax: " + msg);
+  }
+  Converter c{file};
+  try {
+    return c.convert(root, 0);
+  } catch (const YAML::Exception& e) {
+    throw SpecError({file, e.mark.line + 1, e.mark.column + 1}, "YAML: " + e.msg);
+  }
+}
+
+}  // namespace taskgrasp::grammar

@@ -1,0 +1,17 @@
+# taskgrasp::runtime — stages, run directories, artefacts; and the thin `taskgrasp` CLI.
+add_library(taskgrasp_runtime
+  src/compile_stage.cpp
+  src/compiled_task.cpp
+  src/pipeline.cpp
+  src/run_directory.cpp
+)
+add_library(taskgrasp::runtime ALIAS taskgrasp_runtime)
+target_include_directories(taskgrasp_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(taskgrasp_runtime
+  PUBLIC taskgrasp::compiler
+  PRIVATE taskgrasp::urdf nlohmann_json::nlohmann_json taskgrasp_warnings)
+target_compile_definitions(taskgrasp_runtime PRIVATE
+  TASKGRASP_YAMLCPP_VERSION="${yaml-cpp_VERSION}" TASKGRASP_URDFDOM_VERSION="${urdfdom_VERSION}")
+
+add_executable(taskgrasp cli/main.cpp)
+target_link_libraries(taskgrasp PRIVATE taskgrasp::runtime CLI11::CLI11 taskgrasp_warnings)

@@ -1,0 +1,144 @@
+// taskgrasp: the command line. Thin by design: parses arguments, calls the runtime, maps
+// outcomes to exit codes (0 ok, 1 internal error, 2 bad input or usage, 3 proven infeasible,
+// 4 limit reached without an answer) and prints errors once, here.
+#include "taskgrasp/compiler/ir_diff.h"
+#include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/runtime/compiled_task.h"
+#include "taskgrasp/runtime/run_directory.h"
+#include "taskgrasp/runtime/stage.h"
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace taskgrasp;
+namespace fs = std::filesystem;
+
+enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kInfeasible = 3, kLimit = 4 };
+
+void print_warnings(const grammar::LoadedSpec& s) {
+  for (const auto& w : s.warnings) std::cerr << w.str() << "\n";
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw runtime::UsageError("cannot read " + p.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int exit_for(runtime::StageStatus s) {
+  switch (s) {
+    case runtime::StageStatus::kOk: return kOk;
+    case runtime::StageStatus::kInfeasible: return kInfeasible;
+    case runtime::StageStatus::kLimit: return kLimit;
+  }
+  return kInternal;
+}
+
+compiler::System system_of(const std::string& path, const grammar::LoadOptions& opts, bool canonical) {
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".eqs") return compiler::parse_system(read_file(path), path);
+  runtime::CompiledTask t = runtime::compile_task_file(path, opts);
+  print_warnings(t.loaded);
+  return canonical ? t.canonical : t.original;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"taskgrasp " + runtime::tool_version() +
+               ": compiles grasp-task specs into polynomial equation systems (Rosales 2012) and runs the solver pipeline"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", runtime::tool_version());
+  std::vector<std::string> include_dirs;
+  app.add_option("-I,--include", include_dirs, "extra directory to search for referenced specs")->check(CLI::ExistingDirectory);
+
+  std::vector<std::string> validate_specs;
+  auto* validate = app.add_subcommand("validate", "check spec files and report every problem as file:line:col");
+  validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task)")->required();
+
+  std::string spec, out_dir;
+  bool force = false;
+  unsigned seed = 1;
+  auto* compile = app.add_subcommand("compile", "compile a task into DIR/system.eqs, system.canonical.eqs, planner.yaml, summary.json");
+  compile->add_option("SPEC", spec, "task spec")->required();
+  compile->add_option("-o,--output", out_dir, "output directory")->required();
+  compile->add_flag("--force", force, "replace an earlier run in the output directory");
+
+  auto* run = app.add_subcommand("run", "run the pipeline stages that exist on a task, into a run directory");
+  run->add_option("SPEC", spec, "task spec")->required();
+  run->add_option("-o,--output", out_dir, "run directory")->required();
+  run->add_flag("--force", force, "replace an earlier run in the output directory");
+  run->add_option("--seed", seed, "random seed for the stages")->capture_default_str();
+
+  std::string diff_a, diff_b;
+  bool canonical = false;
+  auto* diff = app.add_subcommand("diff", "semantic diff of two specs or two .eqs files; exit 0 when equal, 1 when different");
+  diff->add_option("A", diff_a, "spec or .eqs file")->required();
+  diff->add_option("B", diff_b, "spec or .eqs file")->required();
+  diff->add_flag("--canonical", canonical, "compare the canonical forms (specs only)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+
+  std::vector<fs::path> dirs(include_dirs.begin(), include_dirs.end());
+  const grammar::LoadOptions opts = runtime::default_load_options(dirs);
+  try {
+    if (*validate) {
+      int status = kOk;
+      for (const auto& s : validate_specs) {
+        try {
+          const auto loaded = grammar::load_spec_file(s, opts);
+          print_warnings(loaded);
+          std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";
+        } catch (const grammar::SpecError& e) {
+          std::cerr << e.report() << "\n";
+          status = kBadInput;
+        }
+      }
+      return status;
+    }
+    if (*compile || *run) {
+      runtime::RunDirectory out(out_dir, force);
+      const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
+      print_warnings(task.loaded);
+      std::vector<std::unique_ptr<runtime::Stage>> stages;
+      if (*compile) stages.push_back(runtime::make_compile_stage());
+      else stages = runtime::available_stages();
+      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
+      out.commit();
+      if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
+      std::cout << "wrote " << out.target().string() << "/ (" << task.original.nv() << " variables, " << task.original.ne()
+                << " equations, d = " << task.original.predicted_dimension() << ")\n";
+      return exit_for(r.status);
+    }
+    if (*diff) {
+      const compiler::System a = system_of(diff_a, opts, canonical);
+      const compiler::System b = system_of(diff_b, opts, canonical);
+      const compiler::SystemDiff d = compiler::diff_systems(a, b);
+      for (const auto& l : d.lines) std::cout << l << "\n";
+      if (!d.equal())
+        std::cout << d.added << " added, " << d.removed << " removed, " << d.changed << " changed\n";
+      return d.equal() ? kOk : 1;
+    }
+  } catch (const grammar::SpecError& e) {
+    std::cerr << e.report() << "\n";
+    return kBadInput;
+  } catch (const runtime::UsageError& e) {
+    std::cerr << "taskgrasp: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "taskgrasp: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+  return kOk;
+}

@@ -1,0 +1,34 @@
+// The compiled task: the immutable model every stage reads (Pinocchio's Model, not its Data).
+//
+// Built once from a loaded spec: the original and canonical equation systems of thesis ch.3
+// and the planner configuration. Stages never modify it; each run's state lives in the stage.
+#pragma once
+
+#include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/compiler/system.h"
+#include "taskgrasp/grammar/loader.h"
+
+#include <string>
+
+namespace taskgrasp::runtime {
+
+struct CompiledTask {
+  grammar::LoadedSpec loaded;
+  const grammar::TaskSpec& task() const { return std::get<grammar::TaskSpec>(loaded.spec); }
+  compiler::System original;
+  compiler::System canonical;
+  std::string planner_yaml;
+  std::vector<std::string> links;  ///< hand links in the system
+};
+
+/// Loading options with the URDF importer wired in.
+grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> include_dirs = {});
+
+/// Loads a spec file and compiles it; the spec must be a task. `eliminate` overrides the solve
+/// stage's eliminate_positions parameter when set.
+CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options);
+
+/// The tool's version string.
+std::string tool_version();
+
+}  // namespace taskgrasp::runtime

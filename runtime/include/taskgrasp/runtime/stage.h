@@ -1,0 +1,59 @@
+// Pipeline stages: compile, solve, optimize, comply, plan (thesis chapters 3-7).
+//
+// A stage declares the artefacts it reads and writes, reads the immutable CompiledTask and
+// earlier artefacts from the run directory, and reports an outcome as a status value. Stages
+// never call each other; the pipeline runs them in order and records their timings.
+#pragma once
+
+#include "taskgrasp/runtime/compiled_task.h"
+#include "taskgrasp/runtime/run_directory.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::runtime {
+
+enum class StageStatus {
+  kOk,          ///< done; artefacts written
+  kInfeasible,  ///< proven to have no answer (exit 3)
+  kLimit,       ///< a time or size limit was reached without an answer (exit 4)
+};
+
+struct StageOutcome {
+  StageStatus status = StageStatus::kOk;
+  std::string message;
+};
+
+struct StageContext {
+  const CompiledTask& task;
+  RunDirectory& out;
+  unsigned seed = 1;
+};
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> inputs() const = 0;   ///< artefacts read from the run directory
+  virtual std::vector<std::string> outputs() const = 0;  ///< artefacts written
+  virtual StageOutcome run(StageContext& context) const = 0;
+};
+
+/// The stages that exist, in pipeline order.
+std::vector<std::unique_ptr<Stage>> available_stages();
+
+/// The compile stage: system.eqs, system.canonical.eqs, planner.yaml, summary.json.
+std::unique_ptr<Stage> make_compile_stage();
+
+struct PipelineResult {
+  StageStatus status = StageStatus::kOk;
+  std::string message;
+};
+
+/// Runs `stages` in order into `out`, then writes manifest.json (spec hash, tool and dependency
+/// versions, seed, per-stage timings). Stops at the first stage that is not kOk.
+PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
+                            unsigned seed);
+
+}  // namespace taskgrasp::runtime

@@ -1,0 +1,57 @@
+// The compile stage: writes the two forms of the equation system, the planner configuration
+// and a machine-readable summary (nv, ne, d and counts per equation family).
+#include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/runtime/stage.h"
+
+#include <nlohmann/json.hpp>
+
+namespace taskgrasp::runtime {
+namespace {
+
+nlohmann::ordered_json system_summary(const compiler::System& s) {
+  nlohmann::ordered_json j;
+  j["nv"] = s.nv();
+  j["ne"] = s.ne();
+  j["redundant"] = s.redundant;
+  j["d"] = s.predicted_dimension();
+  nlohmann::ordered_json fam = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : s.family_counts()) fam[k] = v;
+  j["families"] = fam;
+  return j;
+}
+
+class CompileStage final : public Stage {
+ public:
+  std::string name() const override { return "compile"; }
+  std::vector<std::string> inputs() const override { return {}; }
+  std::vector<std::string> outputs() const override {
+    return {"system.eqs", "system.canonical.eqs", "planner.yaml", "summary.json"};
+  }
+  StageOutcome run(StageContext& ctx) const override {
+    const CompiledTask& t = ctx.task;
+    ctx.out.write("system.eqs", compiler::print_system(t.original));
+    ctx.out.write("system.canonical.eqs", compiler::print_system(t.canonical));
+    ctx.out.write("planner.yaml", t.planner_yaml);
+    nlohmann::ordered_json j;
+    j["task"] = t.task().name;
+    j["spec_hash"] = t.loaded.content_hash;
+    j["contacts"] = t.task().contacts.size();
+    j["links"] = t.links;
+    j["original"] = system_summary(t.original);
+    j["canonical"] = system_summary(t.canonical);
+    ctx.out.write("summary.json", j.dump(2) + "\n");
+    return {};
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> make_compile_stage() { return std::make_unique<CompileStage>(); }
+
+std::vector<std::unique_ptr<Stage>> available_stages() {
+  std::vector<std::unique_ptr<Stage>> s;
+  s.push_back(make_compile_stage());
+  return s;
+}
+
+}  // namespace taskgrasp::runtime

@@ -1,0 +1,39 @@
+#include "taskgrasp/runtime/compiled_task.h"
+
+#include "taskgrasp/compiler/planner_config.h"
+#include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/compiler/urdf_import.h"
+
+namespace taskgrasp::runtime {
+
+std::string tool_version() { return TASKGRASP_VERSION; }
+
+grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> include_dirs) {
+  grammar::LoadOptions o;
+  o.include_dirs = std::move(include_dirs);
+  o.urdf_importer = compiler::import_urdf_hand;
+  return o;
+}
+
+CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options) {
+  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, {}};
+  if (!std::holds_alternative<grammar::TaskSpec>(out.loaded.spec))
+    throw grammar::SpecError({out.loaded.files.front(), 1, 1},
+                             "expected a task document, found kind '" + grammar::kind_of(out.loaded.spec) + "'");
+  const grammar::TaskSpec& task = out.task();
+  compiler::CompileOptions co;
+  co.tool_version = tool_version();
+  co.spec_hash = out.loaded.content_hash;
+  if (const auto* solve = task.stage("solve")) {
+    auto it = solve->parameters.find("eliminate_positions");
+    co.eliminate_positions = it != solve->parameters.end() && (it->second == "true" || it->second == "yes" || it->second == "on");
+  }
+  compiler::CompiledSystem built = compiler::build_system(task, co);
+  out.links = built.links;
+  out.original = co.eliminate_positions ? compiler::eliminate_positions(built.system) : std::move(built.system);
+  out.canonical = compiler::to_canonical(out.original);
+  out.planner_yaml = compiler::planner_yaml(task, out.loaded.content_hash);
+  return out;
+}
+
+}  // namespace taskgrasp::runtime

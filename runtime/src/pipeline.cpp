@@ -1,0 +1,44 @@
+#include "taskgrasp/runtime/stage.h"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+namespace taskgrasp::runtime {
+
+PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
+                            unsigned seed) {
+  nlohmann::ordered_json manifest;
+  manifest["tool"] = "taskgrasp";
+  manifest["version"] = tool_version();
+  manifest["spec"] = task.loaded.files.empty() ? "" : task.loaded.files.front();
+  manifest["spec_hash"] = task.loaded.content_hash;
+  manifest["seed"] = seed;
+  manifest["dependencies"] = {
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"yaml-cpp", TASKGRASP_YAMLCPP_VERSION},
+      {"urdfdom", TASKGRASP_URDFDOM_VERSION},
+      {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
+  };
+  nlohmann::ordered_json timings = nlohmann::ordered_json::array();
+  PipelineResult result;
+  StageContext ctx{task, out, seed};
+  for (const auto& stage : stages) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const StageOutcome o = stage->run(ctx);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    static const char* names[] = {"ok", "infeasible", "limit"};
+    timings.push_back({{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}, {"seconds", seconds},
+                       {"outputs", stage->outputs()}});
+    if (o.status != StageStatus::kOk) {
+      result = {o.status, o.message};
+      break;
+    }
+  }
+  manifest["stages"] = timings;
+  out.write("manifest.json", manifest.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace taskgrasp::runtime

@@ -1,0 +1,3 @@
+use: support/param_hand.yaml
+with: {finger_lenght: 30}
+name: longer

@@ -1,0 +1,2 @@
+use: support/no_such_base.yaml
+name: derived

@@ -1,0 +1,4 @@
+kind: task
+name: touch
+hand: support/hand.yaml
+object: support/object.yaml

@@ -1,0 +1,3 @@
+name: block
+units: {length: mm, angle: deg}
+patches: []

@@ -1,0 +1,3 @@
+kind: object
+units: {length: mm, angle: deg}
+patches: []

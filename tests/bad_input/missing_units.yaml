@@ -1,0 +1,5 @@
+kind: hand
+name: mini
+links: [palm, finger]
+joints:
+  - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 50], axis: [0, 1, 0], limits: [0, 90]}

@@ -1,0 +1,2 @@
+- kind: hand
+- name: mini

@@ -1,0 +1,8 @@
+kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - name: top
+    link: body
+    degree: [1, 1]
+    control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]

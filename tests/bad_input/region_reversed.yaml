@@ -1,0 +1,6 @@
+kind: task
+name: touch
+hand: support/hand.yaml
+object: support/object.yaml
+contacts:
+  - {hand: finger.tip, object: block.top, region: {s: [0, 1], t: [0.8, 0.2]}}

@@ -1,0 +1,7 @@
+kind: scene
+name: table
+units: {length: mm, angle: deg}
+arm_base:
+  position: [0, 0, 0]
+  rpy: [0, 0, 90]
+  rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]

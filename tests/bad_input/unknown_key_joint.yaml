@@ -1,0 +1,11 @@
+kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: [palm, finger]
+joints:
+  - name: knuckle
+    type: revolute
+    parent: palm
+    child: finger
+    axsi: [0, 1, 0]
+    limits: [0, 90]

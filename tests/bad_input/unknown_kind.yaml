@@ -1,0 +1,3 @@
+kind: hnad
+name: mini
+links: [palm]

@@ -1,0 +1,4 @@
+kind: object
+name: block
+units: {lenght: mm, angle: deg}
+patches: []

@@ -1,0 +1,4 @@
+kind: object
+name: block
+units: {length: inch, angle: deg}
+patches: []

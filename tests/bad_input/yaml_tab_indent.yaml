@@ -1,0 +1,5 @@
+kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+	- name: top
