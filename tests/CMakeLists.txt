@@ -1,0 +1,23 @@
+# Test suite. Unit tests are GoogleTest executables registered per test case with CTest.
+include(GoogleTest)
+
+add_library(taskgrasp_test_support STATIC compiler/test_support.cpp)
+target_include_directories(taskgrasp_test_support PUBLIC compiler)
+target_link_libraries(taskgrasp_test_support PUBLIC taskgrasp::compiler)
+target_compile_definitions(taskgrasp_test_support PUBLIC TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(compiler_tests
+  compiler/compile_test.cpp
+)
+target_link_libraries(compiler_tests PRIVATE taskgrasp_test_support GTest::gtest_main taskgrasp_warnings)
+gtest_discover_tests(compiler_tests DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grammar/CMakeLists.txt)
+  add_subdirectory(grammar)
+endif()
+
+add_executable(urdf_import_test compiler/urdf_import_test.cpp)
+target_include_directories(urdf_import_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})  # also calls urdfdom directly
+target_link_libraries(urdf_import_test PRIVATE taskgrasp::urdf ${urdfdom_LIBRARIES} GTest::gtest_main taskgrasp_warnings)
+target_compile_definitions(urdf_import_test PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)

@@ -144,7 +144,7 @@ class LineParser {
     pos_ += s.size();
   }
   double number() {
-    const std::string w = until(" ,;]");
+    const std::string w = until(" ,;])");
     auto x = grammar::parse_number(w);
     if (!x) fail("expected a number, got '" + w + "'");
     return *x;

@@ -232,7 +232,8 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
   else throw SpecError(type.where, "unknown joint type '" + t + "'" + hint(t, {"revolute", "universal", "prismatic", "fixed"}));
   j.parent = read_string(r.require("parent"), "joint parent");
   j.child = read_string(r.require("child"), "joint child");
-  if (j.parent == j.child) throw SpecError(v.where, "joint '" + j.name + "' connects link '" + j.parent + "' to itself");
+  if (j.parent == j.child)
+    throw SpecError(r.require("child").where, "joint '" + j.name + "' connects link '" + j.parent + "' to itself");
   if (const Value* p = r.get("point")) j.point_mm = read_point(*p, ctx, "joint point");
   if (const Value* ref = r.get("reference")) {
     MapReader rr(*ref, "a joint reference", keys_of("reference"));
@@ -280,7 +281,10 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
       s.limits = read_range(ar.require("limits"), ctx, "angle limits", true);
       j.angles.push_back(s);
     }
-    if (j.angles[0].name == j.angles[1].name) throw SpecError(angles->items[1].where, "duplicate angle name");
+    if (j.angles[0].name == j.angles[1].name) {
+      const Value& second = *angles->items[1].find("name");  // read above, so present
+      throw SpecError(second.where, "duplicate angle name '" + second.text + "' in universal joint '" + j.name + "'");
+    }
   } else if (moving) {
     if (angles) throw SpecError(angles->where, "only universal joints have 'angles'; use 'limits'");
     if (!limits) throw SpecError(v.where, "joint '" + j.name + "' is missing required key 'limits'");
@@ -347,11 +351,12 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
 }
 
 // Checks item[key] (a name already read) against `names`, reporting at the name itself.
-void check_name_at(const Value& item, const char* key, const std::vector<std::string>& names, const std::string& what) {
+void check_name_at(const Value& item, const char* key, const std::vector<std::string>& names, const std::string& what,
+                   const std::string& after = "") {
   const Value* x = item.is_map() ? item.find(key) : nullptr;
   if (!x || !x->is_scalar()) return;
   if (std::find(names.begin(), names.end(), x->text) == names.end())
-    throw SpecError(x->where, what + " '" + x->text + "'" + hint(x->text, names));
+    throw SpecError(x->where, what + " '" + x->text + "'" + after + hint(x->text, names));
 }
 
 void read_common(const MapReader& r, std::string& name, std::string* description) {
@@ -399,6 +404,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     if (h.links.empty()) throw SpecError(r.require("links").where, "a hand needs at least one link (its root, the palm)");
     std::vector<std::string> link_names;
     for (const auto& l : h.links) link_names.push_back(l.name);
+    check_name_at(r.value(), "root", link_names, "root link", " is not among the links");
     std::vector<std::string> angle_names;
     if (const Value* js = r.get("joints")) {
       for (const auto& j : require_sequence(*js, "joints").items) {
@@ -418,7 +424,10 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
         s.where = c.where;
         s.leader = read_string(cr.require("leader"), "coupling leader");
         s.follower = read_string(cr.require("follower"), "coupling follower");
-        if (const Value* x = cr.get("ratio")) s.ratio = read_number(*x, "coupling ratio");
+        if (const Value* x = cr.get("ratio")) {
+          s.ratio = read_number(*x, "coupling ratio");
+          if (s.ratio == 0.0) throw SpecError(x->where, "coupling ratio must not be zero");
+        }
         if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
         h.couplings.push_back(s);
       }

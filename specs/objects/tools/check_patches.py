@@ -448,8 +448,22 @@ class Solid:
 
 # ---- checks ------------------------------------------------------------------------------------
 
+def floating_allowed(path):
+    """Globs from '# check_patches: floating GLOB...' lines: patches meant to lie off the
+    collision geometry (e.g. a guitar's strings)."""
+    globs = []
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"\s*#\s*check_patches:\s*floating\s+(.*)", line)
+            if m:
+                globs += m.group(1).split()
+    return globs
+
+
 def check_object(doc, label):
+    import fnmatch
     name = doc["name"]
+    floating_ok = floating_allowed(doc["_file"])
     pts = patches_mm(doc)
     units = doc["_units"]
     solids = [Solid(s, units) for s in (doc.get("collision") or [])]
@@ -496,6 +510,11 @@ def check_object(doc, label):
                     verdict = "buried" if "buried" in seen else "floating"
                 counts[verdict] += 1
         total = sum(counts.values())
+        may_float = any(fnmatch.fnmatchcase(pname, gl) for gl in floating_ok)
+        if may_float and counts["floating"] == total:
+            print("  ok   %-24s deg %dx%d  off the collision geometry (allowed)"
+                  % (pname, len(rows) - 1, len(rows[0]) - 1))
+            continue
         ok = counts["reversed"] == 0 and counts["floating"] == 0 and counts["out"] > 0
         status = "ok  " if ok else ("FLIP" if counts["reversed"] > total // 2 else "??? ")
         area = sum(ns) / len(ns)

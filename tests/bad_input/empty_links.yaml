@@ -1,0 +1,4 @@
+kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: []

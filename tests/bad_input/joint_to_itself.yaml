@@ -1,0 +1,6 @@
+kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: [palm, finger]
+joints:
+  - {name: knuckle, type: revolute, parent: finger, child: finger, axis: [0, 1, 0], limits: [0, 90]}

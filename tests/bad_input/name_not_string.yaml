@@ -1,0 +1,4 @@
+kind: object
+name: [block, brick]
+units: {length: mm, angle: deg}
+patches: []

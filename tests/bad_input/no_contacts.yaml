@@ -1,0 +1,5 @@
+kind: task
+name: touch
+hand: support/hand.yaml
+object: support/object.yaml
+contacts: []

@@ -1,0 +1,12 @@
+kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: [palm, finger]
+joints:
+  - name: knuckle
+    type: universal
+    parent: palm
+    child: finger
+    axis: [1, 0, 0]
+    child_axis: [0, 1, 0]
+    limits: [0, 90]

@@ -1,0 +1,9 @@
+kind: task
+name: touch
+hand: support/hand.yaml
+object: support/object.yaml
+contacts:
+  - {hand: finger.tip, object: block.top}
+stages:
+  solve: {sigma: 0.1}
+  optimise: {synergies: 2}

@@ -1,0 +1,117 @@
+// The compiled equations against forward kinematics: random SA hand configurations satisfy the
+// hand equations, planted objects satisfy the contact equations, in both forms and after
+// loop-closure elimination; the predicted dimension matches the Jacobian's rank.
+#include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/transforms.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace taskgrasp {
+namespace {
+
+using compiler::CompileOptions;
+using compiler::Configuration;
+
+const std::vector<std::string> kAllTips = {"index.tip", "thumb.tip", "middle.tip", "ring.tip", "palm.center"};
+
+TEST(Compile, HandEquationsHoldAtRandomConfigurations) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  for (unsigned seed = 1; seed <= 25; ++seed) {
+    Configuration cfg;
+    const auto task = testing::planted_task(hand, kAllTips, compiler::random_angles(hand, seed), cfg);
+    const auto built = compiler::build_system(task, CompileOptions{}, &cfg);
+    ASSERT_TRUE(built.point);
+    for (const auto& e : built.system.equations) {
+      const double r = std::abs(e.residual(*built.point));
+      EXPECT_LT(r, 1e-9) << "seed " << seed << ": " << e.tag << " residual " << r;
+    }
+  }
+}
+
+TEST(Compile, ResidualsDetectAWrongConfiguration) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  Configuration cfg;
+  const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 7), cfg);
+  Configuration wrong = cfg;
+  wrong.object_position_mm += Eigen::Vector3d(0.5, 0, 0);
+  const auto built = compiler::build_system(task, CompileOptions{}, &wrong);
+  EXPECT_GT(compiler::max_residual(built.system, *built.point), 0.4);
+}
+
+TEST(Compile, CanonicalAndEliminatedFormsHoldToo) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  for (unsigned seed = 100; seed < 110; ++seed) {
+    Configuration cfg;
+    const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip", "middle.tip"}, compiler::random_angles(hand, seed), cfg);
+    const auto built = compiler::build_system(task, CompileOptions{}, &cfg);
+    const auto canonical = compiler::to_canonical(built.system);
+    const auto xc = compiler::extend_point(built.system, *built.point, canonical);
+    EXPECT_LT(compiler::max_residual(canonical, xc), 1e-9);
+    for (const auto& e : canonical.equations)
+      if (e.kind == compiler::Equation::Kind::kPolynomial) EXPECT_LE(e.poly.degree(), 1) << e.tag;
+    const auto eliminated = compiler::eliminate_positions(built.system);
+    EXPECT_EQ(eliminated.index_of("object.r.x"), -1);
+    EXPECT_EQ(eliminated.index_of("index.distal.r.x"), -1);
+    const auto xe = compiler::extend_point(built.system, *built.point, eliminated);
+    EXPECT_LT(compiler::max_residual(eliminated, xe), 1e-9);
+    EXPECT_EQ(eliminated.predicted_dimension(), built.system.predicted_dimension());
+  }
+}
+
+TEST(Compile, PredictedDimensionMatchesJacobianRank) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  const std::vector<std::vector<std::string>> cases = {
+      {"index.tip", "thumb.tip"}, {"middle.tip", "thumb.tip", "palm.center"}, {"index.tip", "middle.tip", "thumb.tip", "palm.center"}};
+  for (const auto& patches : cases) {
+    Configuration cfg;
+    const auto task = testing::planted_task(hand, patches, compiler::random_angles(hand, 42), cfg);
+    const auto built = compiler::build_system(task, CompileOptions{}, &cfg);
+    EXPECT_EQ(compiler::numerical_dimension(built.system, *built.point), built.system.predicted_dimension())
+        << patches.size() << " contacts";
+  }
+}
+
+TEST(Compile, TwoFingertipSystemHasTheExpectedSize) {
+  // index (U,R,R) + thumb (R,U,R,R), both with coupled distal joints, 2 surface contacts:
+  // 8 links x 12, 9 limited angles x 7, 4 coupled angles x 11, 2 contacts x 24 variables.
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  Configuration cfg;
+  const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 1), cfg);
+  const auto s = compiler::build_system(task, CompileOptions{}).system;
+  EXPECT_EQ(s.nv(), 96 + 63 + 44 + 48);
+  EXPECT_EQ(s.ne(), 48 + 38 + 63 + 48 + 52);
+  EXPECT_EQ(s.predicted_dimension(), 11);  // 7 independent joint angles + 6 object dof - 2 contacts
+}
+
+TEST(Compile, IrRoundTripsExactly) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  Configuration cfg;
+  const auto task = testing::planted_task(hand, kAllTips, compiler::random_angles(hand, 3), cfg);
+  CompileOptions o;
+  o.tool_version = "test";
+  o.spec_hash = "abc";
+  const auto s = compiler::build_system(task, o).system;
+  for (const auto& sys : {s, compiler::to_canonical(s), compiler::eliminate_positions(s)}) {
+    const std::string text = compiler::print_system(sys);
+    const auto back = compiler::parse_system(text);
+    EXPECT_TRUE(back == sys);
+    EXPECT_EQ(compiler::print_system(back), text);
+  }
+}
+
+TEST(Compile, IrParserReportsLocations) {
+  try {
+    compiler::parse_system("taskgrasp-eqs 1\nvar a [0, 1]\neq t @1: a + b = 0\n", "x.eqs");
+    FAIL() << "no error";
+  } catch (const grammar::SpecError& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.message(), "unknown variable 'b'");
+  }
+}
+
+}  // namespace
+}  // namespace taskgrasp
