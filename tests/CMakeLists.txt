@@ -8,8 +8,10 @@ target_compile_definitions(taskgrasp_test_support PUBLIC TASKGRASP_SOURCE_DIR="$
 
 add_executable(compiler_tests
   compiler/compile_test.cpp
+  compiler/golden_test.cpp
+  compiler/ir_diff_test.cpp
 )
-target_link_libraries(compiler_tests PRIVATE taskgrasp_test_support GTest::gtest_main taskgrasp_warnings)
+target_link_libraries(compiler_tests PRIVATE taskgrasp_test_support taskgrasp::runtime GTest::gtest_main taskgrasp_warnings)
 gtest_discover_tests(compiler_tests DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grammar/CMakeLists.txt)

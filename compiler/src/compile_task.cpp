@@ -63,10 +63,13 @@ Interval trig_range(double lo, double hi, bool sine) {
   return r;
 }
 
-/// Any unit vector orthogonal to `u`, chosen deterministically.
+/// A unit vector orthogonal to `u`, chosen deterministically and stably: from the basis vector
+/// least aligned with u, ties (within 1e-9, so rounding noise cannot flip the choice) to the lower axis.
 Vec3 orthogonal_unit(const Vec3& u) {
-  Vec3 e = Vec3::UnitX();
-  if (std::abs(u.x()) > std::abs(u.y()) || std::abs(u.x()) > std::abs(u.z())) e = std::abs(u.y()) < std::abs(u.z()) ? Vec3::UnitY() : Vec3::UnitZ();
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(u[i]) < std::abs(u[k]) - 1e-9) k = i;
+  const Vec3 e = Vec3::Unit(k);
   return (e - e.dot(u) * u).normalized();
 }
 

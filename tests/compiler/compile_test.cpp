@@ -4,6 +4,7 @@
 #include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/compiler/ir_text.h"
 #include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/runtime/compiled_task.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -110,6 +111,41 @@ TEST(Compile, IrParserReportsLocations) {
   } catch (const grammar::SpecError& e) {
     EXPECT_EQ(e.where().line, 3);
     EXPECT_EQ(e.message(), "unknown variable 'b'");
+  }
+}
+
+}  // namespace
+}  // namespace taskgrasp
+
+namespace taskgrasp {
+namespace {
+
+TEST(Compile, UrdfAndYamlHandsCompileToTheSameEquations) {
+  const auto yaml = testing::load_hand("specs/hands/sah.yaml");
+  const auto urdf = std::get<grammar::HandSpec>(
+      grammar::load_spec_file(testing::source_path("specs/hands/sah_urdf.yaml"), runtime::default_load_options()).spec);
+  compiler::Configuration cfg;
+  const auto angles = compiler::random_angles(yaml, 11);
+  const auto ty = testing::planted_task(yaml, kAllTips, angles, cfg);
+  auto tu = ty;
+  tu.hand = urdf;
+  const auto sy = compiler::build_system(ty, {}).system;
+  const auto su = compiler::build_system(tu, {}).system;
+  ASSERT_EQ(sy.nv(), su.nv());
+  ASSERT_EQ(sy.ne(), su.ne());
+  // Same names, same equation tags, coefficients equal up to rounding of the URDF's rpy angles.
+  for (int i = 0; i < sy.nv(); ++i) {
+    EXPECT_EQ(sy.variables[i].name, su.variables[i].name);
+    EXPECT_NEAR(sy.variables[i].range.lo, su.variables[i].range.lo, 1e-9);
+    EXPECT_NEAR(sy.variables[i].range.hi, su.variables[i].range.hi, 1e-9);
+  }
+  for (int k = 0; k < sy.ne(); ++k) {
+    const auto& a = sy.equations[k];
+    const auto& b = su.equations[k];
+    ASSERT_EQ(a.tag, b.tag);
+    if (a.kind != compiler::Equation::Kind::kPolynomial) continue;
+    auto diff = a.poly - b.poly;
+    for (const auto& [m, c] : diff.terms()) EXPECT_NEAR(c, 0.0, 1e-9) << a.tag;
   }
 }
 

@@ -1,0 +1,65 @@
+// Golden IR files for the shipped tasks: a change in generated equations shows up as a diff of
+// tests/golden/<task>.eqs in review. Regenerate with TASKGRASP_UPDATE_GOLDEN=1 after checking
+// that the change is intended.
+#include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/runtime/compiled_task.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace taskgrasp {
+namespace {
+
+const char* kTasks[] = {"scalpel/upholding", "scalpel/handling",     "scalpel/incision", "teapot/lid_lifting", "teapot/service",
+                        "teapot/transportation", "guitar/tuning",   "guitar/playing",   "guitar/holding"};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Golden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Golden, OriginalAndCanonicalSystemsMatchTheGoldenFiles) {
+  const std::string task = GetParam();
+  const auto compiled = runtime::compile_task_file(testing::source_path("specs/tasks/" + task + ".yaml"), runtime::default_load_options());
+  std::string stem = task;
+  std::replace(stem.begin(), stem.end(), '/', '.');
+  for (const auto& [suffix, sys] : {std::pair{".eqs", &compiled.original}, std::pair{".canonical.eqs", &compiled.canonical}}) {
+    compiler::System pinned = *sys;
+    pinned.tool_version = "golden";  // the tool version is provenance, not content
+    const std::string text = compiler::print_system(pinned);
+    const std::string path = testing::source_path("tests/golden/" + stem + suffix);
+    if (std::getenv("TASKGRASP_UPDATE_GOLDEN")) {
+      std::ofstream(path) << text;
+      continue;
+    }
+    EXPECT_EQ(text, slurp(path)) << "generated equations differ from " << path
+                                 << "; review the change, then regenerate with TASKGRASP_UPDATE_GOLDEN=1";
+    EXPECT_TRUE(compiler::parse_system(text) == pinned);
+  }
+}
+
+TEST_P(Golden, CompilingTwiceGivesTheSameText) {
+  const std::string path = testing::source_path(std::string("specs/tasks/") + GetParam() + ".yaml");
+  const auto a = runtime::compile_task_file(path, runtime::default_load_options());
+  const auto b = runtime::compile_task_file(path, runtime::default_load_options());
+  EXPECT_EQ(compiler::print_system(a.canonical), compiler::print_system(b.canonical));
+  EXPECT_EQ(a.planner_yaml, b.planner_yaml);
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisTable32, Golden, ::testing::ValuesIn(kTasks), [](const auto& info) {
+  std::string n = info.param;
+  std::replace(n.begin(), n.end(), '/', '_');
+  return n;
+});
+
+}  // namespace
+}  // namespace taskgrasp

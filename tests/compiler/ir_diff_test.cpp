@@ -1,0 +1,80 @@
+// Reviewability of the IR: a local spec change makes a local IR change, and the semantic diff
+// reports exactly what was added, removed or changed.
+#include "taskgrasp/compiler/ir_diff.h"
+#include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/transforms.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace taskgrasp {
+namespace {
+
+std::vector<std::string> body_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string l;
+  while (std::getline(in, l))
+    if (l.rfind("spec ", 0) != 0 && l.rfind("redundant ", 0) != 0) out.push_back(l);
+  return out;
+}
+
+// Every line of `small` appears in `big`, in the same order.
+bool is_subsequence(const std::vector<std::string>& small, const std::vector<std::string>& big) {
+  std::size_t j = 0;
+  for (const auto& l : big)
+    if (j < small.size() && small[j] == l) ++j;
+  return j == small.size();
+}
+
+struct Pair {
+  grammar::TaskSpec with, without;
+};
+
+Pair tasks_differing_by_one_contact(const std::string& extra) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  Pair p;
+  p.with = testing::planted_task(hand, {"index.tip", "thumb.tip", extra}, compiler::random_angles(hand, 5), cfg);
+  p.without = p.with;
+  p.without.contacts.pop_back();  // same object, one contact fewer
+  return p;
+}
+
+class LocalChange : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LocalChange, AddingAContactOnlyAddsLines) {
+  const Pair p = tasks_differing_by_one_contact(GetParam());
+  const auto a = compiler::build_system(p.without, {}).system;
+  const auto b = compiler::build_system(p.with, {}).system;
+  for (const auto& [x, y] : {std::pair{a, b}, std::pair{compiler::to_canonical(a), compiler::to_canonical(b)}}) {
+    const auto la = body_lines(compiler::print_system(x));
+    const auto lb = body_lines(compiler::print_system(y));
+    EXPECT_GT(lb.size(), la.size());
+    EXPECT_TRUE(is_subsequence(la, lb));
+    const auto d = compiler::diff_systems(x, y);
+    EXPECT_EQ(d.removed, 0);
+    EXPECT_EQ(d.changed, 1);  // only the header's redundant-equation count
+    EXPECT_GT(d.added, 0);
+  }
+}
+
+// A contact on the palm (no new links) and on a finger not yet in the system (new links).
+INSTANTIATE_TEST_SUITE_P(Contacts, LocalChange, ::testing::Values("palm.center", "middle.tip"));
+
+TEST(Diff, EqualSystemsHaveAnEmptyDiff) {
+  const Pair p = tasks_differing_by_one_contact("ring.tip");
+  const auto a = compiler::build_system(p.with, {}).system;
+  EXPECT_TRUE(compiler::diff_systems(a, a).equal());
+  auto b = a;
+  b.variables[0].range.hi += 1;
+  b.equations[3].poly.add_term({}, 1.0);
+  const auto d = compiler::diff_systems(a, b);
+  EXPECT_EQ(d.changed, 2);
+  EXPECT_EQ(d.added + d.removed, 0);
+}
+
+}  // namespace
+}  // namespace taskgrasp
