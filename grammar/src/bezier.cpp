@@ -18,7 +18,10 @@ double binomial(int n, int k) {
 
 double bernstein(int i, int n, double t) {
   if (i < 0 || i > n) return 0.0;
-  return binomial(n, i) * std::pow(t, i) * std::pow(1.0 - t, n - i);
+  double r = binomial(n, i);
+  for (int k = 0; k < i; ++k) r *= t;
+  for (int k = 0; k < n - i; ++k) r *= 1.0 - t;
+  return r;
 }
 
 namespace {
@@ -179,10 +182,34 @@ double BezierPatch::max_control_norm() const {
   return r;
 }
 
-double BezierPatch::min_normal_norm_on_grid(int k) const {
+double BezierPatch::min_normal_norm_on_grid(int k, double* u_at, double* v_at) const {
+  // p_u and p_v from difference control points and tabulated Bernstein bases: O(k^2 M N).
+  const int m = degree_u_, n = degree_v_;
+  auto table = [&](int degree) {
+    std::vector<double> t(static_cast<std::size_t>((k + 1) * (degree + 1)));
+    for (int a = 0; a <= k; ++a)
+      for (int i = 0; i <= degree; ++i) t[static_cast<std::size_t>(a * (degree + 1) + i)] = bernstein(i, degree, double(a) / k);
+    return t;
+  };
+  const auto bm = table(m), bm1 = table(std::max(m - 1, 0)), bn = table(n), bn1 = table(std::max(n - 1, 0));
   double best = std::numeric_limits<double>::infinity();
-  for (int a = 0; a <= k; ++a)
-    for (int b = 0; b <= k; ++b) best = std::min(best, normal(double(a) / k, double(b) / k).norm());
+  for (int a = 0; a <= k; ++a) {
+    for (int b = 0; b <= k; ++b) {
+      Eigen::Vector3d du = Eigen::Vector3d::Zero(), dv = Eigen::Vector3d::Zero();
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j <= n; ++j)
+          du += (control_point(i + 1, j) - control_point(i, j)) * (bm1[static_cast<std::size_t>(a * m + i)] * bn[static_cast<std::size_t>(b * (n + 1) + j)]);
+      for (int i = 0; i <= m; ++i)
+        for (int j = 0; j < n; ++j)
+          dv += (control_point(i, j + 1) - control_point(i, j)) * (bm[static_cast<std::size_t>(a * (m + 1) + i)] * bn1[static_cast<std::size_t>(b * n + j)]);
+      const double norm = (m * n) * du.cross(dv).norm();
+      if (norm < best) {
+        best = norm;
+        if (u_at) *u_at = double(a) / k;
+        if (v_at) *v_at = double(b) / k;
+      }
+    }
+  }
   return best;
 }
 

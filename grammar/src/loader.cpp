@@ -134,16 +134,10 @@ PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
   if (p.patch.is_surface()) {
     const auto b = p.patch.control_bounds();
     const double scale = (b[1] - b[0]).squaredNorm();
-    constexpr int k = 32;
-    for (int a = 0; a <= k; ++a) {
-      for (int c = 0; c <= k; ++c) {
-        const double u = double(a) / k, w = double(c) / k;
-        if (!(p.patch.normal(u, w).norm() > 1e-9 * scale))
-          throw SpecError(v.where, "the normal p_u x p_v of patch '" + p.name + "' vanishes at (u, v) = (" +
-                                       format_number(u) + ", " + format_number(w) +
-                                       "); a contact patch needs a normal everywhere on [0,1]^2");
-      }
-    }
+    double u = 0, w = 0;
+    if (!(p.patch.min_normal_norm_on_grid(32, &u, &w) > 1e-9 * scale))
+      throw SpecError(v.where, "the normal p_u x p_v of patch '" + p.name + "' vanishes at (u, v) = (" + format_number(u) +
+                                   ", " + format_number(w) + "); a contact patch needs a normal everywhere on [0,1]^2");
   } else if (p.patch.is_curve()) {
     const int deg_c = std::max(m, n);
     for (int a = 0; a <= 32; ++a) {

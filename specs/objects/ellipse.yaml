@@ -9,7 +9,7 @@ kind: object
 name: ellipse
 units: {length: cm, angle: deg}
 collision:
-  - {mesh: meshes/ellipse.off}   # in cm, like this file
+  - {mesh: meshes/ellipse.off, scale: 10}   # the mesh is in cm; scale takes mesh units to mm
 patches:
   # Quarters q1..q4 (0-90, ..., 270-360 deg of the parameter g), u counter-clockwise along
   # the ellipse, v along +z: p_u x p_v points out of the ellipse, in the plane z = 0.

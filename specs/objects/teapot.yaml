@@ -99,9 +99,11 @@ patches:
       - [[0, -80, 18], [44.8, -80, 18], [80, -44.8, 18], [80, 0, 18]]
       - [[0, -60, 9], [33.6, -60, 9], [60, -33.6, 9], [60, 0, 9]]
       - [[0, -60, 6], [33.6, -60, 6], [60, -33.6, 6], [60, 0, 6]]
-  # Handle, upper half (from the body out and down to z = 72 mm). A half tube each: left = +y, right = -y
-  # (looking from the handle towards the spout, +x). u runs along the handle from the body;
-  # v = 0 is the outer side (the top, on the upper half), v = 1 the inner side of the loop, y = 0.
+  # Handle, upper half (from the body out and down to z = 72 mm), as two half tubes:
+  # left = +y, right = -y (looking from the handle towards the spout, +x). u runs along
+  # the handle from the body; v runs round the half tube between its outer side (the top,
+  # on the upper half) and the inner side of the loop: on the right halves from outer
+  # (v = 0) to inner (v = 1), on the left halves from inner (v = 0) to outer (v = 1).
   - name: handle.upper.left
     degree: [3, 3]
     control_points:
@@ -131,7 +133,9 @@ patches:
       - [[-120, 0, 54], [-120, -12, 54], [-108, -12, 63], [-108, 0, 63]]
       - [[-106, 0, 37.5], [-106, -12, 37.5], [-100, -12, 45], [-100, 0, 45]]
       - [[-76, 0, 24], [-76, -12, 24], [-80, -12, 36], [-80, 0, 36]]
-  # Spout, lower half (from the body out to x = 124 mm); halves as for the handle.
+  # Spout, lower half (from the body out to x = 124 mm), as two half tubes like the handle's:
+  # u along the spout from the body, v round it from its top (v = 0) to its bottom on the left
+  # half, from bottom (v = 0) to top on the right half.
   - name: spout.lower.left
     degree: [3, 3]
     control_points:

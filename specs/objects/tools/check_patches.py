@@ -22,6 +22,7 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.dont_write_bytecode = True  # keep the source tree clean
 sys.path.insert(0, HERE)
 import geom as g  # noqa: E402
 
@@ -370,11 +371,22 @@ class Solid:
             self.r = length(s["radius"] if isinstance(s, dict) else s, units)
         elif "mesh" in geom_spec:
             self.kind = "mesh"
-            scale = float(geom_spec.get("scale", 1.0)) * UNIT_MM[(units or {}).get("length", "mm")]
+            scale = float(geom_spec.get("scale", 1.0))   # mesh units -> mm (as the loader's mesh_scale)
             m = g.read_off(geom_spec["mesh"])
             self.mesh_file = geom_spec["mesh"]
             self.tris = [tuple(tuple(scale * c for c in p) for p in t) for t in m.triangles()]
             self.vol = sum(g.dot(a, g.cross(b, c)) for a, b, c in self.tris) / 6.0
+            # edge check: in a closed, consistently oriented mesh every directed edge (between
+            # distinct vertex positions) appears once and its reverse once
+            key = lambda i: tuple(round(c, 6) for c in m.vertices[i])
+            edges = {}
+            for f in m.faces:
+                for a, b in zip(f, f[1:] + f[:1]):
+                    ka, kb = key(a), key(b)
+                    if ka != kb:
+                        edges[(ka, kb)] = edges.get((ka, kb), 0) + 1
+            self.inconsistent = sum(1 for e, n in edges.items() if n > 1)
+            self.open_edges = sum(1 for (a, b) in edges if (b, a) not in edges)
             self._grids = {}
         elif "patches" in geom_spec:
             self.kind = "patches"
@@ -467,14 +479,22 @@ def check_object(doc, label):
     pts = patches_mm(doc)
     units = doc["_units"]
     solids = [Solid(s, units) for s in (doc.get("collision") or [])]
-    for s in solids:
-        if s.kind == "mesh" and s.vol <= 0:
-            fail("%s: mesh %s is oriented inwards (signed volume %.1f)" % (name, s.mesh_file, s.vol))
     checkable = [s for s in solids if s.kind not in (None, "patches")]
     names = [p[0] for p in pts]
+    print("%s: object '%s', %d patches, %d collision solids" % (label, name, len(pts), len(solids)))
     if len(set(names)) != len(names):
         fail("%s: duplicate patch names" % name)
-    print("%s: object '%s', %d patches, %d collision solids" % (label, name, len(pts), len(solids)))
+    for s in solids:
+        if s.kind != "mesh":
+            continue
+        if s.vol <= 0:
+            fail("%s: mesh %s is oriented inwards (signed volume %.1f)" % (name, s.mesh_file, s.vol))
+        if s.inconsistent:
+            fail("%s: mesh %s: %d edges used twice in the same direction (faces flipped)"
+                 % (name, os.path.basename(s.mesh_file), s.inconsistent))
+        print("  mesh %s: %d triangles, volume %.1f cm^3%s" % (
+            os.path.basename(s.mesh_file), len(s.tris), s.vol / 1000,
+            ", %d open edges" % s.open_edges if s.open_edges else ", closed"))
     for pname, rows in pts:
         flat = [q for r in rows for q in r]
         lo = [min(q[i] for q in flat) for i in range(3)]

@@ -208,9 +208,9 @@ class Mesh:
                 if len(lo) == 1 and len(hi) == 1:
                     continue
                 if len(lo) == 1:
-                    self.face(lo[0], hi[k], hi[k1])  # bottom pole (normal down)
+                    self.face(lo[0], hi[k1], hi[k])  # pole below: fan facing down
                 elif len(hi) == 1:
-                    self.face(lo[k], hi[0], lo[k1])
+                    self.face(lo[k], lo[k1], hi[0])  # pole above: fan facing up
                 else:
                     self.face(lo[k], lo[k1], hi[k1], hi[k])
 

@@ -18,6 +18,7 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.dont_write_bytecode = True  # keep the source tree clean
 sys.path.insert(0, HERE)
 import geom as g  # noqa: E402
 import newell_teapot as tea  # noqa: E402
@@ -138,12 +139,15 @@ def teapot():
         "rim": "Rim (lip) of the pot, rows from its inner edge over the lip to the body.",
         "body.upper": "Body above its widest circle (z = 36 mm, radius 80 mm); u runs from the rim down.",
         "body.lower": "Body below its widest circle, down to the bottom's rounded edge.",
-        "handle.upper": "Handle, upper half (from the body out and down to z = 72 mm). A half tube each: "
-                        "left = +y, right = -y\n(looking from the handle towards the spout, +x). u runs along "
-                        "the handle from the body;\nv = 0 is the outer side (the top, on the upper half), "
-                        "v = 1 the inner side of the loop, y = 0.",
+        "handle.upper": "Handle, upper half (from the body out and down to z = 72 mm), as two half tubes:\n"
+                        "left = +y, right = -y (looking from the handle towards the spout, +x). u runs along\n"
+                        "the handle from the body; v runs round the half tube between its outer side (the top,\n"
+                        "on the upper half) and the inner side of the loop: on the right halves from outer\n"
+                        "(v = 0) to inner (v = 1), on the left halves from inner (v = 0) to outer (v = 1).",
         "handle.lower": "Handle, lower half (from z = 72 mm back into the body at z = 24..36 mm).",
-        "spout.lower": "Spout, lower half (from the body out to x = 124 mm); halves as for the handle.",
+        "spout.lower": "Spout, lower half (from the body out to x = 124 mm), as two half tubes like the handle's:\n"
+                       "u along the spout from the body, v round it from its top (v = 0) to its bottom on the left\n"
+                       "half, from bottom (v = 0) to top on the right half.",
         "spout.upper": "Spout, upper half, up to its open tip at x = 141 mm, z = 100 mm.",
         "knob": "Knob on the lid, radius 14.5 mm, 18 mm tall. The four Newell patches collapse to a pole\n"
                 "at the top of the knob (normal vanishes there), so only the band u in [0.2, 0.6] of each is a\n"
@@ -342,7 +346,7 @@ def ellipse():
         "name: ellipse",
         "units: {length: cm, angle: deg}",
         "collision:",
-        "  - {mesh: meshes/ellipse.off}   # in cm, like this file",
+        "  - {mesh: meshes/ellipse.off, scale: 10}   # the mesh is in cm; scale takes mesh units to mm",
         "patches:",
     ]
     write(os.path.join(OBJ, "ellipse.yaml"), header, body)
@@ -456,19 +460,20 @@ def guitar_neck_mesh():
 
     m = g.Mesh()
     xs = [-6.0, 345.0]
-    secs = [section(x) for x in xs]
-    # loft: quads between the two sections; grid with u = x, v = around (closed)
+    # each section runs counter-clockwise in the (y, z) plane; reversed, the loft's
+    # (d/dx) x (d/dsection) points out of the neck
+    secs = [list(reversed(section(x))) for x in xs]
     m.grid(secs, close_v=True)
-    # end caps (fan around the centroid)
-    for sec, sign in ((secs[0], -1), (secs[1], 1)):
+    # end caps: fans about the section's centroid, facing -x at the headstock end, +x at the body
+    for sec, sign in ((secs[0], -1.0), (secs[1], 1.0)):
         c = tuple(sum(p[i] for p in sec) / len(sec) for i in range(3))
         ci = m.vertex(c)
         ids = [m.vertex(p) for p in sec]
         for k in range(len(ids)):
             a, b = ids[k], ids[(k + 1) % len(ids)]
-            m.face(ci, a, b) if sign > 0 else m.face(ci, b, a)
-    if m.signed_volume() < 0:
-        m.faces = [tuple(reversed(f)) for f in m.faces]
+            nx = g.cross(g.sub(m.vertices[a], c), g.sub(m.vertices[b], c))[0]
+            m.face(ci, a, b) if nx * sign > 0 else m.face(ci, b, a)
+    assert m.signed_volume() > 0
     # fretboard over the body: trapezoid prism, x = 330..440, z = -6..0
     x0, x1 = 330.0, 440.0
     outline = [(x0, -W(x0) / 2), (x1, -W(x1) / 2), (x1, W(x1) / 2), (x0, W(x0) / 2)]

@@ -67,8 +67,9 @@ class BezierPatch {
   std::array<Eigen::Vector3d, 2> control_bounds() const;
   /// Largest distance of a control point from the origin (bounds |p(u,v)|).
   double max_control_norm() const;
-  /// Smallest |n(u,v)| on an (k+1) x (k+1) grid of [0,1]^2, for degeneracy checks.
-  double min_normal_norm_on_grid(int k) const;
+  /// Smallest |n(u,v)| on an (k+1) x (k+1) grid of [0,1]^2 (surfaces), for degeneracy checks;
+  /// where it occurs goes to u_at, v_at when given.
+  double min_normal_norm_on_grid(int k, double* u_at = nullptr, double* v_at = nullptr) const;
 
   friend bool operator==(const BezierPatch&, const BezierPatch&) = default;
 

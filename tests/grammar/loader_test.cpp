@@ -1,0 +1,550 @@
+// The spec language's features (docs/spec-language.md), one at a time: units, inheritance,
+// overrides, templates, repetition, include chains and the content hash.
+#include "taskgrasp/grammar/loader.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace taskgrasp::grammar;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+// A fresh directory per test, removed afterwards.
+class Loader : public testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    dir_ = fs::temp_directory_path() /
+           ("taskgrasp_loader_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    dir_ = fs::canonical(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& rel, const std::string& text) {
+    const fs::path p = dir_ / rel;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  template <typename T>
+  T load_as(const std::string& rel) {
+    return std::get<T>(load_spec_file(dir_ / rel).spec);
+  }
+  template <typename T>
+  T text_as(const std::string& text) {
+    return std::get<T>(load_spec_text(text, dir_ / "inline.yaml").spec);
+  }
+
+  fs::path dir_;
+};
+
+const JointSpec& joint(const HandSpec& h, const std::string& name) {
+  for (const auto& j : h.joints)
+    if (j.name == name) return j;
+  throw std::runtime_error("no joint " + name);
+}
+const PatchSpec& patch(const std::vector<PatchSpec>& ps, const std::string& name) {
+  for (const auto& p : ps)
+    if (p.name == name) return p;
+  throw std::runtime_error("no patch " + name);
+}
+std::vector<std::string> link_names(const HandSpec& h) {
+  std::vector<std::string> out;
+  for (const auto& l : h.links) out.push_back(l.name);
+  return out;
+}
+
+// A two-link hand; `units` and the joint's point/limits are filled in by each test.
+std::string hand_text(const std::string& units, const std::string& point, const std::string& limits,
+                      const std::string& type = "revolute") {
+  return "kind: hand\nname: mini\n" + units + "links: [palm, finger]\njoints:\n  - {name: knuckle, type: " + type +
+         ", parent: palm, child: finger, point: " + point + ", axis: [0, 1, 0], limits: " + limits + "}\n";
+}
+
+// ---- units ------------------------------------------------------------------------------------
+
+TEST_F(Loader, BareLengthsAreInTheDocumentsLengthUnit) {
+  for (const auto& [unit, factor] : std::vector<std::pair<std::string, double>>{{"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}}) {
+    const auto h = text_as<HandSpec>(hand_text("units: {length: " + unit + ", angle: deg}\n", "[1.5, 0, -2]", "[0, 90]"));
+    EXPECT_EQ(joint(h, "knuckle").point_mm, Eigen::Vector3d(1.5 * factor, 0, -2 * factor)) << unit;
+  }
+}
+
+TEST_F(Loader, BareAnglesAreInTheDocumentsAngleUnit) {
+  const auto deg = text_as<HandSpec>(hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[-15, 90]"));
+  EXPECT_DOUBLE_EQ(joint(deg, "knuckle").angles[0].limits.lo, -15 * kDeg);
+  EXPECT_DOUBLE_EQ(joint(deg, "knuckle").angles[0].limits.hi, kPi / 2);
+  const auto rad = text_as<HandSpec>(hand_text("units: {length: mm, angle: rad}\n", "[0, 0, 0]", "[-0.5, 1.5]"));
+  EXPECT_EQ(joint(rad, "knuckle").angles[0].limits.lo, -0.5);
+  EXPECT_EQ(joint(rad, "knuckle").angles[0].limits.hi, 1.5);
+}
+
+TEST_F(Loader, UnitStringsOverrideTheDocumentsUnits) {
+  const auto h = text_as<HandSpec>(
+      hand_text("units: {length: mm, angle: rad}\n", "[\"0.1 m\", \"5 cm\", 12mm]", "[\"-15 deg\", \"1.2 rad\"]"));
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").point_mm.x(), 100.0);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").point_mm.y(), 50.0);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").point_mm.z(), 12.0);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.lo, -15 * kDeg);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.hi, 1.2);
+}
+
+TEST_F(Loader, UnitStringsNeedNoUnitsDeclaration) {
+  const auto h = text_as<HandSpec>(hand_text("", "[\"1 cm\", 0 mm, \"0m\"]", "[0 deg, \"75 deg\"]"));
+  EXPECT_EQ(joint(h, "knuckle").point_mm, Eigen::Vector3d(10, 0, 0));
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.hi, 75 * kDeg);
+}
+
+TEST_F(Loader, PrismaticLimitsAreLengths) {
+  const auto h = text_as<HandSpec>(hand_text("units: {length: cm, angle: deg}\n", "[0, 0, 0]", "[0, \"25 mm\"]", "prismatic"));
+  EXPECT_EQ(joint(h, "knuckle").type, JointType::kPrismatic);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.lo, 0.0);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.hi, 25.0);
+}
+
+TEST_F(Loader, PosesConvertPositionsAndRollPitchYaw) {
+  const auto s = text_as<SceneSpec>(R"(kind: scene
+name: table
+units: {length: m, angle: deg}
+object_pose: {position: [0.5, 0, 0.7], rpy: [0, 0, 90]}
+arm_base: {position: [0, 0, 0], rotation: [[0, -1, 0], [1, 0, 0], [0, 0, 1]]}
+)");
+  EXPECT_EQ(s.object_pose.position_mm, Eigen::Vector3d(500, 0, 700));
+  Eigen::Matrix3d rz;
+  rz << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  EXPECT_NEAR((s.object_pose.rotation - rz).norm(), 0.0, 1e-15);
+  EXPECT_EQ(s.arm_base.rotation, rz);
+}
+
+TEST_F(Loader, EachFileHasItsOwnUnitsAndDerivedDocumentsInheritThem) {
+  write("base.yaml", hand_text("units: {length: m, angle: deg}\n", "[0.1, 0, 0]", "[0, 90]"));
+  // No units of its own: the base's apply to the values written here too.
+  write("derived.yaml", "use: base.yaml\nname: derived\njoints:\n  - {name: knuckle, point: [0.2, 0, 0]}\n");
+  const auto d = load_as<HandSpec>("derived.yaml");
+  EXPECT_EQ(d.name, "derived");
+  EXPECT_DOUBLE_EQ(joint(d, "knuckle").point_mm.x(), 200.0);
+  // Own units: they apply to the values written here, the base's values keep theirs.
+  write("derived_mm.yaml",
+        "use: base.yaml\nunits: {length: mm}\nname: derived\nlinks: [palm, finger, tip]\njoints:\n"
+        "  - {name: tip, type: fixed, parent: finger, child: tip, point: [20, 0, 0]}\n");
+  const auto m = load_as<HandSpec>("derived_mm.yaml");
+  EXPECT_DOUBLE_EQ(joint(m, "knuckle").point_mm.x(), 100.0);
+  EXPECT_DOUBLE_EQ(joint(m, "tip").point_mm.x(), 20.0);
+  EXPECT_DOUBLE_EQ(joint(m, "knuckle").angles[0].limits.hi, kPi / 2);  // angle unit from the base
+}
+
+TEST_F(Loader, InlineDocumentsUseTheirOwnUnits) {
+  write("object.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]}
+)");
+  // The task declares no units; the inline hand declares its own (cm), except for angles,
+  // which fall back to the task file's (here: none, so the limits carry their unit).
+  const auto t = text_as<TaskSpec>(R"(kind: task
+name: touch
+hand:
+  name: inline
+  units: {length: cm}
+  links: [palm, finger]
+  joints:
+    - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 5], axis: [0, 1, 0], limits: [0, "90 deg"]}
+  patches:
+    - {name: tip, link: finger, degree: [1, 1], control_points: [[[0, -1, 0], [0, 1, 0]], [[2, -1, 0], [2, 1, 0]]]}
+object: object.yaml
+contacts:
+  - {hand: tip, object: top}
+)");
+  EXPECT_DOUBLE_EQ(joint(t.hand, "knuckle").point_mm.z(), 50.0);
+  EXPECT_EQ(patch(t.hand.patches, "tip").patch.control_point(1, 1), Eigen::Vector3d(20, 10, 0));
+  EXPECT_DOUBLE_EQ(joint(t.hand, "knuckle").angles[0].limits.hi, kPi / 2);
+}
+
+// ---- inheritance, overrides -------------------------------------------------------------------
+
+const char* kTemplateHand = R"(kind: hand
+name: param_mini
+units: {length: mm, angle: deg}
+parameters: {finger_length: 20, max_flexion: 90}
+links: [palm, finger]
+joints:
+  - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 50], axis: [0, 1, 0], limits: [0, "${max_flexion}"]}
+patches:
+  - name: finger.tip
+    link: finger
+    degree: [1, 1]
+    control_points:
+      - [[0, -5, 0], [0, 5, 0]]
+      - [["${finger_length}", -5, 0], ["${finger_length}", 5, 0]]
+)";
+
+TEST_F(Loader, UseWithSetsTheBasesParameters) {
+  write("hands/param.yaml", kTemplateHand);
+  EXPECT_DOUBLE_EQ(patch(load_as<HandSpec>("hands/param.yaml").patches, "finger.tip").patch.control_point(1, 0).x(), 20);
+  write("hands/long.yaml", "use: param.yaml\nwith: {finger_length: 35}\nname: long\n");
+  const auto h = load_as<HandSpec>("hands/long.yaml");
+  EXPECT_EQ(h.name, "long");
+  EXPECT_DOUBLE_EQ(patch(h.patches, "finger.tip").patch.control_point(1, 0).x(), 35);
+  EXPECT_DOUBLE_EQ(joint(h, "knuckle").angles[0].limits.hi, kPi / 2);  // default kept
+  // A reference with `with:` from a task, resolved through the ancestors of the task's directory.
+  write("objects/block.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]}
+)");
+  write("tasks/deep/touch.yaml", R"(kind: task
+name: touch
+hand: {use: hands/long.yaml, with: {max_flexion: 45}}
+object: objects/block.yaml
+contacts:
+  - {hand: finger.tip, object: top}
+)");
+  const auto t = load_as<TaskSpec>("tasks/deep/touch.yaml");
+  EXPECT_DOUBLE_EQ(patch(t.hand.patches, "finger.tip").patch.control_point(1, 0).x(), 35);
+  EXPECT_DOUBLE_EQ(joint(t.hand, "knuckle").angles[0].limits.hi, kPi / 4);
+}
+
+TEST_F(Loader, InheritedDocumentsCanDeclareMoreParameters) {
+  write("param.yaml", kTemplateHand);
+  write("derived.yaml", "use: param.yaml\nparameters: {scale: 2}\nwith: {finger_length: \"${10 * scale}\"}\nname: d\n");
+  const auto h = load_as<HandSpec>("derived.yaml");
+  EXPECT_DOUBLE_EQ(patch(h.patches, "finger.tip").patch.control_point(1, 0).x(), 20);
+}
+
+TEST_F(Loader, OverridesMergeMapsByKeyAndNamedListsByName) {
+  write("hand.yaml", R"(kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: [palm, a, b]
+joints:
+  - {name: ja, type: revolute, parent: palm, child: a, point: [0, 0, 50], axis: [0, 1, 0], limits: [0, 90]}
+  - {name: jb, type: revolute, parent: a, child: b, point: [30, 0, 0], axis: [0, 1, 0], limits: [0, 90]}
+collision:
+  - {link: palm, box: [10, 20, 30], pose: {position: [1, 2, 3], rpy: [0, 0, 90]}}
+)");
+  write("object.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]}
+)");
+  write("task.yaml", R"(kind: task
+name: touch
+units: {length: mm, angle: deg}
+hand:
+  use: hand.yaml
+  override:
+    name: changed
+    links: [palm, a, b, c]
+    joints:
+      - {name: jb, limits: [10, 20]}
+      - {name: jc, type: fixed, parent: b, child: c, point: [20, 0, 0]}
+    patches:
+      - {name: tip, link: c, degree: [0, 0], control_points: [[[0, 0, 0]]]}
+object: object.yaml
+contacts:
+  - {hand: tip, object: top}
+)");
+  const auto t = load_as<TaskSpec>("task.yaml");
+  EXPECT_EQ(t.hand.name, "changed");
+  // An unnamed list is replaced.
+  EXPECT_EQ(link_names(t.hand), (std::vector<std::string>{"palm", "a", "b", "c"}));
+  // Named items: merged key by key by name, in the base's order; new names appended.
+  ASSERT_EQ(t.hand.joints.size(), 3u);
+  EXPECT_EQ(t.hand.joints[0].name, "ja");
+  EXPECT_EQ(t.hand.joints[1].name, "jb");
+  EXPECT_EQ(t.hand.joints[2].name, "jc");
+  EXPECT_DOUBLE_EQ(t.hand.joints[0].angles[0].limits.hi, kPi / 2);
+  EXPECT_DOUBLE_EQ(t.hand.joints[1].angles[0].limits.lo, 10 * kDeg);
+  EXPECT_DOUBLE_EQ(t.hand.joints[1].angles[0].limits.hi, 20 * kDeg);
+  EXPECT_EQ(t.hand.joints[1].point_mm, Eigen::Vector3d(30, 0, 0));  // kept from the base
+  EXPECT_EQ(t.hand.joints[1].type, JointType::kRevolute);
+  EXPECT_EQ(t.hand.collision.size(), 1u);  // not overridden
+}
+
+TEST_F(Loader, InheritanceMergesTheDerivedDocumentOverItsBase) {
+  write("base.yaml", R"(kind: scene
+name: base
+units: {length: mm, angle: deg}
+object_pose: {position: [1, 2, 3], rpy: [0, 0, 90]}
+obstacles:
+  - {box: [1, 1, 1]}
+)");
+  write("derived.yaml", R"(use: base.yaml
+name: derived
+object_pose: {position: [4, 5, 6]}
+obstacles:
+  - {sphere: 7}
+)");
+  const auto s = load_as<SceneSpec>("derived.yaml");
+  EXPECT_EQ(s.name, "derived");
+  EXPECT_EQ(s.object_pose.position_mm, Eigen::Vector3d(4, 5, 6));
+  EXPECT_NEAR(s.object_pose.rotation(1, 0), 1.0, 1e-15);  // rpy kept: maps merge key by key
+  ASSERT_EQ(s.obstacles.size(), 1u);                        // unnamed list: replaced
+  EXPECT_EQ(s.obstacles[0].shape, GeometrySpec::Shape::kSphere);
+  EXPECT_EQ(s.obstacles[0].size_mm.x(), 7);
+}
+
+// ---- templates --------------------------------------------------------------------------------
+
+// A hand whose only joint's point is given by `expr` (x) and the rest by parameters.
+double point_x(Loader& self, const std::string& params, const std::string& expr) {
+  (void)self;
+  const std::string text = "kind: hand\nname: t\nunits: {length: mm, angle: deg}\nparameters: " + params +
+                           "\nlinks: [palm, f]\njoints:\n  - {name: j, type: revolute, parent: palm, child: f, point: [\"" +
+                           expr + "\", 0, 0], axis: [0, 1, 0], limits: [0, 90]}\n";
+  return std::get<HandSpec>(load_spec_text(text, fs::temp_directory_path() / "t.yaml").spec).joints[0].point_mm.x();
+}
+
+TEST_F(Loader, TemplateArithmetic) {
+  const std::string p = "{a: 3, b: 4, nested: {deep: {v: 10}}}";
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${a + b * 2}"), 11);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${(a + b) * 2}"), 14);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${a - b - 1}"), -2);       // left associative
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${24 / a / 2}"), 4);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${2 ^ 3 ^ 2}"), 512);      // ^ is right associative
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${-2 ^ 2}"), -4);          // and binds tighter than unary minus
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${2 ^ -1}"), 0.5);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${sqrt(a^2 + b^2)}"), 5);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${nested.deep.v * 2}"), 20);  // dotted paths
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${max(a, b, 1) + min(a, b)}"), 7);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${atan2(1, 1) * 4 / pi}"), 1);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${floor(2.7) + ceil(2.2) + round(2.5) + abs(-1)}"), 9);
+  EXPECT_NEAR(point_x(*this, p, "${sin(pi / 6) + cos(0) + tan(0) + asin(1) - acos(0) + atan(0)}"), 1.5, 1e-15);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${a}${b}"), 34);                 // text concatenation
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${a * 10} mm"), 30);             // with a unit after it
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${a / 10} m"), 300);
+}
+
+TEST_F(Loader, NameValuedParametersAreSubstitutedAsText) {
+  write("object.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: side.left, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]}
+  - {name: side.right, degree: [1, 1], control_points: [[[0, 0, 0], [0, 0, 10]], [[10, 0, 0], [10, 0, 10]]]}
+)");
+  write("hand.yaml", kTemplateHand);
+  write("task.yaml", R"(kind: task
+name: "touch.${side}"
+parameters:
+  finger: finger
+  side: left
+  grip: {hand: finger.tip, object: side.right}
+  more: [{hand: finger.tip, object: side.right}]
+hand: hand.yaml
+object: object.yaml
+contacts:
+  - {hand: "${finger}.tip", object: "side.${side}"}
+  - ${grip}
+)");
+  const auto t = load_as<TaskSpec>("task.yaml");
+  EXPECT_EQ(t.name, "touch.left");
+  ASSERT_EQ(t.contacts.size(), 2u);
+  EXPECT_EQ(t.contacts[0].hand_patch, "finger.tip");
+  EXPECT_EQ(t.contacts[0].object_patch, "side.left");
+  EXPECT_EQ(t.contacts[1].object_patch, "side.right");
+  // A list-valued parameter replaces a whole list.
+  write("task2.yaml", "use: task.yaml\ncontacts: ${more}\n");
+  const auto t2 = load_as<TaskSpec>("task2.yaml");
+  ASSERT_EQ(t2.contacts.size(), 1u);
+  EXPECT_EQ(t2.contacts[0].object_patch, "side.right");
+}
+
+TEST_F(Loader, WholeValueParametersReplaceListsAndMaps) {
+  const auto o = text_as<ObjectSpec>(R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+parameters:
+  square: [[[0, 0, 0], [0, 10, 0]], [[10, 0, 0], [10, 10, 0]]]
+  degree: [1, 1]
+patches:
+  - {name: top, degree: "${degree}", control_points: "${square}"}
+)");
+  EXPECT_EQ(o.patches[0].patch.control_point(1, 1), Eigen::Vector3d(10, 10, 0));
+}
+
+// ---- repetition -------------------------------------------------------------------------------
+
+TEST_F(Loader, ForExpandsInOrderWithTheLastVariableFastest) {
+  const auto h = text_as<HandSpec>(R"(kind: hand
+name: grid
+units: {length: mm, angle: deg}
+parameters: {n: 3}
+links:
+  - palm
+  - {for: {i: [1, 2], j: [1, "${n}"]}, item: "l${i}_${j}"}
+  - {for: {k: {values: [5, 7]}}, item: {name: "v${k * 2}"}}
+  - last
+)");
+  EXPECT_EQ(link_names(h), (std::vector<std::string>{"palm", "l1_1", "l1_2", "l1_3", "l2_1", "l2_2", "l2_3", "v10",
+                                                      "v14", "last"}));
+}
+
+TEST_F(Loader, ForItemsNestAndLoopVariablesShadowParameters) {
+  const auto h = text_as<HandSpec>(R"(kind: hand
+name: grid
+units: {length: mm, angle: deg}
+parameters: {i: 100}
+links:
+  - palm
+  - {for: {i: [1, 2]}, item: "a${i}"}
+  - "b${i}"
+joints:
+  - for: {i: [1, 2]}
+    item: {name: "j${i}", type: fixed, parent: palm, child: "a${i}", point: ["${i * 10}", 0, 0]}
+  - {name: jb, type: fixed, parent: palm, child: "b${i}"}
+)");
+  EXPECT_EQ(link_names(h), (std::vector<std::string>{"palm", "a1", "a2", "b100"}));
+  ASSERT_EQ(h.joints.size(), 3u);
+  EXPECT_EQ(h.joints[1].name, "j2");
+  EXPECT_EQ(h.joints[1].point_mm.x(), 20);
+}
+
+// ---- errors across files ----------------------------------------------------------------------
+
+TEST_F(Loader, ErrorsInReferencedFilesReportTheIncludeChain) {
+  write("hands/base.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                               "patches:\n  - {name: tip, link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("hands/derived.yaml", "use: base.yaml\nname: derived\n");
+  write("objects/block.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [0, 0], control_points: [[[0, 0, 0]]]}
+)");
+  write("tasks/t.yaml", "kind: task\nname: t\nhand: hands/derived.yaml\nobject: objects/block.yaml\n"
+                        "contacts:\n  - {hand: tip, object: top}\n");
+  try {
+    load_spec_file(dir_ / "tasks/t.yaml");
+    FAIL() << "expected an error";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.where().file, (dir_ / "hands/base.yaml").string());
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_EQ(e.message(), "patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)");
+    ASSERT_EQ(e.chain().size(), 2u);
+    const std::string base = (dir_ / "hands/base.yaml").string(), derived = (dir_ / "hands/derived.yaml").string(),
+                      task = (dir_ / "tasks/t.yaml").string();
+    EXPECT_EQ(e.report(), base + ":6:40: error: patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
+                              "  included from " + derived + ":1:6\n" +  //
+                              "  included from " + task + ":3:7");
+  }
+}
+
+TEST_F(Loader, ErrorsInTemplateArgumentsPointAtTheArgument) {
+  write("param.yaml", kTemplateHand);
+  write("derived.yaml", "use: param.yaml\nwith: {finger_length: \"${1 / 0}\"}\nname: d\n");
+  try {
+    load_spec_file(dir_ / "derived.yaml");
+    FAIL() << "expected an error";
+  } catch (const SpecError& e) {
+    // The argument is substituted where it is used, but reported where it was written.
+    EXPECT_EQ(e.where().file, (dir_ / "derived.yaml").string()) << e.report();
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.message(), "in expression '${1 / 0}': division by zero");
+  }
+}
+
+// ---- results ----------------------------------------------------------------------------------
+
+TEST_F(Loader, ContentHashIsDeterministicAndDependsOnContentsOnly) {
+  const std::string hand = hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]");
+  write("a/hand.yaml", hand);
+  write("a/derived.yaml", "use: hand.yaml\nname: derived\n");
+  write("b/deeper/hand.yaml", hand);
+  write("b/deeper/derived.yaml", "use: hand.yaml\nname: derived\n");
+  const auto first = load_spec_file(dir_ / "a/derived.yaml");
+  const auto again = load_spec_file(dir_ / "a/derived.yaml");
+  const auto moved = load_spec_file(dir_ / "b/deeper/derived.yaml");
+  EXPECT_EQ(first.content_hash.size(), 64u);
+  EXPECT_EQ(first.content_hash.find_first_not_of("0123456789abcdef"), std::string::npos);
+  EXPECT_EQ(first.content_hash, again.content_hash);
+  EXPECT_EQ(first.content_hash, moved.content_hash);
+  EXPECT_EQ(first.files, (std::vector<std::string>{(dir_ / "a/derived.yaml").string(), (dir_ / "a/hand.yaml").string()}));
+  // In-memory text hashes like the same file.
+  EXPECT_EQ(load_spec_text(hand, dir_ / "x.yaml").content_hash, load_spec_file(dir_ / "a/hand.yaml").content_hash);
+  // Any change of a referenced file (even a comment) changes the hash.
+  write("a/hand.yaml", hand + "# comment\n");
+  EXPECT_NE(load_spec_file(dir_ / "a/derived.yaml").content_hash, first.content_hash);
+  // The order of the contents matters, not just their concatenation.
+  write("a/hand.yaml", hand);
+  write("a/derived.yaml", "use: hand.yaml\nname: derived\n\n");
+  EXPECT_NE(load_spec_file(dir_ / "a/derived.yaml").content_hash, first.content_hash);
+}
+
+TEST_F(Loader, TasksCollectContactsQualityAndStagesInPipelineOrder) {
+  write("object.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], [[10, 0, 10], [10, 10, 10]]]}
+)");
+  write("hand.yaml", kTemplateHand);
+  write("task.yaml", R"(kind: task
+name: touch
+description: touch the block
+hand: hand.yaml
+object: object.yaml
+contacts:
+  - {hand: finger.tip, object: top, region: {s: [0.25, 0.75]}}
+quality:
+  combination: parallel
+  criteria:
+    - {index: force_closure, parameters: {mu: 0.5, cone_generators: 8}, threshold: 0.2, weight: 0}
+stages:
+  plan: {samples: 10}
+  solve: {sigma: 0.10, order: breadth_first}
+  optimize:
+)");
+  const auto loaded = load_spec_file(dir_ / "task.yaml");
+  EXPECT_EQ(kind_of(loaded.spec), "task");
+  const auto& t = std::get<TaskSpec>(loaded.spec);
+  EXPECT_EQ(t.description, "touch the block");
+  ASSERT_EQ(t.contacts.size(), 1u);
+  EXPECT_EQ(t.contacts[0].name(), "finger.tip~top");
+  EXPECT_EQ(t.contacts[0].object_s, (Range{0.25, 0.75}));
+  EXPECT_EQ(t.contacts[0].object_t, (Range{0.0, 1.0}));
+  EXPECT_EQ(t.quality.combination, QualitySpec::Combination::kParallel);
+  ASSERT_EQ(t.quality.criteria.size(), 1u);
+  EXPECT_EQ(t.quality.criteria[0].parameters.at("mu"), 0.5);
+  EXPECT_EQ(t.quality.criteria[0].weight, 0.0);
+  ASSERT_EQ(t.stages.size(), 3u);
+  EXPECT_EQ(t.stages[0].name, "solve");
+  EXPECT_EQ(t.stages[1].name, "optimize");
+  EXPECT_EQ(t.stages[2].name, "plan");
+  EXPECT_EQ(t.stage("solve")->parameters.at("sigma"), "0.1");  // canonical number text
+  EXPECT_EQ(t.stage("solve")->parameters.at("order"), "breadth_first");
+  EXPECT_TRUE(t.stage("optimize")->parameters.empty());
+  EXPECT_EQ(t.stage("comply"), nullptr);
+}
+
+TEST_F(Loader, MissingTopLevelFileIsASpecError) {
+  try {
+    load_spec_file(dir_ / "nope.yaml");
+    FAIL();
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.message(), "no such file");
+    EXPECT_EQ(e.where().line, 0);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,139 @@
+// Suspicious but legal input: loading goes on, the value is repaired, and a warning says so
+// at the right place.
+#include "taskgrasp/grammar/loader.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace taskgrasp::grammar;
+
+namespace {
+
+const fs::path kVirtual = fs::path(TASKGRASP_SOURCE_DIR) / "tests" / "grammar" / "warnings.yaml";
+
+LoadedSpec load(const std::string& text) { return load_spec_text(text, kVirtual); }
+
+const std::string kHandHead = R"(kind: hand
+name: mini
+units: {length: mm, angle: deg}
+links: [palm, finger]
+joints:
+)";
+
+TEST(Warnings, NonUnitAxisIsNormalisedWithAWarning) {
+  const auto loaded = load(kHandHead + R"(  - name: knuckle
+    type: revolute
+    parent: palm
+    child: finger
+    axis: [0, 2, 0]
+    limits: [0, 90]
+)");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  const Diagnostic& w = loaded.warnings[0];
+  EXPECT_EQ(w.severity, Severity::kWarning);
+  EXPECT_EQ(w.where.file, kVirtual.string());
+  EXPECT_EQ(w.where.line, 10);
+  EXPECT_EQ(w.where.column, 11);
+  EXPECT_EQ(w.message, "joint axis is not a unit vector (length 2); normalised");
+  EXPECT_EQ(w.str(), kVirtual.string() + ":10:11: warning: joint axis is not a unit vector (length 2); normalised");
+  const auto& hand = std::get<HandSpec>(loaded.spec);
+  ASSERT_EQ(hand.joints.size(), 1u);
+  EXPECT_EQ(hand.joints[0].axis_parent, Eigen::Vector3d(0, 1, 0));
+  // The child axis defaults to reference^T u, from the normalised u.
+  EXPECT_EQ(hand.joints[0].axis_child, Eigen::Vector3d(0, 1, 0));
+}
+
+TEST(Warnings, EachNonUnitVectorWarnsOnceInOrder) {
+  const auto loaded = load(kHandHead + R"(  - name: knuckle
+    type: universal
+    parent: palm
+    child: finger
+    axis: [3, 0, 4]
+    child_axis: [0, 0.5, 0]
+    angles:
+      - {name: a, limits: [-15, 15]}
+      - {name: b, limits: [0, 90]}
+)");
+  ASSERT_EQ(loaded.warnings.size(), 2u);
+  EXPECT_EQ(loaded.warnings[0].message, "joint axis is not a unit vector (length 5); normalised");
+  EXPECT_EQ(loaded.warnings[0].where.line, 10);
+  EXPECT_EQ(loaded.warnings[1].message, "joint child_axis is not a unit vector (length 0.5); normalised");
+  EXPECT_EQ(loaded.warnings[1].where.line, 11);
+  const auto& j = std::get<HandSpec>(loaded.spec).joints[0];
+  EXPECT_NEAR((j.axis_parent - Eigen::Vector3d(0.6, 0, 0.8)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((j.axis_child - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-15);
+}
+
+TEST(Warnings, NonUnitReferenceAxesAreNormalised) {
+  const auto loaded = load(kHandHead + R"(  - name: knuckle
+    type: revolute
+    parent: palm
+    child: finger
+    axis: [1, 0, 0]
+    reference: {x: [0, 0, 2], y: [0, 1, 0]}
+    limits: [0, 90]
+)");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0].message, "reference x is not a unit vector (length 2); normalised");
+  EXPECT_EQ(loaded.warnings[0].where.line, 11);
+  EXPECT_EQ(loaded.warnings[0].where.column, 20);
+  const auto& j = std::get<HandSpec>(loaded.spec).joints[0];
+  EXPECT_NEAR((j.reference.transpose() * j.reference - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(j.reference.determinant(), 1.0, 1e-15);
+}
+
+TEST(Warnings, NearlyOrthonormalRotationIsReorthonormalised) {
+  const auto loaded = load(R"(kind: scene
+name: table
+units: {length: mm, angle: deg}
+object_pose:
+  position: [0, 0, 700]
+  rotation: [[1, 0, 0], [0, 1.0000001, 0], [0, 0, 1]]
+)");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0].message, "object_pose rotation is not exactly orthonormal; re-orthonormalised");
+  EXPECT_EQ(loaded.warnings[0].where.line, 6);
+  EXPECT_EQ(loaded.warnings[0].where.column, 13);
+  const auto& scene = std::get<SceneSpec>(loaded.spec);
+  const Eigen::Matrix3d& r = scene.object_pose.rotation;
+  EXPECT_NEAR((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((r - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-6);
+}
+
+TEST(Warnings, CleanSpecsHaveNone) {
+  for (const char* rel : {"specs/hands/sah.yaml", "tests/bad_input/support/task.yaml"}) {
+    const fs::path p = fs::path(TASKGRASP_SOURCE_DIR) / rel;
+    if (!fs::exists(p)) continue;
+    const auto loaded = load_spec_file(p);
+    EXPECT_TRUE(loaded.warnings.empty()) << rel << ": " << loaded.warnings.front().str();
+  }
+}
+
+TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
+  // The inline hand's axis warns at its own position inside the task file.
+  const auto loaded = load(R"(kind: task
+name: touch
+units: {length: mm, angle: deg}
+hand:
+  name: inline
+  links: [palm, finger]
+  joints:
+    - {name: knuckle, type: revolute, parent: palm, child: finger, axis: [0, 0, 10], limits: [0, 90]}
+  patches:
+    - {name: finger.tip, link: finger, degree: [1, 1], control_points: [[[0, -5, 0], [0, 5, 0]], [[20, -5, 0], [20, 5, 0]]]}
+object: ../bad_input/support/object.yaml
+contacts:
+  - {hand: finger.tip, object: block.top}
+)");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0].where.file, kVirtual.string());
+  EXPECT_EQ(loaded.warnings[0].where.line, 8);
+  EXPECT_EQ(loaded.warnings[0].where.column, 77);
+}
+
+}  // namespace
