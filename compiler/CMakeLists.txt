@@ -21,3 +21,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/urdf_import.cpp)
   target_include_directories(taskgrasp_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(taskgrasp_urdf PUBLIC taskgrasp::grammar PRIVATE ${urdfdom_LIBRARIES} taskgrasp_warnings)
 endif()
+
+# Mesh IO: its own library, because it is the only user of CGAL (slow to compile, -frounding-math).
+add_library(taskgrasp_mesh src/mesh_io.cpp)
+add_library(taskgrasp::mesh ALIAS taskgrasp_mesh)
+target_include_directories(taskgrasp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(taskgrasp_mesh PRIVATE -O1)  # CGAL costs ~1 GB per TU at -O3; this TU is IO only
+target_link_libraries(taskgrasp_mesh PUBLIC taskgrasp::grammar PRIVATE CGAL::CGAL)

@@ -37,6 +37,7 @@ class CompileStage final : public Stage {
     j["spec_hash"] = t.loaded.content_hash;
     j["contacts"] = t.task().contacts.size();
     j["links"] = t.links;
+    j["mesh_triangles"] = t.mesh_triangles;
     j["original"] = system_summary(t.original);
     j["canonical"] = system_summary(t.canonical);
     ctx.out.write("summary.json", j.dump(2) + "\n");

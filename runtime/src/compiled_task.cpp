@@ -1,5 +1,6 @@
 #include "taskgrasp/runtime/compiled_task.h"
 
+#include "taskgrasp/compiler/mesh_io.h"
 #include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/compiler/transforms.h"
 #include "taskgrasp/compiler/urdf_import.h"
@@ -16,7 +17,7 @@ grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> inc
 }
 
 CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options) {
-  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, {}};
+  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, {}, 0};
   if (!std::holds_alternative<grammar::TaskSpec>(out.loaded.spec))
     throw grammar::SpecError({out.loaded.files.front(), 1, 1},
                              "expected a task document, found kind '" + grammar::kind_of(out.loaded.spec) + "'");
@@ -28,6 +29,17 @@ CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar:
     auto it = solve->parameters.find("eliminate_positions");
     co.eliminate_positions = it != solve->parameters.end() && (it->second == "true" || it->second == "yes" || it->second == "on");
   }
+  // Every collision mesh must be readable now, not when a later stage first needs it.
+  auto check_meshes = [&](const std::vector<grammar::GeometrySpec>& geometry) {
+    for (const auto& g : geometry)
+      if (g.shape == grammar::GeometrySpec::Shape::kMesh) {
+        const auto mesh = compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where);
+        out.mesh_triangles += static_cast<int>(mesh.triangles.size());
+      }
+  };
+  check_meshes(task.hand.collision);
+  check_meshes(task.object.collision);
+  if (task.scene) check_meshes(task.scene->obstacles);
   compiler::CompiledSystem built = compiler::build_system(task, co);
   out.links = built.links;
   out.original = co.eliminate_positions ? compiler::eliminate_positions(built.system) : std::move(built.system);

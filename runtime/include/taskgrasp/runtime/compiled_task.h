@@ -19,6 +19,7 @@ struct CompiledTask {
   compiler::System canonical;
   std::string planner_yaml;
   std::vector<std::string> links;  ///< hand links in the system
+  int mesh_triangles = 0;          ///< triangles in all collision meshes (each one was read)
 };
 
 /// Loading options with the URDF importer wired in.
