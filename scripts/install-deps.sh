@@ -12,7 +12,7 @@ PACKAGES=(
   liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libqhull-dev
-  libssl-dev
+  libssl-dev python3 python3-jsonschema python3-yaml
   clang libclang-rt-14-dev
 )
 

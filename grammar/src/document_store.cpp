@@ -4,6 +4,7 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -65,10 +66,24 @@ long node_count(const Value& v) {
   return n;
 }
 
+struct Scope;
+void substitute(Value& v, Scope& scope);
+
+bool contains_template(const Value& v) {
+  if (v.is_scalar()) return v.text.find("${") != std::string::npos;
+  for (const auto& item : v.items)
+    if (contains_template(item)) return true;
+  for (const auto& e : v.entries)
+    if (contains_template(e.value)) return true;
+  return false;
+}
+
 struct Scope {
   const Value* parameters = nullptr;  // map
   std::vector<std::pair<std::string, double>> loop;
-  long expanded = 0;  // nodes created by expansion so far
+  long expanded = 0;                  // nodes created by expansion so far
+  std::vector<std::string> resolving;  // parameters whose own templates are being expanded
+  std::map<std::string, Value> resolved_cache;  // expanded parameter values (parameters never change)
 
   void charge(long nodes, const SourceLocation& where) {
     expanded += nodes;
@@ -96,10 +111,38 @@ struct Scope {
       start = dot + 1;
     }
   }
-  std::optional<double> number(const std::string& name) const {
+  /// The parameter at `path` (not a loop variable) with the templates in its own value expanded:
+  /// defaults and `with:` arguments may be expressions of other parameters. Errors in them are
+  /// reported where they were written; `use` is where the parameter is used, for cycles.
+  std::optional<Value> resolved(const std::string& path, const SourceLocation& use) {
+    if (is_loop(path)) return std::nullopt;
+    const Value* p = find_value(path);
+    if (!p) return std::nullopt;
+    if (!contains_template(*p)) return *p;
+    // Memoised: a chain of parameters each using the previous one twice would otherwise take
+    // exponential time.
+    if (const auto hit = resolved_cache.find(path); hit != resolved_cache.end()) return hit->second;
+    if (const auto it = std::find(resolving.begin(), resolving.end(), path); it != resolving.end()) {
+      std::string cycle;
+      for (auto c = it; c != resolving.end(); ++c) cycle += *c + " -> ";
+      throw SpecError(use, "parameter '" + path + "' is defined in terms of itself (" + cycle + path + ")");
+    }
+    if (resolving.size() > 64) throw SpecError(use, "parameters refer to each other too deeply");
+    Value copy = *p;
+    // A parameter's value sees the parameters, not the loop variables around the place of use.
+    std::vector<std::pair<std::string, double>> outer_loop;
+    outer_loop.swap(loop);
+    resolving.push_back(path);
+    substitute(copy, *this);
+    resolving.pop_back();
+    loop.swap(outer_loop);
+    resolved_cache.emplace(path, copy);
+    return copy;
+  }
+  std::optional<double> number(const std::string& name, const SourceLocation& use) {
     for (auto it = loop.rbegin(); it != loop.rend(); ++it)
       if (it->first == name) return it->second;
-    const Value* v = find_value(name);
+    const auto v = resolved(name, use);
     if (!v || !v->is_scalar()) return std::nullopt;
     return parse_number(v->text);
   }
@@ -115,18 +158,16 @@ bool is_identifier_path(std::string_view s) {
 void substitute(Value& v, Scope& scope);
 
 void substitute_scalar(Value& v, Scope& scope) {
-  const std::string& t = v.text;
+  const std::string t = v.text;  // a copy: v may be replaced below
   if (t.find("${") == std::string::npos) return;
   // Whole-value reference to a structured parameter.
   if (t.size() > 3 && t.rfind("${", 0) == 0 && t.back() == '}' && t.find("${", 2) == std::string::npos) {
     const std::string inner = t.substr(2, t.size() - 3);
     if (is_identifier_path(inner)) {
-      bool is_loop = false;
-      for (const auto& l : scope.loop) is_loop |= l.first == inner;
-      const Value* p = is_loop ? nullptr : scope.find_value(inner);
+      auto p = scope.resolved(inner, v.where);
       if (p && !p->is_scalar()) {
         scope.charge(node_count(*p), v.where);
-        v = *p;
+        v = std::move(*p);
         return;
       }
     }
@@ -143,18 +184,16 @@ void substitute_scalar(Value& v, Scope& scope) {
     const std::size_t close = t.find('}', open + 2);
     if (close == std::string::npos) throw SpecError(v.where, "unterminated '${' in '" + t + "'");
     const std::string expr = t.substr(open + 2, close - open - 2);
-    const Value* p = is_identifier_path(expr) ? scope.find_value(expr) : nullptr;
-    bool is_loop = false;
-    for (const auto& l : scope.loop) is_loop |= l.first == expr;
-    if (!is_loop && p && p->is_scalar() && !parse_number(p->text)) {
+    const auto p = is_identifier_path(expr) ? scope.resolved(expr, v.where) : std::nullopt;
+    if (p && p->is_scalar() && !parse_number(p->text)) {
       out += p->text;  // a name-valued parameter
     } else {
-      if (!is_loop && p && !p->is_scalar())
+      if (p && !p->is_scalar())
         throw SpecError(v.where, "parameter '" + expr + "' is " + p->kind_name() + ", not a number");
       const auto lookup = [&](const std::string& n) -> std::optional<double> {
-        if (auto x = scope.number(n)) return x;
+        if (auto x = scope.number(n, v.where)) return x;
         // Exists, but is not a number: say so rather than "unknown parameter".
-        if (const Value* q = scope.is_loop(n) ? nullptr : scope.find_value(n))
+        if (const auto q = scope.resolved(n, v.where))
           throw SpecError(v.where, "in expression '${" + expr + "}': parameter '" + n + "' is " +
                                        (q->is_scalar() ? "'" + q->text + "'" : std::string(q->kind_name())) +
                                        ", not a number");
@@ -340,25 +379,41 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   throw SpecError(where, msg + file_hint(ref, tried));
 }
 
-void DocumentStore::rethrow_with_chain(const SpecError& e) const {
-  if (!e.chain().empty() || chain_.empty()) throw e;
-  throw SpecError(e.where(), e.message(), chain_);
+void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const {
+  if (!e.chain().empty()) throw e;
+  IncludeChain chain = chain_;
+  // An error in a document that doc_file inherits from (its values were merged into doc_file's):
+  // add the `use:` lines from doc_file down to the error's file.
+  IncludeChain inherited;
+  for (std::string at = doc_file; at != e.where().file;) {
+    const auto it = base_of_.find(at);
+    if (it == base_of_.end() || inherited.size() > base_of_.size()) {
+      inherited.clear();  // not reached through inheritance (e.g. an override written elsewhere)
+      break;
+    }
+    inherited.push_back(it->second.second);
+    at = it->second.first;
+  }
+  chain.insert(chain.end(), inherited.begin(), inherited.end());
+  if (chain.empty()) throw e;
+  throw SpecError(e.where(), e.message(), chain);
 }
 
-void DocumentStore::within(const SourceLocation& use_site, const std::function<void()>& fn) {
-  chain_.push_back(use_site);
+void DocumentStore::within(const SourceLocation& use_site, const std::string& doc_file, const std::function<void()>& fn) {
+  const bool push = !use_site.file.empty();
+  if (push) chain_.push_back(use_site);
   try {
     fn();
   } catch (const SpecError& e) {
     const auto saved = e;
     try {
-      rethrow_with_chain(saved);
+      rethrow_with_chain(saved, doc_file);
     } catch (...) {
-      chain_.pop_back();
+      if (push) chain_.pop_back();
       throw;
     }
   }
-  chain_.pop_back();
+  if (push) chain_.pop_back();
 }
 
 Value DocumentStore::raw(const fs::path& path, std::string_view text, Value* with_out) {
@@ -382,6 +437,7 @@ Value DocumentStore::raw(const fs::path& path, std::string_view text, Value* wit
   const fs::path base_path = resolve(use_text, file, use_where);
   Value base_with;
   Value base = raw_file(base_path, use_where, &base_with);
+  base_of_[file] = {base_path.string(), use_where};
   const Units& base_units = units_[base_path.string()];
   if (units.to_mm == 0.0) units.to_mm = base_units.to_mm;
   if (units.to_rad == 0.0) units.to_rad = base_units.to_rad;
@@ -433,7 +489,7 @@ Value DocumentStore::raw_file(const fs::path& path, const SourceLocation& use_si
     const auto saved = e;
     open_.pop_back();
     try {
-      rethrow_with_chain(saved);
+      rethrow_with_chain(saved, file);
     } catch (...) {
       if (!use_site.file.empty()) chain_.pop_back();
       throw;
@@ -467,7 +523,8 @@ Value DocumentStore::finish(Value tree, const Value* with, const SourceLocation&
   }
   (void)use_site;
   tree.erase("parameters");
-  Scope scope{&params, {}};
+  Scope scope;
+  scope.parameters = &params;
   substitute(tree, scope);
   return tree;
 }
@@ -481,7 +538,7 @@ Value DocumentStore::load(const fs::path& path, const Value* with, const SourceL
   } catch (const SpecError& e) {
     const auto saved = e;
     try {
-      rethrow_with_chain(saved);
+      rethrow_with_chain(saved, path.string());
     } catch (...) {
       if (!use_site.file.empty()) chain_.pop_back();
       throw;
@@ -502,7 +559,9 @@ Value DocumentStore::load_text(std::string_view text, const fs::path& virtual_pa
     throw;
   }
   open_.pop_back();
-  return finish(std::move(tree), nullptr, {});
+  Value out;
+  within({}, file, [&] { out = finish(std::move(tree), nullptr, {}); });
+  return out;
 }
 
 const Units& DocumentStore::units(const std::string& file) const {

@@ -38,8 +38,10 @@ class DocumentStore {
   /// The same for in-memory text standing for `virtual_path`.
   Value load_text(std::string_view text, const std::filesystem::path& virtual_path);
 
-  /// Runs `fn` as if inside the document referenced at `use_site`, so errors carry the chain.
-  void within(const SourceLocation& use_site, const std::function<void()>& fn);
+  /// Runs `fn` as if inside the document `doc_file`, referenced at `use_site` (no file: the top
+  /// document), so errors carry the chain - including the `use:` lines through which `doc_file`
+  /// inherits from the file an error is in.
+  void within(const SourceLocation& use_site, const std::string& doc_file, const std::function<void()>& fn);
 
   const Units& units(const std::string& file) const;
   /// Replaces the units of `file`: for a document written inline in it (`hand: {units: ...}`),
@@ -53,7 +55,7 @@ class DocumentStore {
   Value raw(const std::filesystem::path& path, std::string_view text, Value* with_out);
   Value raw_file(const std::filesystem::path& path, const SourceLocation& use_site, Value* with_out);
   Value finish(Value tree, const Value* with, const SourceLocation& use_site);
-  [[noreturn]] void rethrow_with_chain(const SpecError& e) const;
+  [[noreturn]] void rethrow_with_chain(const SpecError& e, const std::string& doc_file) const;
 
   const LoadOptions& options_;
   std::map<std::string, Units> units_;
@@ -61,6 +63,7 @@ class DocumentStore {
   std::string hashed_;  // concatenated contents, hashed on demand
   std::vector<std::string> open_;      // files being resolved (cycle detection)
   std::vector<SourceLocation> chain_;  // use sites leading to the current file
+  std::map<std::string, std::pair<std::string, SourceLocation>> base_of_;  // file -> (its `use:` base, where)
 };
 
 /// Deep merge of `over` into `base` (maps by key, named lists by name, else replace).

@@ -541,7 +541,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   }
   using Result = decltype(reader(doc, ctx));
   Result out;
-  ctx.store.within(path->where, [&] {
+  ctx.store.within(path->where, file.string(), [&] {
     expect_kind(doc, kind);
     out = reader(doc, ctx);
   });
@@ -712,9 +712,11 @@ Spec read_document(const Value& doc, ReadContext& ctx) {
   return read_task(doc, ctx);
 }
 
-LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc) {
+LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, const std::string& file) {
   ReadContext ctx{store, sink};
-  LoadedSpec out{read_document(doc, ctx), store.content_hash(), store.files(), sink.diagnostics()};
+  std::optional<Spec> spec;
+  store.within({}, file, [&] { spec = read_document(doc, ctx); });
+  LoadedSpec out{std::move(*spec), store.content_hash(), store.files(), sink.diagnostics()};
   return out;
 }
 
@@ -728,14 +730,14 @@ LoadedSpec load_spec_file(const std::filesystem::path& path, const LoadOptions& 
   const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
   if (ec || !std::filesystem::is_regular_file(abs, ec)) throw SpecError({path.string(), 0, 0}, "no such file");
   const Value doc = store.load(abs, nullptr, {});
-  return detail::finish(store, sink, doc);
+  return detail::finish(store, sink, doc, abs.string());
 }
 
 LoadedSpec load_spec_text(std::string_view text, const std::filesystem::path& virtual_path, const LoadOptions& options) {
   detail::DocumentStore store(options);
   DiagnosticSink sink;
   const Value doc = store.load_text(text, virtual_path);
-  return detail::finish(store, sink, doc);
+  return detail::finish(store, sink, doc, virtual_path.string());
 }
 
 }  // namespace taskgrasp::grammar

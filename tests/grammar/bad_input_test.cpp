@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct Case {
   int column = 0;
   std::string message;     // with {dir} replaced
 };
+
+// For test names and messages: the case's file, not the bytes of the struct.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
@@ -142,6 +146,15 @@ TEST(BadInputCorpus, IncludedErrorsCarryTheIncludeChain) {
     EXPECT_TRUE(ends_with(e.chain()[0].file, "/include_cycle_a.yaml"));
     EXPECT_EQ(e.chain()[0].line, 2);
     EXPECT_NE(e.report().find("\n  included from " + e.chain()[0].str()), std::string::npos) << e.report();
+  }
+  // An error in a base document names the `use:` that inherited it.
+  try {
+    load_spec_file(corpus_dir() / "inherited_error_chain.yaml");
+    FAIL();
+  } catch (const SpecError& e) {
+    EXPECT_TRUE(ends_with(e.where().file, "/support/param_hand.yaml"));
+    ASSERT_EQ(e.chain().size(), 1u) << e.report();
+    EXPECT_EQ(e.chain()[0], (taskgrasp::grammar::SourceLocation{(corpus_dir() / "inherited_error_chain.yaml").string(), 3, 6}));
   }
 }
 

@@ -166,7 +166,7 @@ hand:
   units: {length: cm}
   links: [palm, finger]
   joints:
-    - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 5], axis: [0, 1, 0], limits: [0, "90 deg"]}
+    - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 5], axis: [0, 1, 0], limits: ["0 deg", "90 deg"]}
   patches:
     - {name: tip, link: finger, degree: [1, 1], control_points: [[[0, -1, 0], [0, 1, 0]], [[2, -1, 0], [2, 1, 0]]]}
 object: object.yaml
@@ -335,6 +335,14 @@ TEST_F(Loader, TemplateArithmetic) {
   EXPECT_DOUBLE_EQ(point_x(*this, p, "${a / 10} m"), 300);
 }
 
+TEST_F(Loader, ParameterValuesMayUseOtherParameters) {
+  const std::string p = "{a: 3, b: \"${a * 2}\", c: \"${b + a}\", tip: \"${name}.tip\", name: index}";
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${c}"), 9);
+  EXPECT_DOUBLE_EQ(point_x(*this, p, "${b * c}"), 54);
+  const auto t = text_as<HandSpec>("kind: hand\nname: \"${tip}\"\nparameters: " + p + "\nlinks: [palm]\n");
+  EXPECT_EQ(t.name, "index.tip");
+}
+
 TEST_F(Loader, NameValuedParametersAreSubstitutedAsText) {
   write("object.yaml", R"(kind: object
 name: block
@@ -395,9 +403,16 @@ links:
   - {for: {i: [1, 2], j: [1, "${n}"]}, item: "l${i}_${j}"}
   - {for: {k: {values: [5, 7]}}, item: {name: "v${k * 2}"}}
   - last
+joints:
+  - {for: {i: [1, 2], j: [1, "${n}"]}, item: {name: "j${i}_${j}", type: fixed, parent: palm, child: "l${i}_${j}"}}
+  - {for: {k: {values: [5, 7]}}, item: {name: "jv${k}", type: fixed, parent: palm, child: "v${2 * k}"}}
+  - {name: jlast, type: fixed, parent: palm, child: last}
 )");
   EXPECT_EQ(link_names(h), (std::vector<std::string>{"palm", "l1_1", "l1_2", "l1_3", "l2_1", "l2_2", "l2_3", "v10",
                                                       "v14", "last"}));
+  ASSERT_EQ(h.joints.size(), 9u);
+  EXPECT_EQ(h.joints[3].name, "j2_1");
+  EXPECT_EQ(h.joints[7].name, "jv7");
 }
 
 TEST_F(Loader, ForItemsNestAndLoopVariablesShadowParameters) {
@@ -439,12 +454,13 @@ patches:
     FAIL() << "expected an error";
   } catch (const SpecError& e) {
     EXPECT_EQ(e.where().file, (dir_ / "hands/base.yaml").string());
-    EXPECT_EQ(e.where().line, 6);
+    EXPECT_EQ(e.where().line, 8);
+    EXPECT_EQ(e.where().column, 23);
     EXPECT_EQ(e.message(), "patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)");
     ASSERT_EQ(e.chain().size(), 2u);
     const std::string base = (dir_ / "hands/base.yaml").string(), derived = (dir_ / "hands/derived.yaml").string(),
                       task = (dir_ / "tasks/t.yaml").string();
-    EXPECT_EQ(e.report(), base + ":6:40: error: patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
+    EXPECT_EQ(e.report(), base + ":8:23: error: patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
                               "  included from " + derived + ":1:6\n" +  //
                               "  included from " + task + ":3:7");
   }
@@ -460,6 +476,7 @@ TEST_F(Loader, ErrorsInTemplateArgumentsPointAtTheArgument) {
     // The argument is substituted where it is used, but reported where it was written.
     EXPECT_EQ(e.where().file, (dir_ / "derived.yaml").string()) << e.report();
     EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 23);
     EXPECT_EQ(e.message(), "in expression '${1 / 0}': division by zero");
   }
 }

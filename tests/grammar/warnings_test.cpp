@@ -133,7 +133,7 @@ contacts:
   ASSERT_EQ(loaded.warnings.size(), 1u);
   EXPECT_EQ(loaded.warnings[0].where.file, kVirtual.string());
   EXPECT_EQ(loaded.warnings[0].where.line, 8);
-  EXPECT_EQ(loaded.warnings[0].where.column, 77);
+  EXPECT_EQ(loaded.warnings[0].where.column, 74);
 }
 
 }  // namespace
