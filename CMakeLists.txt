@@ -31,6 +31,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)  # only mesh IO uses CGAL
 find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)
 

@@ -317,16 +317,18 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
       if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' (first at " + pos->second.str() + ")");
     }
   }
+  std::set<std::string> connected{h.root};  // links known to reach the root: each walk stops there
   for (const auto& l : h.links) {
     // Walk to the root; a cycle or a dangling link never gets there.
     std::string at = l.name;
     std::set<std::string> visited;
-    while (at != h.root) {
+    while (!connected.count(at)) {
       if (!visited.insert(at).second) throw SpecError(l.where, "link '" + l.name + "' is in a kinematic cycle");
       auto it = parent_of.find(at);
       if (it == parent_of.end()) throw SpecError(l.where, "link '" + l.name + "' is not connected to the root '" + h.root + "'");
       at = it->second->parent;
     }
+    connected.insert(visited.begin(), visited.end());
   }
   std::vector<std::string> angle_names;
   for (const auto& [n, w] : angle_seen) angle_names.push_back(n);

@@ -103,6 +103,27 @@ def location(text, path):
     return node.start_mark.line + 1, node.start_mark.column + 1
 
 
+def leaves(err):
+    """The specific errors under an anyOf/oneOf failure: follow the alternative that got furthest
+    into the document (deepest errors, then not just a type mismatch, then fewest), so a bad value inside a list item is
+    reported as that value rather than as "the list is not valid under any of the schemas"."""
+    if not err.context:
+        return [err]
+    branches = {}
+    for c in err.context:
+        branches.setdefault(c.relative_schema_path[0] if c.relative_schema_path else None, []).append(c)
+    def score(errs):
+        # A branch that fails only on the value's type (or pattern) is a different kind of
+        # value altogether, the least likely to be what the author meant.
+        meant = any(e.validator not in ("type", "pattern", "const", "enum") for e in errs)
+        return (max(len(e.absolute_path) for e in errs), meant, -len(errs))
+    best = max(branches.values(), key=score)
+    out = []
+    for c in best:
+        out += leaves(c)
+    return out
+
+
 def errors_of(validator, path):
     """The schema errors of one file, as 'file:line:col: message' strings."""
     text = path.read_text(encoding="utf-8")
@@ -113,13 +134,14 @@ def errors_of(validator, path):
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
         return [f"{path}:{line}:{col}: YAML syntax: {e}"]
     out = []
-    for err in sorted(validator.iter_errors(doc), key=lambda e: list(map(str, e.absolute_path))):
-        # anyOf/oneOf failures: report the most specific sub-error (jsonschema's best_match).
-        best = jsonschema.exceptions.best_match([err]) or err
-        line, col = location(text, list(best.absolute_path))
-        where = "/".join(map(str, best.absolute_path)) or "(document)"
-        out.append(f"{path}:{line}:{col}: {where}: {best.message[:300]}")
-    return out
+    for err in validator.iter_errors(doc):
+        for leaf in leaves(err):
+            line, col = location(text, list(leaf.absolute_path))
+            where = "/".join(map(str, leaf.absolute_path)) or "(document)"
+            msg = f"{path}:{line}:{col}: {where}: {leaf.message[:300]}"
+            if msg not in out:
+                out.append(msg)
+    return sorted(out, key=lambda m: [int(x) if x.isdigit() else 0 for x in m[len(str(path)) + 1:].split(":")[:2]])
 
 
 def main():
