@@ -20,7 +20,7 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*cla
   rm -rf "$build"
 fi
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DTASKGRASP_FUZZ=ON -DTASKGRASP_BENCH=OFF >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DTASKGRASP_FUZZ=ON -DTASKGRASP_BENCH=OFF >/dev/null
 ninja -C "$build" spec_fuzzer
 
 fuzzer="$build/bin/spec_fuzzer"

@@ -44,11 +44,11 @@ std::string hint(const std::string& word, const std::vector<std::string>& names)
 
 Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::string& what) {
   Eigen::Vector3d a = read_vector(v, what);
-  const double n = a.norm();
+  const double n = a.stableNorm();  // no overflow for [1e300, 1e300, 0]
   if (!(n > 1e-12)) throw SpecError(v.where, what + " has zero length");
   if (std::abs(n - 1.0) > 1e-9) {
     ctx.sink.warn(v.where, what + " is not a unit vector (length " + format_number(n) + "); normalised");
-    a /= n;
+    a = a.stableNormalized();
   }
   return a;
 }

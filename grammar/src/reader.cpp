@@ -72,7 +72,8 @@ std::pair<double, std::string> split_quantity(const Value& v, const std::string&
 }
 }  // namespace
 
-double read_length(const Value& v, const ReadContext& ctx, const std::string& what) {
+namespace {
+double length_in_mm(const Value& v, const ReadContext& ctx, const std::string& what) {
   auto [x, unit] = split_quantity(v, what);
   if (unit.empty()) {
     const double f = ctx.store.units(v.where.file).to_mm;
@@ -87,7 +88,7 @@ double read_length(const Value& v, const ReadContext& ctx, const std::string& wh
   throw SpecError(v.where, "unknown length unit '" + unit + "' in " + what + " (use mm, cm or m)");
 }
 
-double read_angle(const Value& v, const ReadContext& ctx, const std::string& what) {
+double angle_in_rad(const Value& v, const ReadContext& ctx, const std::string& what) {
   auto [x, unit] = split_quantity(v, what);
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (unit.empty()) {
@@ -100,6 +101,21 @@ double read_angle(const Value& v, const ReadContext& ctx, const std::string& wha
   if (unit == "deg") return x * kDeg;
   if (unit == "rad") return x;
   throw SpecError(v.where, "unknown angle unit '" + unit + "' in " + what + " (use deg or rad)");
+}
+
+// 1e306 m is a number, but not in millimetres: inf would only fail later, and obscurely.
+double finite(double x, const Value& v, const std::string& what) {
+  if (!std::isfinite(x)) throw SpecError(v.where, what + " '" + v.text + "' is too large");
+  return x;
+}
+}  // namespace
+
+double read_length(const Value& v, const ReadContext& ctx, const std::string& what) {
+  return finite(length_in_mm(v, ctx, what), v, what);
+}
+
+double read_angle(const Value& v, const ReadContext& ctx, const std::string& what) {
+  return finite(angle_in_rad(v, ctx, what), v, what);
 }
 
 const Value& require_sequence(const Value& v, const std::string& what) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -67,6 +68,14 @@ TEST(Warnings, EachNonUnitVectorWarnsOnceInOrder) {
   const auto& j = std::get<HandSpec>(loaded.spec).joints[0];
   EXPECT_NEAR((j.axis_parent - Eigen::Vector3d(0.6, 0, 0.8)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((j.axis_child - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-15);
+}
+
+TEST(Warnings, HugeAxesAreNormalisedWithoutOverflow) {
+  const auto loaded = load(kHandHead + R"(  - {name: knuckle, type: revolute, parent: palm, child: finger, axis: [0, 1e300, 1e300], limits: [0, 90]}
+)");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  const auto& j = std::get<HandSpec>(loaded.spec).joints[0];
+  EXPECT_NEAR((j.axis_parent - Eigen::Vector3d(0, std::sqrt(0.5), std::sqrt(0.5))).norm(), 0.0, 1e-15);
 }
 
 TEST(Warnings, NonUnitReferenceAxesAreNormalised) {
