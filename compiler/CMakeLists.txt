@@ -1,6 +1,7 @@
 # taskgrasp::compiler — spec -> equation-system IR (thesis ch.3) and planner configuration.
 add_library(taskgrasp_compiler
   src/compile_task.cpp
+  src/configuration.cpp
   src/ir_diff.cpp
   src/ir_text.cpp
   src/kinematics.cpp

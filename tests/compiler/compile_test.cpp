@@ -151,3 +151,28 @@ TEST(Compile, UrdfAndYamlHandsCompileToTheSameEquations) {
 
 }  // namespace
 }  // namespace taskgrasp
+
+#include "taskgrasp/compiler/configuration.h"
+
+namespace taskgrasp {
+namespace {
+
+TEST(Configuration, RecoversAnglesObjectPoseAndParametersFromAPoint) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  for (unsigned seed = 200; seed < 220; ++seed) {
+    compiler::Configuration cfg;
+    const auto task = testing::planted_task(hand, kAllTips, compiler::random_angles(hand, seed), cfg);
+    const auto built = compiler::build_system(task, {}, &cfg);
+    const auto back = compiler::configuration_from_point(task, built.system, *built.point);
+    for (const auto& [name, q] : cfg.angles) EXPECT_NEAR(back.angles.at(name), q, 1e-9) << name;
+    EXPECT_LT((back.object_position_mm - cfg.object_position_mm).norm(), 1e-9);
+    // The same from the eliminated system (object position from the first contact).
+    const auto elim = compiler::eliminate_positions(built.system);
+    const auto xe = compiler::extend_point(built.system, *built.point, elim);
+    const auto back2 = compiler::configuration_from_point(task, elim, xe);
+    EXPECT_LT((back2.object_position_mm - cfg.object_position_mm).norm(), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace taskgrasp

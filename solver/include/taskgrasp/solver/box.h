@@ -1,0 +1,69 @@
+// Boxes over the canonical variables and the contractor interface of the solve stage.
+//
+// The branch-and-prune solver of thesis §3.3.2 (after ibex's composition of contractors,
+// bisectors and buffers): a Box is one interval per canonical variable; a Contractor shrinks a
+// box without ever discarding a solution of the canonical system inside it (rigour: every bound
+// it computes is rounded outwards); the solver splits boxes contractors cannot shrink enough.
+#pragma once
+
+#include "taskgrasp/compiler/system.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::solver {
+
+using compiler::Interval;
+
+/// The next double below / above x (outward rounding of a computed bound).
+inline double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
+inline double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+
+struct Box {
+  std::vector<Interval> x;
+
+  static Box initial(const compiler::System& s) {
+    Box b;
+    for (const auto& v : s.variables) b.x.push_back(v.range);
+    return b;
+  }
+  std::size_t size() const { return x.size(); }
+  bool is_empty() const {
+    for (const auto& i : x)
+      if (!(i.lo <= i.hi)) return true;
+    return false;
+  }
+  double max_width() const {
+    double w = 0;
+    for (const auto& i : x) w = std::max(w, i.hi - i.lo);
+    return w;
+  }
+  std::vector<double> midpoint() const {
+    std::vector<double> m;
+    for (const auto& i : x) m.push_back(0.5 * (i.lo + i.hi));
+    return m;
+  }
+  bool contains(const std::vector<double>& p) const {
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (!(x[k].lo <= p[k] && p[k] <= x[k].hi)) return false;
+    return true;
+  }
+};
+
+enum class Contraction {
+  kUnchanged,   ///< nothing could be removed
+  kContracted,  ///< some bounds moved
+  kEmpty,       ///< proven: no solution of the system in the box
+};
+
+/// Shrinks boxes of one canonical system; must never remove a solution (outward rounding).
+class Contractor {
+ public:
+  virtual ~Contractor() = default;
+  virtual std::string name() const = 0;
+  virtual Contraction contract(Box& box) = 0;
+};
+
+}  // namespace taskgrasp::solver
