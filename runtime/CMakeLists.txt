@@ -2,6 +2,7 @@
 add_library(taskgrasp_runtime
   src/compile_stage.cpp
   src/compiled_task.cpp
+  src/grasp_artefact.cpp
   src/pipeline.cpp
   src/run_directory.cpp
 )

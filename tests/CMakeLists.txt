@@ -23,3 +23,7 @@ target_include_directories(urdf_import_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIR
 target_link_libraries(urdf_import_test PRIVATE taskgrasp::urdf ${urdfdom_LIBRARIES} GTest::gtest_main taskgrasp_warnings)
 target_compile_definitions(urdf_import_test PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)
+
+add_executable(runtime_tests runtime/grasp_artefact_test.cpp)
+target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,41 @@
+// grasp.json: the solve stage's artefact (schema: grammar/schema/grasp.schema.json).
+//
+// Everything is derived from the configuration alone (joint angles, object pose, contact
+// parameters) by forward kinematics and the patches, independently of the solver's variables:
+// the residuals it reports are those of the original equations re-evaluated at that
+// configuration, and the joint limits are checked on the angles themselves.
+#pragma once
+
+#include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/grammar/spec.h"
+
+#include <map>
+#include <string>
+
+namespace taskgrasp::runtime {
+
+struct GraspCheck {
+  double max_residual = 0.0;       ///< original equations at the configuration
+  double max_gap_mm = 0.0;         ///< contact point distance
+  double max_misalignment = 0.0;   ///< 1 + m.n of the unit normals (0 when opposite)
+  double max_limit_violation = 0.0;  ///< radians outside the joint limits
+  bool ok(double tolerance = 1e-6) const {
+    return max_residual <= tolerance && max_gap_mm <= tolerance && max_misalignment <= tolerance && max_limit_violation <= 0.0;
+  }
+};
+
+/// Re-verifies a configuration on the task's original equations and geometry.
+GraspCheck check_grasp(const grammar::TaskSpec& task, const compiler::Configuration& config);
+
+struct GraspReport {
+  std::string status;  ///< "feasible", "infeasible" or "limit"
+  const compiler::Configuration* config = nullptr;  ///< null unless feasible
+  std::string certificate;  ///< e.g. "krawczyk", "residual", "none"
+  std::string certificate_detail;
+  std::map<std::string, double> stats;
+};
+
+/// The artefact text (stable key order, shortest round-trip numbers).
+std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& report);
+
+}  // namespace taskgrasp::runtime

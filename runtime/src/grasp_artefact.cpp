@@ -1,0 +1,129 @@
+#include "taskgrasp/runtime/grasp_artefact.h"
+
+#include "taskgrasp/compiler/kinematics.h"
+#include "taskgrasp/compiler/transforms.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace taskgrasp::runtime {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json mat(const Eigen::Matrix3d& r) {
+  json rows = json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(json::array({r(i, 0), r(i, 1), r(i, 2)}));
+  return rows;
+}
+json pose(const Eigen::Matrix3d& r, const Eigen::Vector3d& p) { return json{{"position", vec(p)}, {"rotation", mat(r)}}; }
+
+const grammar::PatchSpec& find_patch(const std::vector<grammar::PatchSpec>& ps, const std::string& n) {
+  for (const auto& p : ps)
+    if (p.name == n) return p;
+  throw std::logic_error("unknown patch " + n);
+}
+
+struct ContactGeometry {
+  Eigen::Vector3d point_hand, point_object, normal_hand, normal_object;
+};
+
+ContactGeometry contact_geometry(const grammar::TaskSpec& task, const compiler::Configuration& cfg,
+                                 const std::map<std::string, compiler::LinkPose>& poses, const grammar::ContactSpec& c) {
+  const auto& hp = find_patch(task.hand.patches, c.hand_patch);
+  const auto& op = find_patch(task.object.patches, c.object_patch);
+  const auto prm = cfg.contact_params.at(c.name());
+  const auto& lk = poses.at(hp.link);
+  const auto opatch = op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi);
+  ContactGeometry g;
+  g.point_hand = lk.position_mm + lk.rotation * hp.patch.evaluate(prm[0], prm[1]);
+  g.point_object = cfg.object_position_mm + cfg.object_rotation * opatch.evaluate(prm[2], prm[3]);
+  g.normal_hand = hp.patch.is_surface() ? Eigen::Vector3d(lk.rotation * hp.patch.normal(prm[0], prm[1]).normalized()) : Eigen::Vector3d::Zero();
+  g.normal_object = opatch.is_surface() ? Eigen::Vector3d(cfg.object_rotation * opatch.normal(prm[2], prm[3]).normalized()) : Eigen::Vector3d::Zero();
+  return g;
+}
+
+}  // namespace
+
+GraspCheck check_grasp(const grammar::TaskSpec& task, const compiler::Configuration& cfg) {
+  GraspCheck out;
+  const auto built = compiler::build_system(task, {}, &cfg);
+  out.max_residual = compiler::max_residual(built.system, *built.point);
+  const auto poses = compiler::forward_kinematics(task.hand, cfg.angles);
+  for (const auto& c : task.contacts) {
+    const auto g = contact_geometry(task, cfg, poses, c);
+    out.max_gap_mm = std::max(out.max_gap_mm, (g.point_hand - g.point_object).norm());
+    if (g.normal_hand.norm() > 0 && g.normal_object.norm() > 0)
+      out.max_misalignment = std::max(out.max_misalignment, 1.0 + g.normal_hand.dot(g.normal_object));
+  }
+  for (const auto& j : task.hand.joints)
+    for (const auto& a : j.angles) {
+      if (!a.limited) continue;
+      const double q = cfg.angles.count(a.name) ? cfg.angles.at(a.name) : 0.0;
+      out.max_limit_violation = std::max({out.max_limit_violation, a.limits.lo - q, q - a.limits.hi});
+    }
+  return out;
+}
+
+std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
+  json j;
+  j["status"] = r.status;
+  j["task"] = task.name;
+  if (r.config) {
+    const auto& cfg = *r.config;
+    json joints = json::object();
+    for (const auto& n : compiler::angle_names(task.hand)) joints[n] = cfg.angles.count(n) ? cfg.angles.at(n) : 0.0;
+    j["joints"] = joints;
+    const auto poses = compiler::forward_kinematics(task.hand, cfg.angles);
+    json links = json::object();
+    for (const auto& l : task.hand.links) links[l.name] = pose(poses.at(l.name).rotation, poses.at(l.name).position_mm);
+    j["links"] = links;
+    j["object_pose"] = pose(cfg.object_rotation, cfg.object_position_mm);
+    json contacts = json::array();
+    for (const auto& c : task.contacts) {
+      const auto g = contact_geometry(task, cfg, poses, c);
+      const auto prm = cfg.contact_params.at(c.name());
+      contacts.push_back({{"hand_patch", c.hand_patch},
+                          {"object_patch", c.object_patch},
+                          {"hand_params", json::array({prm[0], prm[1]})},
+                          {"object_params", json::array({prm[2], prm[3]})},
+                          {"point", vec(0.5 * (g.point_hand + g.point_object))},
+                          {"hand_normal", vec(g.normal_hand)},
+                          {"object_normal", vec(g.normal_object)},
+                          {"gap", (g.point_hand - g.point_object).norm()},
+                          {"misalignment", g.normal_hand.norm() > 0 && g.normal_object.norm() > 0 ? 1.0 + g.normal_hand.dot(g.normal_object) : 0.0}});
+    }
+    j["contacts"] = contacts;
+    json patches = json::object();
+    auto add_patch = [&](const grammar::PatchSpec& p, const std::string& link, const grammar::BezierPatch& bp) {
+      json grid = json::array();
+      for (int a = 0; a <= bp.degree_u(); ++a) {
+        json row = json::array();
+        for (int b = 0; b <= bp.degree_v(); ++b) row.push_back(vec(bp.control_point(a, b)));
+        grid.push_back(row);
+      }
+      patches[p.name] = {{"link", link}, {"degree", json::array({bp.degree_u(), bp.degree_v()})}, {"control_points", grid}};
+    };
+    for (const auto& c : task.contacts) {
+      const auto& hp = find_patch(task.hand.patches, c.hand_patch);
+      add_patch(hp, hp.link, hp.patch);
+      const auto& op = find_patch(task.object.patches, c.object_patch);
+      add_patch(op, "object", op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi));
+    }
+    j["patches"] = patches;
+    const GraspCheck chk = check_grasp(task, cfg);
+    j["residuals"] = {{"max_equation", chk.max_residual},
+                      {"max_gap_mm", chk.max_gap_mm},
+                      {"max_misalignment", chk.max_misalignment},
+                      {"max_limit_violation_rad", chk.max_limit_violation}};
+  }
+  j["certificate"] = {{"kind", r.certificate}, {"detail", r.certificate_detail}};
+  json stats = json::object();
+  for (const auto& [k, v] : r.stats) stats[k] = v;
+  j["stats"] = stats;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace taskgrasp::runtime
