@@ -39,6 +39,7 @@ add_compile_definitions(TASKGRASP_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(grammar)
 add_subdirectory(compiler)
+add_subdirectory(solver)
 add_subdirectory(runtime)
 
 enable_testing()

@@ -27,3 +27,18 @@ gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)
 add_executable(runtime_tests runtime/grasp_artefact_test.cpp)
 target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(solver_tests
+  solver/branch_and_prune_test.cpp
+  solver/certify_test.cpp
+  solver/interval_test.cpp
+  solver/newton_test.cpp
+  solver/propagation_test.cpp
+)
+target_include_directories(solver_tests PRIVATE solver)
+target_link_libraries(solver_tests PRIVATE taskgrasp_test_support taskgrasp::solver GTest::gtest_main taskgrasp_warnings)
+gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(solver_timing solver/solver_timing.cpp)  # a measurement program, not a test
+target_include_directories(solver_timing PRIVATE solver)
+target_link_libraries(solver_timing PRIVATE taskgrasp_test_support taskgrasp::solver taskgrasp_warnings)
