@@ -32,10 +32,11 @@ add_executable(solver_tests
   solver/branch_and_prune_test.cpp
   solver/certify_test.cpp
   solver/interval_test.cpp
+  solver/lp_contractor_test.cpp
   solver/newton_test.cpp
   solver/propagation_test.cpp
 )
-target_include_directories(solver_tests PRIVATE solver)
+target_include_directories(solver_tests PRIVATE solver ${PROJECT_SOURCE_DIR}/solver/src)  # lp test checks internal polytopes
 target_link_libraries(solver_tests PRIVATE taskgrasp_test_support taskgrasp::solver GTest::gtest_main taskgrasp_warnings)
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
