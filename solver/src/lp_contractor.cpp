@@ -99,6 +99,7 @@ struct LpContractor::Impl {
   std::vector<double> rl, ru;  // row bounds, +-inf
   std::vector<double> cl, cu;  // column bounds (the box, tightened during a pass)
   std::vector<double> y;       // scratch multipliers
+  std::vector<double> clean;   // scratch cleaned duals
 
   ClpSimplex model;
   std::vector<unsigned char> basis;  // saved status (n + m) from the last pass
@@ -232,6 +233,29 @@ struct LpContractor::Impl {
       total.add(min_product(down(d - err), up(d + err), cl[uj], cu[uj]));
     }
     return total.lower();
+  }
+
+  // The bound from the solver's row duals, and from a cleaned copy when they carry junk:
+  // multipliers on basic rows (0 in exact arithmetic) and huge ones, which the primal
+  // simplex's composite objective (infeasibility cost 1e10) can leave behind and whose
+  // cancellation in c - A^T y then costs accuracy. Both bounds are valid; keep the better.
+  double certified_from_duals(int k, double sign) {
+    const double* dual = model.dualRowSolution();
+    double L = certified_lower(dual, k, sign);
+    clean.assign(dual, dual + m);
+    bool changed = false;
+    for (int i = 0; i < m; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (clean[ui] != 0.0 && (model.getRowStatus(i) == ClpSimplex::basic || std::abs(clean[ui]) > 1e8)) {
+        clean[ui] = 0.0;
+        changed = true;
+      }
+    }
+    if (changed) {
+      ++stats.cleaned;
+      L = std::max(L, certified_lower(clean.data(), k, sign));
+    }
+    return L;
   }
 
   // True when ray (or its negation) certifies that the LP has no point.
@@ -371,19 +395,23 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
     rec.float_value = status == 0 ? model.primalColumnSolution()[k] : std::numeric_limits<double>::quiet_NaN();
     if (status != 0) ++stats.failures;
     // Any multipliers give a valid bound; those of an optimal basis give a tight one.
-    double L = certified_lower(model.dualRowSolution(), k, sign);
+    double L = certified_from_duals(k, sign);
     if (status == 0 && options.repair_loss >= 0.0) {
       // Unscaling can leave the duals of the scaled optimum dual infeasible (Clp secondary
-      // status 3: the "optimum" is then not one), which costs |d_j| x width in the bound:
-      // re-solve unscaled from this basis and keep the better bound.
+      // status 3: the "optimum" is then not one), and reduced costs within the dual tolerance
+      // still cost |d_j| x width in the bound (1e-7 x 360 mm): re-solve unscaled from this
+      // basis with a tight dual tolerance and keep the better bound.
       const double opt = sign * rec.float_value;
       if (opt - L > options.repair_loss * (1.0 + std::abs(opt))) {
         const int scaling = model.scalingFlag();
+        const double dual_tolerance = model.dualTolerance();
         model.scaling(0);
+        model.setDualTolerance(options.repair_dual_tolerance);
         model.primal(0, 0);
+        model.setDualTolerance(dual_tolerance);
         iterations += model.numberIterations();
         if (model.problemStatus() == 0) {
-          L = std::max(L, certified_lower(model.dualRowSolution(), k, sign));
+          L = std::max(L, certified_from_duals(k, sign));
           rec.float_value = model.primalColumnSolution()[k];
         }
         model.scaling(scaling);

@@ -375,9 +375,9 @@ TEST(LpContractor, WarmAndColdStartsAgree) {
     a.contract(b1);
     c.contract(b2);
     for (std::size_t k = 0; k < b1.size(); ++k) {
-      // Clp's optima are optimal up to its dual tolerance (1e-7) times the box widths.
-      EXPECT_NEAR(b1.x[k].lo, b2.x[k].lo, 2e-5) << trial;
-      EXPECT_NEAR(b1.x[k].hi, b2.x[k].hi, 2e-5) << trial;
+      // Equal up to what Clp's primal and dual tolerances (1e-7) allow on these row scales.
+      EXPECT_NEAR(b1.x[k].lo, b2.x[k].lo, 1e-5) << trial;
+      EXPECT_NEAR(b1.x[k].hi, b2.x[k].hi, 1e-5) << trial;
     }
   }
 }
@@ -649,7 +649,7 @@ std::vector<Box> branch_and_prune_boxes(const System& s, int nodes) {
 }
 
 struct VariantResult {
-  long lps = 0, skipped = 0, iterations = 0, empties = 0;
+  long lps = 0, skipped = 0, iterations = 0, empties = 0, unproved = 0, repairs = 0;
   double seconds = 0, shrink = 0;  // shrink: mean over kept boxes and variables of 1 - w_after / w_before
   std::vector<double> per_lp, per_call;
 };
@@ -669,6 +669,8 @@ VariantResult run_variant(const System& s, const std::vector<Box>& boxes, LpCont
     r.lps += lp.stats().lps;
     r.skipped += lp.stats().skipped;
     r.iterations += lp.stats().iterations;
+    r.unproved += lp.stats().infeasible_unproved;
+    r.repairs += lp.stats().repairs;
     for (const auto& rec : lp.stats().records) r.per_lp.push_back(rec.seconds);
     if (c == Contraction::kEmpty) {
       ++r.empties;
@@ -689,10 +691,10 @@ VariantResult run_variant(const System& s, const std::vector<Box>& boxes, LpCont
 
 void print_variant(const char* name, const VariantResult& r, std::size_t boxes) {
   std::printf("%-34s %6ld LPs %6ld skipped %8ld it  LP median %6.3f ms mean %6.3f ms  call median %7.1f ms  total %6.2f s  "
-              "empty %ld/%zu  shrink %.3f\n",
+              "empty %ld/%zu  shrink %.3f  (infeasible unproved %ld, repairs %ld)\n",
               name, r.lps, r.skipped, r.iterations, 1e3 * median(r.per_lp),
               1e3 * (r.per_lp.empty() ? 0.0 : r.seconds / static_cast<double>(r.per_lp.size())), 1e3 * median(r.per_call),
-              r.seconds, r.empties, boxes, r.shrink);
+              r.seconds, r.empties, boxes, r.shrink, r.unproved, r.repairs);
 }
 
 TEST(LpTiming, ScalpelUpholding) {
@@ -733,6 +735,38 @@ TEST(LpTiming, DISABLED_Variants) {
   add("default, scaling auto (3)", [](auto& o) { o.scaling = 3; });
   add("default, no scaling", [](auto& o) { o.scaling = 0; });
   for (const auto& v : vs) print_variant(v.name, run_variant(s, boxes, v.o), boxes.size());
+}
+
+// Warm-started and cold LPs have the same optima, so their certified bounds must agree (this
+// caught duals polluted by the primal simplex's infeasibility cost, see certified_from_duals).
+TEST(LpContractor, WarmAndColdCertifiedBoundsAgreeOnUpholding) {
+  const System s = golden_canonical("scalpel.upholding");
+  const auto boxes = branch_and_prune_boxes(s, 2);
+  LpContractorOptions o;
+  o.skip_attained = false;
+  o.tighten_in_pass = false;
+  o.record = true;
+  LpContractorOptions c = o;
+  c.warm_start = false;
+  LpContractor warm(s, o), cold(s, c);
+  long compared = 0;
+  for (const auto& b0 : boxes) {
+    Box x = b0, y = b0;
+    warm.reset_stats();
+    cold.reset_stats();
+    warm.contract(x);
+    cold.contract(y);
+    const auto& rw = warm.stats().records;
+    const auto& rc = cold.stats().records;
+    ASSERT_EQ(rw.size(), rc.size());
+    for (std::size_t i = 0; i < rw.size(); ++i) {
+      if (rw[i].status != 0 || rc[i].status != 0) continue;
+      ++compared;
+      EXPECT_NEAR(rw[i].safe_value, rc[i].safe_value, 1e-6 * (1 + std::abs(rw[i].safe_value)))
+          << s.variables[static_cast<std::size_t>(rw[i].variable)].name << (rw[i].maximize ? " max" : " min");
+    }
+  }
+  EXPECT_GT(compared, 1500);
 }
 
 }  // namespace

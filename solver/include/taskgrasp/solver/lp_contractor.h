@@ -60,6 +60,8 @@ struct LpContractorOptions {
   /// When the certified bound is looser than the LP optimum by more than this (relative),
   /// re-solve that LP unscaled from its basis and keep the better bound (< 0: never).
   double repair_loss = 1e-7;
+  /// Clp dual tolerance of that re-solve (the default 1e-7 times wide columns costs bounds).
+  double repair_dual_tolerance = 1e-10;
   /// Widths below this fraction of (1 + |bound|) get no slope in Bernstein hull facets.
   double hull_width_floor = 1e-9;
   /// Keep one LpRecord per LP in stats().records.
@@ -88,6 +90,7 @@ struct LpStats {
   long infeasible_unproved = 0;  ///< LP infeasible, certificate failed: box kept
   long failures = 0;             ///< LPs stopped on limits or numerical trouble
   long repairs = 0;              ///< LPs re-solved unscaled for a tighter certified bound
+  long cleaned = 0;              ///< bounds recomputed from duals cleaned of junk entries
   double build_seconds = 0.0;    ///< relaxation + LP load
   double lp_seconds = 0.0;       ///< simplex + certification
   std::vector<LpRecord> records;
