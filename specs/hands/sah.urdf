@@ -276,7 +276,7 @@
   <joint name="thumb.mcp.flexion" type="revolute">
     <parent link="thumb.mcp.cross"/>
     <child link="thumb.proximal"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0" rpy="3.141592653589793 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.06981317007977318" upper="1.3089969389957472" effort="1" velocity="1"/>
   </joint>

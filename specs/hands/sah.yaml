@@ -12,6 +12,11 @@
 # *below* the wrist, out of reach of every fingertip; Fig. 3.6 shows it in front of the palm,
 # 97 mm up. We use u10 = (0, 0, 1), which is the table's axis with the opposite sense of
 # rotation: the thumb is opposed at 0 deg and swings out sideways, into the palm plane, at 90 deg.
+# The table leaves the thumb MCP's reference orientation open (only u11 and v11 are given); we
+# take the thumb proximal's y axis as the thumb base's -y, so that the thumb's palmar side (its
+# -z, like every finger's) faces the palm and flexion curls the thumb towards the fingers. With
+# +y instead, the thumb pad faces away from the palm and the index and thumb pads can meet only
+# with every joint at a limit (multi-start search found no pinch for scalpel upholding).
 kind: hand
 name: sah
 units: {length: mm, angle: deg}
@@ -123,7 +128,7 @@ joints:
     point: [97, 6, -87]
     axis: [0.573576436351046, 0, 0.819152044288992]
     child_axis: [0, 1, 0]
-    reference: {x: [0.819152044288992, 0, -0.573576436351046], y: [0, 1, 0]}
+    reference: {x: [0.819152044288992, 0, -0.573576436351046], y: [0, -1, 0]}
     angles:
       - {name: abduction, limits: [-15, 15]}
       - {name: flexion, limits: [-4, 75]}

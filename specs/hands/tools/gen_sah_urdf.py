@@ -11,7 +11,8 @@ massless link "J.cross" (named <finger>.mcp.cross here):
   J.flexion:   cross -> child, origin (0, R_k), axis a2 = v, with R_c R_k = R_ref.
 The choices below give exactly sah.yaml's u, v and reference:
   ring/middle/index.mcp: R_c = I, a1 = x, R_k = Ry(-90 deg), a2 = y  (R_ref columns x'=(0,0,1), y'=(0,1,0))
-  thumb.mcp:             R_c = Ry(35 deg), a1 = z (so u = (sin 35, 0, cos 35)), R_k = I, a2 = y
+  thumb.mcp:             R_c = Ry(35 deg), a1 = z (so u = (sin 35, 0, cos 35)), R_k = Rx(180 deg), a2 = y
+                         (R_ref columns x'=(cos 35, 0, -sin 35), y'=(0,-1,0): the thumb flexes towards the palm)
   thumb.base (revolute): R_o = Ry(-90 deg), a = x (so u = R_o a = z, v = x)
   pip / dip (revolute):  R_o = I, a = y.
 Capsules of sah.yaml (URDF has none) become a cylinder of the capsule's length plus a sphere at
@@ -156,7 +157,7 @@ for finger, y in (("ring", -40.16), ("middle", 0.00), ("index", 40.16)):
 # thumb base: revolute about the palm's z (sah.yaml's u10), child x axis along the palm's z.
 link("thumb.base", [capsule(12, 97, [48.5, 3, -43.5], [0, HALF_PI, 0])])
 joint("thumb.base", "palm", "thumb.base", [-3, 27.10, 0], [0, -HALF_PI, 0], (1, 0, 0), (0, 90))
-finger_chain("thumb", "thumb.base", [97, 6, -87], [0, THUMB_TILT, 0], (0, 0, 1), [0, 0, 0], (0, 1, 0))
+finger_chain("thumb", "thumb.base", [97, 6, -87], [0, THUMB_TILT, 0], (0, 0, 1), [math.pi, 0, 0], (0, 1, 0))
 emit("</robot>")
 
 with open(OUT, "w") as f:
