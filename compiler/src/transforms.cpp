@@ -214,6 +214,35 @@ double max_residual(const System& system, const std::vector<double>& x) {
   return r;
 }
 
+double max_relative_residual(const System& system, const std::vector<double>& x) {
+  double worst = 0.0;
+  auto at = [&](int i) { return x[static_cast<std::size_t>(i)]; };
+  for (const auto& e : system.equations) {
+    double scale = 1.0;
+    switch (e.kind) {
+      case Equation::Kind::kPolynomial:
+        for (const auto& [m, c] : e.poly.terms()) {
+          double t = c;
+          for (const auto& [var, power] : m)
+            for (int k = 0; k < power; ++k) t *= at(var);
+          scale = std::max(scale, std::abs(t));
+        }
+        break;
+      case Equation::Kind::kSquare:
+        scale = std::max({scale, std::abs(at(e.target)), at(e.a) * at(e.a)});
+        break;
+      case Equation::Kind::kProduct:
+        scale = std::max({scale, std::abs(at(e.target)), std::abs(at(e.a) * at(e.b))});
+        break;
+      case Equation::Kind::kBernstein:
+        scale = std::max(scale, std::abs(at(e.target)));
+        break;
+    }
+    worst = std::max(worst, std::abs(e.residual(x)) / scale);
+  }
+  return worst;
+}
+
 int numerical_dimension(const System& system, const std::vector<double>& x, double tolerance) {
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(system.ne(), system.nv());
   for (int r = 0; r < system.ne(); ++r) {

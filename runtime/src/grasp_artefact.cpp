@@ -51,6 +51,7 @@ GraspCheck check_grasp(const grammar::TaskSpec& task, const compiler::Configurat
   GraspCheck out;
   const auto built = compiler::build_system(task, {}, &cfg);
   out.max_residual = compiler::max_residual(built.system, *built.point);
+  out.max_relative_residual = compiler::max_relative_residual(built.system, *built.point);
   const auto poses = compiler::forward_kinematics(task.hand, cfg.angles);
   for (const auto& c : task.contacts) {
     const auto g = contact_geometry(task, cfg, poses, c);
@@ -115,6 +116,7 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
     j["patches"] = patches;
     const GraspCheck chk = check_grasp(task, cfg);
     j["residuals"] = {{"max_equation", chk.max_residual},
+                      {"max_relative_equation", chk.max_relative_residual},
                       {"max_gap_mm", chk.max_gap_mm},
                       {"max_misalignment", chk.max_misalignment},
                       {"max_limit_violation_rad", chk.max_limit_violation}};

@@ -28,4 +28,8 @@ int numerical_dimension(const System& system, const std::vector<double>& x, doub
 /// Largest |residual| over all equations.
 double max_residual(const System& system, const std::vector<double>& x);
 
+/// Largest |residual_i| / max(1, largest |term| of equation i at x): scale-free, so that an
+/// equation of squared millimetres (terms ~1e5) and one of unit vectors are judged alike.
+double max_relative_residual(const System& system, const std::vector<double>& x);
+
 }  // namespace taskgrasp::compiler

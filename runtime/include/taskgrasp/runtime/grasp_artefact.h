@@ -15,12 +15,13 @@
 namespace taskgrasp::runtime {
 
 struct GraspCheck {
-  double max_residual = 0.0;       ///< original equations at the configuration
+  double max_residual = 0.0;       ///< original equations at the configuration (absolute)
+  double max_relative_residual = 0.0;  ///< the same, each divided by max(1, its largest term)
   double max_gap_mm = 0.0;         ///< contact point distance
   double max_misalignment = 0.0;   ///< 1 + m.n of the unit normals (0 when opposite)
   double max_limit_violation = 0.0;  ///< radians outside the joint limits
   bool ok(double tolerance = 1e-6) const {
-    return max_residual <= tolerance && max_gap_mm <= tolerance && max_misalignment <= tolerance && max_limit_violation <= 0.0;
+    return max_relative_residual <= tolerance && max_gap_mm <= tolerance && max_misalignment <= tolerance && max_limit_violation <= tolerance;
   }
 };
 
