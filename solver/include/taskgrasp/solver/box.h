@@ -8,6 +8,7 @@
 
 #include "taskgrasp/compiler/system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -24,9 +25,21 @@ inline double up(double x) { return std::nextafter(x, std::numeric_limits<double
 struct Box {
   std::vector<Interval> x;
 
+  /// The system's variable ranges, each widened outwards by kInitialSlack relative. Why: the
+  /// compiler computes constants (normal-patch coefficients, their norms, link offsets) and
+  /// range ends (cosines of limits) in floating point; the exact solutions of the equations
+  /// then lie up to a few ulps outside a zero-width range such as [|n|, |n|], and a rigorous
+  /// contractor would rightly prove that box empty (found on a planted 4-contact problem:
+  /// nu^2 = n.n with every term a point interval). The slack is far below any tolerance.
+  static constexpr double kInitialSlack = 1e-12;
   static Box initial(const compiler::System& s) {
     Box b;
-    for (const auto& v : s.variables) b.x.push_back(v.range);
+    for (const auto& v : s.variables) {
+      Interval r = v.range;
+      r.lo -= kInitialSlack * std::max(1.0, std::abs(r.lo));
+      r.hi += kInitialSlack * std::max(1.0, std::abs(r.hi));
+      b.x.push_back(r);
+    }
     return b;
   }
   std::size_t size() const { return x.size(); }
