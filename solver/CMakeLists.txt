@@ -8,10 +8,12 @@ add_library(taskgrasp_solver
   src/branch_and_prune.cpp
   src/certify.cpp
   src/evaluator.cpp
+  src/grasp_solver.cpp
   src/interval.cpp
   src/lp_contractor.cpp
   src/newton.cpp
   src/polytope.cpp
+  src/posture_search.cpp
   src/propagation.cpp
 )
 add_library(taskgrasp::solver ALIAS taskgrasp_solver)
@@ -19,3 +21,5 @@ target_include_directories(taskgrasp_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(taskgrasp_solver PUBLIC taskgrasp::compiler Eigen3::Eigen PRIVATE PkgConfig::CLP taskgrasp_warnings)
 # Outward rounding assumes one rounding per written operation: no FMA contraction.
 target_compile_options(taskgrasp_solver PRIVATE -ffp-contract=off)
+find_package(Threads REQUIRED)
+target_link_libraries(taskgrasp_solver PUBLIC Threads::Threads)

@@ -1,6 +1,12 @@
 // The complete branch-and-prune search of thesis §3.3.2, composed ibex-style of contractors,
 // a local solver and a bisector over a stack (depth-first) or queue (breadth-first) of boxes.
 //
+// Parallel search (SearchOptions::threads > 1) is batch-synchronous: each round pops up to
+// `threads` boxes in the sequential order, worker i processes the i-th with its own contractors
+// and the local solver, and the results are merged in box order. Nothing depends on timing
+// except where a time limit stops the search, so the same seed and thread count give the same
+// answer (depth-first: the first solution in box order of the first round that finds one).
+//
 // Honest outcomes: kFound only with a point the caller's local solver verified; kExhausted only
 // when every box was discarded by a contractor (each of which is rigorous), i.e. a proof that
 // the system has no solution in the initial box; kLimit when time or box limits stopped the
@@ -9,6 +15,7 @@
 
 #include "taskgrasp/solver/box.h"
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -24,6 +31,7 @@ struct SearchOptions {
   long max_boxes = 1'000'000;
   double min_shrink = 0.1;     ///< repeat the contractors while a box shrinks by at least this fraction
   int local_every = 1;         ///< try the local solver on every k-th box (and on every solution box)
+  int threads = 1;             ///< workers; branch_and_prune needs one contractor set per worker
 };
 
 enum class SearchStatus { kFound, kExhausted, kLimit };
@@ -51,6 +59,16 @@ struct SearchResult {
 /// Returns a verified solution point inside the box, or nothing.
 using LocalSolver = std::function<std::optional<std::vector<double>>(const Box&)>;
 
+/// Where a box sits in the search: a deterministic id (from its path in the tree, for seeding
+/// randomised local solvers) and the worker running it (for per-worker state).
+struct NodeContext {
+  std::uint64_t id = 1;
+  int depth = 0;
+  int worker = 0;
+};
+/// A local solver told which node it runs on; called concurrently from different workers.
+using NodeLocalSolver = std::function<std::optional<std::vector<double>>(const Box&, const NodeContext&)>;
+
 /// Progress callback, called about every 0.5 s with the current statistics.
 using Progress = std::function<void(const SearchStats&, int depth)>;
 
@@ -59,5 +77,10 @@ using Progress = std::function<void(const SearchStats&, int depth)>;
 SearchResult branch_and_prune(const Box& initial, const std::vector<Contractor*>& contractors, const LocalSolver& local,
                               const std::vector<int>& split_variables, const SearchOptions& options,
                               const Progress& progress = {});
+
+/// The parallel form: `contractors[w]` are worker w's (options.threads = contractors.size()).
+SearchResult branch_and_prune(const Box& initial, const std::vector<std::vector<Contractor*>>& contractors,
+                              const NodeLocalSolver& local, const std::vector<int>& split_variables,
+                              const SearchOptions& options, const Progress& progress = {});
 
 }  // namespace taskgrasp::solver
