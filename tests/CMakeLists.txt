@@ -17,6 +17,9 @@ gtest_discover_tests(compiler_tests DISCOVERY_TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grammar/CMakeLists.txt)
   add_subdirectory(grammar)
 endif()
+if(TASKGRASP_PLANNER)
+  add_subdirectory(planner)
+endif()
 
 add_executable(urdf_import_test compiler/urdf_import_test.cpp)
 target_include_directories(urdf_import_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})  # also calls urdfdom directly
@@ -24,8 +27,8 @@ target_link_libraries(urdf_import_test PRIVATE taskgrasp::urdf ${urdfdom_LIBRARI
 target_compile_definitions(urdf_import_test PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)
 
-add_executable(runtime_tests runtime/grasp_artefact_test.cpp)
-target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
+add_executable(runtime_tests runtime/grasp_artefact_test.cpp runtime/solve_test.cpp)
+target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime taskgrasp::solver nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solver_tests
@@ -43,3 +46,6 @@ gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 add_executable(solver_timing solver/solver_timing.cpp)  # a measurement program, not a test
 target_include_directories(solver_timing PRIVATE solver)
 target_link_libraries(solver_timing PRIVATE taskgrasp_test_support taskgrasp::solver taskgrasp_warnings)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.solve COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py $<TARGET_FILE:taskgrasp> ${PROJECT_SOURCE_DIR})

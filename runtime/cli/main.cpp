@@ -76,6 +76,19 @@ int main(int argc, char** argv) {
   run->add_flag("--force", force, "replace an earlier run in the output directory");
   run->add_option("--seed", seed, "random seed for the stages")->capture_default_str();
 
+  runtime::SolveLimits limits;
+  auto* solve = app.add_subcommand("solve", "find a kinematically feasible grasp (thesis §3.3) into DIR/grasp.json, or prove none exists");
+  solve->add_option("SPEC", spec, "task spec")->required();
+  solve->add_option("-o,--output", out_dir, "output directory")->required();
+  solve->add_flag("--force", force, "replace an earlier run in the output directory");
+  solve->add_option("--max-time", limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 60");
+  solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)");
+  solve->add_option("--seed", seed, "random seed")->capture_default_str();
+  solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer");
+  run->add_option("--max-time", limits.max_seconds, "solve stage: seconds before giving up");
+  run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up");
+  run->add_option("--threads", limits.threads, "solve stage: worker threads");
+
   std::string diff_a, diff_b;
   bool canonical = false;
   auto* diff = app.add_subcommand("diff", "semantic diff of two specs or two .eqs files; exit 0 when equal, 1 when different");
@@ -107,16 +120,18 @@ int main(int argc, char** argv) {
       }
       return status;
     }
-    if (*compile || *run) {
+    if (*compile || *run || *solve) {
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
       print_warnings(task.loaded);
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
-      else stages = runtime::available_stages();
+      else if (*solve) stages.push_back(runtime::make_solve_stage(limits));
+      else stages = runtime::available_stages(limits);
       const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
+      for (const auto& line : r.summaries) std::cout << line << "\n";
       std::cout << "wrote " << out.target().string() << "/ (" << task.original.nv() << " variables, " << task.original.ne()
                 << " equations, d = " << task.original.predicted_dimension() << ")\n";
       return exit_for(r.status);

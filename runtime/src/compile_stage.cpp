@@ -49,9 +49,10 @@ class CompileStage final : public Stage {
 
 std::unique_ptr<Stage> make_compile_stage() { return std::make_unique<CompileStage>(); }
 
-std::vector<std::unique_ptr<Stage>> available_stages() {
+std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(make_compile_stage());
+  s.push_back(make_solve_stage(limits));
   return s;
 }
 

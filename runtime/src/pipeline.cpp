@@ -32,9 +32,11 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     timings.push_back({{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}, {"seconds", seconds},
                        {"outputs", stage->outputs()}});
     if (o.status != StageStatus::kOk) {
-      result = {o.status, o.message};
+      result.status = o.status;
+      result.message = o.message;
       break;
     }
+    if (!o.message.empty()) result.summaries.push_back(stage->name() + ": " + o.message);
   }
   manifest["stages"] = timings;
   out.write("manifest.json", manifest.dump(2) + "\n");

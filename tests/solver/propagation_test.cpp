@@ -50,6 +50,7 @@ Equation bernstein(int t, int a, int b, int m, int n, std::vector<double> c) {
   e.a = a;
   e.b = b;
   e.f.degree_u = m;
+// Box::initial widens every range by 1e-12 relative (box.h), hence the 1e-11 tolerances.
   e.f.degree_v = n;
   e.f.coefficients = std::move(c);
   return e;
@@ -64,8 +65,8 @@ TEST(Propagation, SmallSystemsOfEachKind) {
     PropagationContractor hc4(s);
     Box b = Box::initial(s);
     EXPECT_EQ(hc4.contract(b), Contraction::kContracted);
-    EXPECT_NEAR(b.x[0].lo, 0.5, 1e-15);
-    EXPECT_NEAR(b.x[0].hi, 1.0, 1e-15);
+    EXPECT_NEAR(b.x[0].lo, 0.5, 1e-11);
+    EXPECT_NEAR(b.x[0].hi, 1.0, 1e-11);
     EXPECT_LE(b.x[0].lo, 0.5);
     EXPECT_GE(b.x[0].hi, 1.0);
   }
@@ -77,12 +78,12 @@ TEST(Propagation, SmallSystemsOfEachKind) {
     PropagationContractor hc4(s);
     Box b = Box::initial(s);
     hc4.contract(b);
-    EXPECT_NEAR(b.x[1].lo, -3.0, 1e-15);
-    EXPECT_NEAR(b.x[1].hi, 3.0, 1e-15);
+    EXPECT_NEAR(b.x[1].lo, -3.0, 1e-11);
+    EXPECT_NEAR(b.x[1].hi, 3.0, 1e-11);
     b.x[1] = {0.0, 10.0};
     hc4.contract(b);
-    EXPECT_NEAR(b.x[1].lo, 2.0, 1e-15);
-    EXPECT_NEAR(b.x[1].hi, 3.0, 1e-15);
+    EXPECT_NEAR(b.x[1].lo, 2.0, 1e-11);
+    EXPECT_NEAR(b.x[1].hi, 3.0, 1e-11);
     b.x[0] = {-2.0, -1.0};
     EXPECT_EQ(hc4.contract(b), Contraction::kEmpty);
     EXPECT_TRUE(b.is_empty());
@@ -96,8 +97,8 @@ TEST(Propagation, SmallSystemsOfEachKind) {
     PropagationContractor hc4(s);
     Box b = Box::initial(s);
     hc4.contract(b);
-    EXPECT_NEAR(b.x[1].lo, 0.25, 1e-15);
-    EXPECT_NEAR(b.x[1].hi, 1.0, 1e-15);
+    EXPECT_NEAR(b.x[1].lo, 0.25, 1e-11);
+    EXPECT_NEAR(b.x[1].hi, 1.0, 1e-11);
     // Extended division: t in [1, 2], b in [-1, 1], a in [-10, 10]: |a| >= 1.
     b.x = {{1, 2}, {-0.5, 0.5}, {-1, 1}};
     EXPECT_EQ(hc4.contract(b), Contraction::kEmpty);  // |a b| <= 0.5 < 1
@@ -126,8 +127,8 @@ TEST(Propagation, SmallSystemsOfEachKind) {
     PropagationContractor hc4(s);
     Box b = Box::initial(s);
     hc4.contract(b);
-    EXPECT_NEAR(b.x[1].lo, 0.9, 1e-12);
-    EXPECT_NEAR(b.x[2].lo, 0.9, 1e-12);
+    EXPECT_NEAR(b.x[1].lo, 0.9, 1e-11);
+    EXPECT_NEAR(b.x[2].lo, 0.9, 1e-11);
     EXPECT_LE(b.x[1].lo, 0.9);
   }
 }

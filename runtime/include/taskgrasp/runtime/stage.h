@@ -22,7 +22,7 @@ enum class StageStatus {
 
 struct StageOutcome {
   StageStatus status = StageStatus::kOk;
-  std::string message;
+  std::string message;  ///< one line for the user: the result, or why there is none
 };
 
 struct StageContext {
@@ -40,15 +40,27 @@ class Stage {
   virtual StageOutcome run(StageContext& context) const = 0;
 };
 
-/// The stages that exist, in pipeline order.
-std::vector<std::unique_ptr<Stage>> available_stages();
 
 /// The compile stage: system.eqs, system.canonical.eqs, planner.yaml, summary.json.
 std::unique_ptr<Stage> make_compile_stage();
 
+/// Command-line limits of the solve stage; 0 means "the spec's value (or the default)".
+struct SolveLimits {
+  double max_seconds = 0.0;
+  long max_boxes = 0;
+  int threads = 0;  ///< 0: the machine's hardware threads
+};
+
+/// The solve stage (thesis §3.3): grasp.json.
+std::unique_ptr<Stage> make_solve_stage(SolveLimits limits = {});
+
+/// The stages that exist, in pipeline order.
+std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
+
 struct PipelineResult {
   StageStatus status = StageStatus::kOk;
-  std::string message;
+  std::string message;                ///< the failing stage's message
+  std::vector<std::string> summaries; ///< "stage: message" of each stage that succeeded with one
 };
 
 /// Runs `stages` in order into `out`, then writes manifest.json (spec hash, tool and dependency

@@ -1,0 +1,127 @@
+// The solve stage (thesis §3.3): solver::solve_grasp on the compiled task, then an independent
+// re-verification of the answer (check_grasp: forward kinematics, the original equations,
+// joint limits) before anything is called feasible. Writes grasp.json.
+#include "taskgrasp/grammar/expression.h"
+#include "taskgrasp/runtime/grasp_artefact.h"
+#include "taskgrasp/runtime/stage.h"
+#include "taskgrasp/solver/grasp_solver.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+#include <unistd.h>
+
+namespace taskgrasp::runtime {
+namespace {
+
+double param(const grammar::StageSpec* s, const std::string& key, double fallback) {
+  if (!s) return fallback;
+  auto it = s->parameters.find(key);
+  return it == s->parameters.end() ? fallback : std::stod(it->second);
+}
+
+class SolveStage final : public Stage {
+ public:
+  explicit SolveStage(SolveLimits limits) : limits_(limits) {}
+  std::string name() const override { return "solve"; }
+  std::vector<std::string> inputs() const override { return {}; }
+  std::vector<std::string> outputs() const override { return {"grasp.json"}; }
+
+  StageOutcome run(StageContext& ctx) const override {
+    const CompiledTask& t = ctx.task;
+    const grammar::StageSpec* spec = t.task().stage("solve");
+    solver::GraspSolveOptions o;
+    o.search.sigma = param(spec, "sigma", 0.1);
+    o.search.max_seconds = limits_.max_seconds > 0 ? limits_.max_seconds : param(spec, "max_time", 60.0);
+    o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : static_cast<long>(param(spec, "max_boxes", 1e6));
+    if (spec && spec->parameters.count("order")) o.search.depth_first = spec->parameters.at("order") != "breadth_first";
+    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    o.search.threads = limits_.threads > 0 ? limits_.threads : hw;
+    o.root_attempts = static_cast<int>(param(spec, "root_attempts", o.root_attempts));
+    o.use_lp = param(spec, "lp", 1.0) != 0.0;
+    o.seed = ctx.seed;
+
+    const bool tty = isatty(fileno(stderr));
+    auto progress = [&](const solver::SearchStats& s, int depth) {
+      if (tty)
+        std::fprintf(stderr, "\rsolve: %ld boxes (%.0f/s), depth %d, %ld discarded   ", s.boxes,
+                     static_cast<double>(s.boxes) / std::max(1e-9, s.seconds), depth, s.discarded);
+    };
+    const solver::GraspSolveResult res = solver::solve_grasp(t.task(), t.original, t.canonical, o, progress);
+    if (tty) std::fprintf(stderr, "\r%80s\r", "");
+
+    GraspReport report;
+    report.stats = {{"seconds", res.stats.seconds},
+                    {"threads", double(o.search.threads)},
+                    {"root_attempt", double(res.root_attempt)},
+                    {"posture_searches", double(res.posture_runs)},
+                    {"boxes", double(res.stats.boxes)},
+                    {"splits", double(res.stats.splits)},
+                    {"discarded", double(res.stats.discarded)},
+                    {"local_attempts", double(res.stats.local_attempts)},
+                    {"max_depth", double(res.stats.max_depth)},
+                    {"lps", double(res.lps)},
+                    {"nv", double(t.canonical.nv())},
+                    {"ne", double(t.canonical.ne())}};
+    for (const auto& [name, n] : res.stats.contractions) report.stats["contractions." + name] = double(n);
+    for (const auto& [name, n] : res.stats.emptied) report.stats["emptied." + name] = double(n);
+    StageOutcome out;
+    switch (res.status) {
+      case solver::SearchStatus::kFound: {
+        // Independent re-verification; a failure here is a solver bug, never a grasp.
+        const GraspCheck chk = check_grasp(t.task(), *res.config);
+        if (!chk.ok(1e-8)) {
+          char msg[256];
+          std::snprintf(msg, sizeof msg,
+                        "solve: the solver's point fails the independent check (relative residual %.3g, gap %.3g mm, "
+                        "misalignment %.3g, limits %.3g rad)",
+                        chk.max_relative_residual, chk.max_gap_mm, chk.max_misalignment, chk.max_limit_violation);
+          throw std::logic_error(msg);
+        }
+        report.status = "feasible";
+        {
+          char line[200];
+          std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s", res.stats.seconds,
+                        res.root_attempt >= 0 ? "root sampling" : "branch and prune",
+                        res.certificate.proven ? res.certificate.method.c_str() : "residual only");
+          out.message = line;
+        }
+        report.config = &*res.config;
+        report.certificate = res.certificate.proven ? res.certificate.method : "residual";
+        report.certificate_detail =
+            res.certificate.proven
+                ? "a true solution of the square subsystem (d = " + std::to_string(res.certificate.dimension) +
+                      " variables fixed at the reported values) exists, unique, within relative radius " +
+                      grammar::format_number(res.certificate.box_radius) + " of the reported point"
+                : "verified on the original equations and joint limits to 1e-8; Krawczyk not proven: " + res.certificate.reason;
+        break;
+      }
+      case solver::SearchStatus::kExhausted:
+        report.status = "infeasible";
+        report.certificate = "proof-of-infeasibility";
+        report.certificate_detail = "every box of the search was discarded by a rigorous contractor";
+        out.status = StageStatus::kInfeasible;
+        out.message = "proven infeasible: no grasp satisfies the contacts within the joint limits";
+        break;
+      case solver::SearchStatus::kLimit:
+        report.status = "limit";
+        report.certificate = "none";
+        report.certificate_detail = res.reason;
+        out.status = StageStatus::kLimit;
+        out.message = "no grasp found before the limit (" + res.reason + "); nothing was proven";
+        break;
+    }
+    ctx.out.write("grasp.json", grasp_json(t.task(), report));
+    return out;
+  }
+
+ private:
+  SolveLimits limits_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> make_solve_stage(SolveLimits limits) { return std::make_unique<SolveStage>(limits); }
+
+}  // namespace taskgrasp::runtime

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""End-to-end tests of the taskgrasp CLI's solve verb: exit statuses, grasp.json against its
+schema (grammar/schema/grasp.schema.json), determinism, and no artefacts on bad input.
+
+Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+
+exe, root = sys.argv[1], pathlib.Path(sys.argv[2])
+schema = json.loads((root / "grammar/schema/grasp.schema.json").read_text())
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def solve(spec, out, *extra):
+    return subprocess.run([exe, "solve", str(root / spec), "-o", str(out), "--force", *extra],
+                          capture_output=True, text=True)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    tmp = pathlib.Path(tmp)
+    # Feasible: exit 0, schema-valid, every contact closed, a certificate named.
+    r = solve("examples/default.yaml", tmp / "a")
+    check(r.returncode == 0, f"default example exits 0 (got {r.returncode}: {r.stderr})")
+    g = json.loads((tmp / "a/grasp.json").read_text())
+    jsonschema.validate(g, schema)
+    check(g["status"] == "feasible", "default example is feasible")
+    check(all(c["gap"] < 1e-8 for c in g["contacts"]), "contact gaps below 1e-8 mm")
+    check(g["certificate"]["kind"] != "none", "a certificate is named")
+    check(set(g["joints"]) >= {"index.mcp.flexion", "thumb.base"}, "joints by name")
+    # Deterministic: the same run twice gives the same grasp.json but for the timing.
+    solve("examples/default.yaml", tmp / "b")
+    h = json.loads((tmp / "b/grasp.json").read_text())
+    for d in (g, h):
+        d["stats"].pop("seconds")
+    check(g == h, "two runs with the same seed give the same grasp.json")
+    # One and two threads: the same grasp.
+    solve("examples/default.yaml", tmp / "c", "--threads", "1")
+    k = json.loads((tmp / "c/grasp.json").read_text())
+    check(k["joints"] == g["joints"], "1 and 2 threads give the same joints")
+    # Infeasible: exit 3, status infeasible, a proof.
+    for ex in sorted((root / "examples/infeasible").glob("*.yaml")):
+        r = solve(ex.relative_to(root), tmp / "inf")
+        check(r.returncode == 3, f"{ex.name} exits 3 (got {r.returncode}: {r.stderr.strip()})")
+        d = json.loads((tmp / "inf/grasp.json").read_text())
+        jsonschema.validate(d, schema)
+        check(d["status"] == "infeasible" and d["certificate"]["kind"] == "proof-of-infeasibility",
+              f"{ex.name} is proven infeasible")
+    # A limit is a limit: exit 4, never "infeasible".
+    r = solve("specs/tasks/guitar/holding.yaml", tmp / "lim", "--max-boxes", "2")
+    check(r.returncode == 4, f"box limit exits 4 (got {r.returncode})")
+    d = json.loads((tmp / "lim/grasp.json").read_text())
+    check(d["status"] == "limit" and d["certificate"]["kind"] == "none", "box limit reports status limit")
+    # Bad input: exit 2, file:line:col, no output directory.
+    bad = tmp / "bad.yaml"
+    bad.write_text("kind: task\nname: x\nhand: nowhere.yaml\n")
+    r = subprocess.run([exe, "solve", str(bad), "-o", str(tmp / "nothing")], capture_output=True, text=True)
+    check(r.returncode == 2, f"bad input exits 2 (got {r.returncode})")
+    check("bad.yaml:3:" in r.stderr, f"bad input names file:line:col ({r.stderr.strip()})")
+    check(not (tmp / "nothing").exists(), "no artefacts on bad input")
+
+print("cli tests:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
+sys.exit(1 if failures else 0)

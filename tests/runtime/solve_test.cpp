@@ -1,0 +1,209 @@
+// The solve stage's algorithm (solver::solve_grasp) on batteries of problems with known answers,
+// every answer re-verified by runtime::check_grasp, which shares no code with the solver:
+//  - planted problems: random SA-hand configurations within the limits, flat object patches
+//    placed where 2-4 chosen hand patches touch them; each must be found and verified;
+//  - infeasible problems: the same with one target patch moved out of the hand's reach; each
+//    must be proven infeasible (every box discarded), never merely "not found";
+//  - the nine Table 3.2 task files, through the compiled-task path the CLI uses.
+#include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/runtime/compiled_task.h"
+#include "taskgrasp/runtime/grasp_artefact.h"
+#include "taskgrasp/solver/grasp_solver.h"
+#include "taskgrasp/solver/posture_search.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace taskgrasp {
+namespace {
+
+const grammar::HandSpec& sah() {
+  static const grammar::HandSpec hand = testing::load_hand("specs/hands/sah.yaml");
+  return hand;
+}
+
+struct Problem {
+  grammar::TaskSpec task;
+  compiler::System original, canonical;
+};
+
+Problem make_problem(grammar::TaskSpec task) {
+  Problem p;
+  p.task = std::move(task);
+  p.original = compiler::build_system(p.task, {}).system;
+  p.canonical = compiler::to_canonical(p.original);
+  return p;
+}
+
+/// The patch sets of the battery: 2, 3 and 4 contacts, fingertips and palm.
+const std::vector<std::vector<std::string>>& patch_sets() {
+  static const std::vector<std::vector<std::string>> sets = {
+      {"index.tip", "thumb.tip"},
+      {"middle.tip", "thumb.tip"},
+      {"index.tip", "middle.tip", "thumb.tip"},
+      {"ring.tip", "middle.tip", "thumb.tip"},
+      {"index.tip", "middle.tip", "ring.tip", "thumb.tip"},
+      {"index.tip", "thumb.tip", "palm.center"},
+      {"middle.tip", "thumb.tip", "palm.web"},
+  };
+  return sets;
+}
+
+solver::GraspSolveOptions fast_options(std::uint64_t seed) {
+  solver::GraspSolveOptions o;
+  o.seed = seed;
+  o.search.threads = 1;
+  o.search.max_seconds = 20.0;
+  return o;
+}
+
+TEST(SolvePlanted, HundredPlantedProblemsAreSolvedAndVerified) {
+  int solved = 0, total = 0;
+  for (unsigned k = 0; k < 100; ++k) {
+    const auto& patches = patch_sets()[k % patch_sets().size()];
+    compiler::Configuration planted;
+    const Problem p = make_problem(testing::planted_task(sah(), patches, compiler::random_angles(sah(), 7000 + k), planted));
+    const auto r = solver::solve_grasp(p.task, p.original, p.canonical, fast_options(k));
+    ++total;
+    ASSERT_EQ(r.status, solver::SearchStatus::kFound) << "instance " << k << " (" << patches.size() << " contacts): " << r.reason;
+    ASSERT_TRUE(r.config.has_value());
+    const runtime::GraspCheck chk = runtime::check_grasp(p.task, *r.config);
+    EXPECT_TRUE(chk.ok(1e-8)) << "instance " << k << ": relative residual " << chk.max_relative_residual << ", gap "
+                              << chk.max_gap_mm << " mm, misalignment " << chk.max_misalignment << ", limits "
+                              << chk.max_limit_violation;
+    if (chk.ok(1e-8)) ++solved;
+  }
+  EXPECT_EQ(solved, total);
+}
+
+/// A bar `width_mm` wide whose two end faces (20 mm squares, normals out of the bar) are to be
+/// pinched between a fingertip and the thumb: wider than the SA hand spans (about 330 mm), so
+/// no grasp exists. Like examples/infeasible/far_pinch.yaml, with varying widths and fingers.
+grammar::TaskSpec wide_pinch(const std::string& finger, double width_mm) {
+  grammar::TaskSpec t;
+  t.name = "wide_pinch";
+  t.hand = sah();
+  t.object.name = "bar";
+  const double h = width_mm / 2;
+  auto face = [&](const std::string& name, double x, double sign) {
+    grammar::PatchSpec p;
+    p.name = name;
+    // Normal p_u x p_v = sign * x: u along z, v along sign * y.
+    p.patch = grammar::BezierPatch(1, 1, {{x, -10 * sign, -10}, {x, 10 * sign, -10}, {x, -10 * sign, 10}, {x, 10 * sign, 10}});
+    t.object.patches.push_back(p);
+  };
+  face("left", -h, -1.0);
+  face("right", h, 1.0);
+  grammar::ContactSpec a, b;
+  a.hand_patch = finger + ".tip";
+  a.object_patch = "left";
+  b.hand_patch = "thumb.tip";
+  b.object_patch = "right";
+  t.contacts = {a, b};
+  return t;
+}
+
+TEST(SolveInfeasible, TwentyOutOfReachProblemsAreProvenInfeasible) {
+  const char* fingers[] = {"index", "middle", "ring"};
+  for (unsigned k = 0; k < 20; ++k) {
+    const Problem p = make_problem(wide_pinch(fingers[k % 3], 500.0 + 40.0 * k));
+    const auto r = solver::solve_grasp(p.task, p.original, p.canonical, fast_options(k));
+    EXPECT_EQ(r.status, solver::SearchStatus::kExhausted) << "instance " << k << " (" << fingers[k % 3] << ", "
+                                                         << 500 + 40 * k << " mm): " << r.reason;
+    EXPECT_FALSE(r.point.has_value());
+    std::printf("  wide pinch %u: %.2f s, %ld boxes, %ld LPs\n", k, r.stats.seconds, r.stats.boxes, r.lps);
+  }
+}
+
+TEST(SolveInfeasible, ALimitIsNeverReportedAsInfeasible) {
+  // A feasible problem with a budget too small to sample: the search must say "limit".
+  compiler::Configuration planted;
+  const Problem p = make_problem(
+      testing::planted_task(sah(), {"index.tip", "middle.tip", "ring.tip", "thumb.tip"}, compiler::random_angles(sah(), 3), planted));
+  solver::GraspSolveOptions o = fast_options(1);
+  o.root_attempts = 0;
+  o.box_attempts = 0;
+  o.use_lp = false;
+  o.search.max_boxes = 5;
+  const auto r = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  EXPECT_EQ(r.status, solver::SearchStatus::kLimit) << r.reason;
+}
+
+TEST(SolveDeterminism, SameSeedSameAnswerForOneAndTwoThreads) {
+  compiler::Configuration planted;
+  const Problem p = make_problem(
+      testing::planted_task(sah(), {"index.tip", "middle.tip", "thumb.tip"}, compiler::random_angles(sah(), 11), planted));
+  auto o = fast_options(42);
+  const auto a = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  const auto b = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  o.search.threads = 2;
+  const auto c = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  ASSERT_TRUE(a.point && b.point && c.point);
+  EXPECT_EQ(*a.point, *b.point);
+  EXPECT_EQ(*a.point, *c.point);  // root sampling: the smallest successful attempt wins
+  EXPECT_EQ(a.root_attempt, c.root_attempt);
+}
+
+TEST(PostureSearch, UnknownsAreTheAnglesMovingContactedLinks) {
+  compiler::Configuration planted;
+  const auto task = testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 5), planted);
+  const solver::PostureSearch ps(task);
+  // index: abduction, flexion, pip (dip follows); thumb: base, abduction, flexion, pip.
+  EXPECT_EQ(ps.free_angles().size(), 7u);
+  for (const auto& a : ps.free_angles()) {
+    EXPECT_EQ(a.find("dip"), std::string::npos) << a << " is a coupling follower";
+    EXPECT_EQ(a.find("ring"), std::string::npos) << a << " moves no contacted link";
+  }
+}
+
+TEST(PostureSearch, ConvergesFromThePlantedConfigurationAndStaysInBounds) {
+  compiler::Configuration planted;
+  const auto task = testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 9), planted);
+  const solver::PostureSearch ps(task);
+  const auto r = ps.solve_from(planted, {});
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.max_gap_mm, 1e-8);
+  // Random starts honour contact-parameter bounds.
+  solver::PostureBounds b;
+  for (const auto& c : task.contacts) b.params[c.name()] = {{{0.2, 0.3}, {0.0, 1.0}, {0.5, 0.5}, {0.0, 1.0}}};
+  for (std::uint64_t s = 0; s < 10; ++s) {
+    const auto q = ps.solve(b, s);
+    for (const auto& c : task.contacts) {
+      const auto& prm = q.config.contact_params.at(c.name());
+      EXPECT_GE(prm[0], 0.2);
+      EXPECT_LE(prm[0], 0.3);
+      EXPECT_EQ(prm[2], 0.5);
+    }
+  }
+}
+
+class SolveTable32 : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SolveTable32, SolvedOrProvenAndReVerified) {
+  const std::string rel = std::string("specs/tasks/") + GetParam() + ".yaml";
+  const runtime::CompiledTask t =
+      runtime::compile_task_file(std::string(TASKGRASP_SOURCE_DIR) + "/" + rel, runtime::default_load_options());
+  solver::GraspSolveOptions o;
+  o.search.threads = 1;
+  o.search.max_seconds = 30.0;
+  const auto r = solver::solve_grasp(t.task(), t.original, t.canonical, o);
+  ASSERT_EQ(r.status, solver::SearchStatus::kFound) << rel << ": " << r.reason;
+  const runtime::GraspCheck chk = runtime::check_grasp(t.task(), *r.config);
+  EXPECT_TRUE(chk.ok(1e-8)) << rel << ": relative residual " << chk.max_relative_residual << ", gap " << chk.max_gap_mm;
+  EXPECT_TRUE(r.certificate.proven) << rel << ": " << r.certificate.reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(Feasible, SolveTable32,
+                         ::testing::Values("scalpel/upholding", "teapot/lid_lifting", "teapot/service",
+                                           "teapot/transportation", "guitar/tuning", "guitar/playing"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n)
+                             if (ch == '/') ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace taskgrasp
