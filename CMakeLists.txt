@@ -16,6 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(TASKGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASKGRASP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TASKGRASP_BENCH "Build the benchmarks" ON)
+option(TASKGRASP_PLANNER "Build the plan stage (OMPL, FCL)" ON)
 
 add_library(taskgrasp_warnings INTERFACE)
 target_compile_options(taskgrasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -40,6 +41,9 @@ add_compile_definitions(TASKGRASP_VERSION="${PROJECT_VERSION}")
 add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(solver)
+if(TASKGRASP_PLANNER)
+  add_subdirectory(planner)
+endif()
 add_subdirectory(runtime)
 
 enable_testing()

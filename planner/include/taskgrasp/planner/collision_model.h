@@ -1,0 +1,96 @@
+// The hand-arm system among the scene's obstacles, for SELFCOLLISION(x) and COLLISION(x) of
+// thesis Algorithms 7.1-7.2, and a distance query for clearance.
+//
+// Bodies: one per arm link with geometry (the URDF's <collision>), one per hand link with
+// geometry (HandSpec::collision), each scene obstacle, and the object (its ObjectSpec::collision,
+// at SceneSpec::object_pose). Every body is a triangle mesh (collision_geometry.h) in an FCL
+// OBBRSS hierarchy, in millimetres. World frame: the scene's; the arm base is at
+// SceneSpec::arm_base, the palm at the flange times ArmSpec::hand_mount.
+//
+// Which pairs are checked:
+//  - self: robot bodies (arm and hand links) at least two moving joints apart along the
+//    kinematic tree (the palm is rigid with the flange). Adjacent links touch at their joint by
+//    construction, so their pair would always collide and carries no information.
+//  - environment: every robot body that moves (not rigid with the arm base) against every
+//    obstacle, and against the object unless CollisionOptions::object_is_obstacle is false. The
+//    arm base stands on the floor or a pedestal: static against static is not checked.
+// Meshes are surfaces: FCL reports crossing triangles. A body wholly inside another is caught by
+// an extra point-in-solid test when the outer one's geometry is a box, cylinder, capsule or
+// sphere (scene obstacles, SA hand links); wholly inside a mesh (the arm's envelopes, mesh
+// obstacles and objects) it is not.
+#pragma once
+
+#include "taskgrasp/planner/arm_model.h"
+#include "taskgrasp/planner/collision_geometry.h"
+#include "taskgrasp/planner/configuration.h"
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::planner {
+
+struct CollisionOptions {
+  bool object_is_obstacle = true;  ///< false near a grasp, where the fingers touch the object
+  TessellationOptions tessellation;
+};
+
+/// Two bodies by name: "arm:<link>", "hand:<link>", "obstacle:<index>", "object".
+struct BodyPair {
+  std::string first;
+  std::string second;
+  friend bool operator==(const BodyPair&, const BodyPair&) = default;
+};
+
+struct DistanceResult {
+  double distance_mm = 0.0;  ///< 0 when in collision (no penetration depth)
+  BodyPair pair;             ///< the closest (or a colliding) pair
+  Eigen::Vector3d point_first_mm = Eigen::Vector3d::Zero();   ///< world frame, nearest points
+  Eigen::Vector3d point_second_mm = Eigen::Vector3d::Zero();
+};
+
+class CollisionModel {
+ public:
+  /// `object` may be null (no object body). Throws grammar::SpecError for unreadable meshes and
+  /// geometry on unknown links.
+  CollisionModel(const ArmModel& arm, const grammar::HandSpec& hand, const grammar::SceneSpec& scene,
+                 const grammar::ObjectSpec* object, const CollisionOptions& options = {});
+  ~CollisionModel();
+  CollisionModel(const CollisionModel&);
+  CollisionModel& operator=(const CollisionModel&);
+  CollisionModel(CollisionModel&&) noexcept;
+  CollisionModel& operator=(CollisionModel&&) noexcept;
+
+  /// Self or environment collision.
+  bool in_collision(const Configuration& x) const;
+  /// SELFCOLLISION(x): the self pairs only.
+  bool self_collision(const Configuration& x) const;
+  /// SELFCOLLISION(x_a) of Algorithm 7.1: the arm-arm self pairs only (no hand needed).
+  bool arm_self_collision(const ArmAngles& q_rad) const;
+  /// COLLISION(x): the environment pairs only.
+  bool environment_collision(const Configuration& x) const;
+  /// Every checked pair in collision, self pairs first, in pair order.
+  std::vector<BodyPair> colliding_pairs(const Configuration& x) const;
+  /// Smallest distance over every checked pair (0 and a colliding pair when in collision).
+  /// Note that some self pairs are always close (consecutive-but-one phalanges of a finger are
+  /// about 10 mm apart when straight), so for clearance from the scene use the next one.
+  DistanceResult distance(const Configuration& x) const;
+  /// The same over the environment pairs only (clearance of the hand-arm from the scene).
+  DistanceResult environment_distance(const Configuration& x) const;
+  /// The same over the self pairs only.
+  DistanceResult self_distance(const Configuration& x) const;
+
+  const std::vector<std::string>& bodies() const;
+  const std::vector<BodyPair>& self_pairs() const;
+  const std::vector<BodyPair>& environment_pairs() const;
+  /// Each body's frame in the world frame, in bodies() order.
+  std::vector<Eigen::Isometry3d> body_poses(const Configuration& x) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace taskgrasp::planner

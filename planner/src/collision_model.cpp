@@ -1,0 +1,380 @@
+#include "taskgrasp/planner/collision_model.h"
+
+#include "taskgrasp/compiler/kinematics.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace taskgrasp::planner {
+namespace {
+
+using grammar::GeometrySpec;
+using grammar::SpecError;
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
+enum class Kind { kArm, kHand, kObstacle, kObject };
+
+/// A convex primitive of a body, for the point-in-solid test.
+struct Solid {
+  GeometrySpec::Shape shape = GeometrySpec::Shape::kBox;
+  Eigen::Vector3d size_mm = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d body_to_shape = Eigen::Isometry3d::Identity();
+};
+
+bool is_primitive(const GeometrySpec& g) {
+  return g.shape == GeometrySpec::Shape::kBox || g.shape == GeometrySpec::Shape::kCylinder ||
+         g.shape == GeometrySpec::Shape::kCapsule || g.shape == GeometrySpec::Shape::kSphere;
+}
+
+Solid solid_of(const GeometrySpec& g) {
+  Solid s;
+  s.shape = g.shape;
+  s.size_mm = g.size_mm;
+  s.body_to_shape = to_isometry(g.pose).inverse();
+  return s;
+}
+
+struct Body {
+  std::string name;
+  Kind kind = Kind::kArm;
+  std::size_t index = 0;  ///< arm: into ArmModel::links(); hand: into hand links; obstacle: into scene
+  std::string link;
+  std::shared_ptr<Bvh> bvh;
+  Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();  ///< bounding sphere, body frame
+  double radius = 0.0;
+  Eigen::Vector3d first_vertex_local = Eigen::Vector3d::Zero();
+  std::vector<Solid> solids;  ///< the primitives among its geometry, body frame
+};
+
+std::shared_ptr<Bvh> make_bvh(const compiler::TriangleMesh& mesh) {
+  std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+  auto bvh = std::make_shared<Bvh>();
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, triangles);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
+  Eigen::Vector3d lo = mesh.vertices_mm.front(), hi = lo;
+  for (const auto& v : mesh.vertices_mm) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  b.centre_local = 0.5 * (lo + hi);
+  b.radius = 0.0;
+  for (const auto& v : mesh.vertices_mm) b.radius = std::max(b.radius, (v - b.centre_local).norm());
+  b.first_vertex_local = mesh.vertices_mm.front();
+}
+
+/// Is the point (in the shape's frame) inside the primitive?
+bool inside(const Solid& b, const Eigen::Vector3d& p) {
+  switch (b.shape) {
+    case GeometrySpec::Shape::kBox: return (p.cwiseAbs() - b.size_mm / 2).maxCoeff() <= 0.0;
+    case GeometrySpec::Shape::kCylinder:
+      return std::hypot(p.x(), p.y()) <= b.size_mm[0] && std::abs(p.z()) <= b.size_mm[1] / 2;
+    case GeometrySpec::Shape::kCapsule: {
+      const double z = std::clamp(p.z(), -b.size_mm[1] / 2, b.size_mm[1] / 2);
+      return (p - Eigen::Vector3d(0, 0, z)).norm() <= b.size_mm[0];
+    }
+    case GeometrySpec::Shape::kSphere: return p.norm() <= b.size_mm[0];
+    default: return false;
+  }
+}
+
+/// Is the world point inside one of the body's solids (body at pose t)?
+bool inside_body(const Body& b, const Eigen::Isometry3d& t, const Eigen::Vector3d& point_world) {
+  if (b.solids.empty()) return false;
+  const Eigen::Vector3d local = t.inverse() * point_world;
+  return std::any_of(b.solids.begin(), b.solids.end(), [&](const Solid& s) { return inside(s, s.body_to_shape * local); });
+}
+
+struct Pair {
+  std::size_t a = 0;
+  std::size_t b = 0;
+};
+
+}  // namespace
+
+struct CollisionModel::Impl {
+  ArmModel arm;
+  grammar::HandSpec hand;
+  Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d world_object = Eigen::Isometry3d::Identity();
+  std::vector<Body> bodies;
+  std::vector<std::string> names;
+  std::vector<Pair> self, arm_self, environment;
+  std::vector<BodyPair> self_names, environment_names;
+
+  std::vector<Eigen::Isometry3d> poses(const Configuration& x) const {
+    std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
+    const auto arm_links = arm.link_poses(x.arm_rad);
+    std::map<std::string, double> angles = x.hand_rad;
+    for (const auto& c : hand.couplings) {
+      const auto it = angles.find(c.leader);
+      angles[c.follower] = c.ratio * (it == angles.end() ? 0.0 : it->second) + c.offset;
+    }
+    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(x.arm_rad);
+    std::map<std::string, compiler::LinkPose> hand_links;
+    bool hand_done = false;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const Body& b = bodies[i];
+      switch (b.kind) {
+        case Kind::kArm: out[i] = world_base * arm_links[b.index]; break;
+        case Kind::kHand: {
+          if (!hand_done) {
+            hand_links = compiler::forward_kinematics(hand, angles);
+            hand_done = true;
+          }
+          const compiler::LinkPose& lp = hand_links.at(b.link);
+          Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+          t.linear() = lp.rotation;
+          t.translation() = lp.position_mm;
+          out[i] = world_palm * t;
+          break;
+        }
+        case Kind::kObstacle: break;  // meshes are in the world frame
+        case Kind::kObject: out[i] = world_object; break;
+      }
+    }
+    return out;
+  }
+
+  bool collide(const Pair& p, const std::vector<Eigen::Isometry3d>& t) const {
+    const Body& a = bodies[p.a];
+    const Body& b = bodies[p.b];
+    if ((t[p.a] * a.centre_local - t[p.b] * b.centre_local).norm() > a.radius + b.radius) return false;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
+    if (result.isCollision()) return true;
+    // No crossing triangles: one body may still lie wholly inside the other. Then all its
+    // vertices are inside, so testing one against the other's convex primitives decides it.
+    return inside_body(b, t[p.b], t[p.a] * a.first_vertex_local) || inside_body(a, t[p.a], t[p.b] * b.first_vertex_local);
+  }
+
+  DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
+
+  bool any(const std::vector<Pair>& pairs, const std::vector<Eigen::Isometry3d>& t) const {
+    return std::any_of(pairs.begin(), pairs.end(), [&](const Pair& p) { return collide(p, t); });
+  }
+};
+
+CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& hand, const grammar::SceneSpec& scene,
+                               const grammar::ObjectSpec* object, const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.arm = arm;
+  m.hand = hand;
+  m.world_base = to_isometry(scene.arm_base);
+  m.world_object = to_isometry(scene.object_pose);
+
+  // Robot bodies: merged geometry per link.
+  std::map<std::string, compiler::TriangleMesh> arm_meshes, hand_meshes;
+  std::map<std::string, std::vector<Solid>> arm_solids, hand_solids;
+  for (const auto& g : arm.collision()) {
+    if (!arm.link(g.link)) throw SpecError(g.where, "arm collision geometry on unknown link '" + g.link + "'");
+    append(arm_meshes[g.link], tessellate(g, nullptr, options.tessellation));
+    if (is_primitive(g)) arm_solids[g.link].push_back(solid_of(g));
+  }
+  std::set<std::string> hand_link_names;
+  for (const auto& l : hand.links) hand_link_names.insert(l.name);
+  for (const auto& g : hand.collision) {
+    if (!hand_link_names.count(g.link)) throw SpecError(g.where, "hand collision geometry on unknown link '" + g.link + "'");
+    append(hand_meshes[g.link], tessellate(g, nullptr, options.tessellation));
+    if (is_primitive(g)) hand_solids[g.link].push_back(solid_of(g));
+  }
+  const auto add = [&](Body b, const compiler::TriangleMesh& mesh) {
+    if (mesh.triangles.empty()) return;
+    b.bvh = make_bvh(mesh);
+    set_bounds(b, mesh);
+    m.names.push_back(b.name);
+    m.bodies.push_back(std::move(b));
+  };
+  for (std::size_t i = 0; i < arm.links().size(); ++i) {
+    const auto it = arm_meshes.find(arm.links()[i].name);
+    if (it == arm_meshes.end()) continue;
+    Body b;
+    b.name = "arm:" + it->first;
+    b.kind = Kind::kArm;
+    b.index = i;
+    b.link = it->first;
+    b.solids = arm_solids[it->first];
+    add(std::move(b), it->second);
+  }
+  for (std::size_t i = 0; i < hand.links.size(); ++i) {
+    const auto it = hand_meshes.find(hand.links[i].name);
+    if (it == hand_meshes.end()) continue;
+    Body b;
+    b.name = "hand:" + it->first;
+    b.kind = Kind::kHand;
+    b.index = i;
+    b.link = it->first;
+    b.solids = hand_solids[it->first];
+    add(std::move(b), it->second);
+  }
+  const std::size_t robot_count = m.bodies.size();
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const GeometrySpec& g = scene.obstacles[i];
+    Body b;
+    b.name = "obstacle:" + std::to_string(i);
+    b.kind = Kind::kObstacle;
+    b.index = i;
+    if (is_primitive(g)) b.solids.push_back(solid_of(g));
+    add(std::move(b), tessellate(g, nullptr, options.tessellation));
+  }
+  if (object && options.object_is_obstacle) {
+    compiler::TriangleMesh mesh;
+    Body b;
+    for (const auto& g : object->collision) {
+      append(mesh, tessellate(g, object, options.tessellation));
+      if (is_primitive(g)) b.solids.push_back(solid_of(g));
+    }
+    b.name = "object";
+    b.kind = Kind::kObject;
+    add(std::move(b), mesh);
+  }
+
+  // Moving joints between robot links: arm links by segment, hand links by their tree depth,
+  // the palm rigid with segment 6.
+  std::map<std::string, std::pair<std::string, int>> hand_parent;  // child -> (parent, moving?)
+  for (const auto& j : hand.joints) hand_parent[j.child] = {j.parent, j.type == grammar::JointType::kFixed ? 0 : 1};
+  const auto hand_ancestors = [&](const std::string& link) {
+    std::vector<std::pair<std::string, int>> chain{{link, 0}};  // (ancestor, moving joints to it)
+    for (std::string l = link; hand_parent.count(l);) {
+      const auto& [parent, moving] = hand_parent.at(l);
+      chain.emplace_back(parent, chain.back().second + moving);
+      l = parent;
+    }
+    return chain;
+  };
+  const auto joints_between = [&](const Body& a, const Body& b) {
+    const auto arm_segment = [&](const Body& x) { return arm.links()[x.index].segment; };
+    if (a.kind == Kind::kArm && b.kind == Kind::kArm) return std::abs(arm_segment(a) - arm_segment(b));
+    if (a.kind == Kind::kHand && b.kind == Kind::kHand) {
+      const auto ca = hand_ancestors(a.link), cb = hand_ancestors(b.link);
+      for (const auto& [lb, mb] : cb)
+        for (const auto& [la, ma] : ca)
+          if (la == lb) return ma + mb;
+      return std::numeric_limits<int>::max();
+    }
+    const Body& arm_body = a.kind == Kind::kArm ? a : b;
+    const Body& hand_body = a.kind == Kind::kArm ? b : a;
+    return (kArmJoints - arm_segment(arm_body)) + hand_ancestors(hand_body.link).back().second;
+  };
+  for (std::size_t i = 0; i < robot_count; ++i) {
+    for (std::size_t j = i + 1; j < robot_count; ++j) {
+      if (joints_between(m.bodies[i], m.bodies[j]) < 2) continue;
+      m.self.push_back({i, j});
+      m.self_names.push_back({m.bodies[i].name, m.bodies[j].name});
+      if (m.bodies[i].kind == Kind::kArm && m.bodies[j].kind == Kind::kArm) m.arm_self.push_back({i, j});
+    }
+  }
+  for (std::size_t i = 0; i < robot_count; ++i) {
+    const Body& r = m.bodies[i];
+    if (r.kind == Kind::kArm && arm.links()[r.index].segment == 0) continue;  // static
+    for (std::size_t j = robot_count; j < m.bodies.size(); ++j) {
+      m.environment.push_back({i, j});
+      m.environment_names.push_back({r.name, m.bodies[j].name});
+    }
+  }
+}
+
+CollisionModel::~CollisionModel() = default;
+CollisionModel::CollisionModel(const CollisionModel& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+CollisionModel& CollisionModel::operator=(const CollisionModel& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+CollisionModel::CollisionModel(CollisionModel&&) noexcept = default;
+CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
+
+bool CollisionModel::in_collision(const Configuration& x) const {
+  const auto t = impl_->poses(x);
+  return impl_->any(impl_->self, t) || impl_->any(impl_->environment, t);
+}
+
+bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->poses(x)); }
+
+bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
+  const auto links = impl_->arm.link_poses(q_rad);
+  std::vector<Eigen::Isometry3d> t(impl_->bodies.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (impl_->bodies[i].kind == Kind::kArm) t[i] = impl_->world_base * links[impl_->bodies[i].index];
+  return impl_->any(impl_->arm_self, t);
+}
+
+bool CollisionModel::environment_collision(const Configuration& x) const {
+  return impl_->any(impl_->environment, impl_->poses(x));
+}
+
+std::vector<BodyPair> CollisionModel::colliding_pairs(const Configuration& x) const {
+  const auto t = impl_->poses(x);
+  std::vector<BodyPair> out;
+  for (std::size_t k = 0; k < impl_->self.size(); ++k)
+    if (impl_->collide(impl_->self[k], t)) out.push_back(impl_->self_names[k]);
+  for (std::size_t k = 0; k < impl_->environment.size(); ++k)
+    if (impl_->collide(impl_->environment[k], t)) out.push_back(impl_->environment_names[k]);
+  return out;
+}
+
+DistanceResult CollisionModel::distance(const Configuration& x) const { return impl_->distance(x, true, true); }
+DistanceResult CollisionModel::environment_distance(const Configuration& x) const {
+  return impl_->distance(x, false, true);
+}
+DistanceResult CollisionModel::self_distance(const Configuration& x) const { return impl_->distance(x, true, false); }
+
+DistanceResult CollisionModel::Impl::distance(const Configuration& x, bool with_self, bool with_environment) const {
+  const Impl& m = *this;
+  const auto t = m.poses(x);
+  DistanceResult best;
+  best.distance_mm = std::numeric_limits<double>::infinity();
+  const auto visit = [&](const std::vector<Pair>& pairs, const std::vector<BodyPair>& pair_names) {
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const Pair& p = pairs[k];
+      const Body& a = m.bodies[p.a];
+      const Body& b = m.bodies[p.b];
+      const double lower = (t[p.a] * a.centre_local - t[p.b] * b.centre_local).norm() - a.radius - b.radius;
+      if (lower >= best.distance_mm) continue;
+      if (m.collide(p, t)) {
+        best.distance_mm = 0.0;
+        best.pair = pair_names[k];
+        best.point_first_mm = best.point_second_mm = t[p.a] * a.first_vertex_local;
+        return true;
+      }
+      fcl::DistanceRequestd request(true);
+      fcl::DistanceResultd result;
+      fcl::distance(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
+      if (result.min_distance < best.distance_mm) {
+        best.distance_mm = std::max(0.0, result.min_distance);
+        best.pair = pair_names[k];
+        best.point_first_mm = result.nearest_points[0];
+        best.point_second_mm = result.nearest_points[1];
+      }
+    }
+    return false;
+  };
+  if (!(with_self && visit(m.self, m.self_names)) && with_environment) visit(m.environment, m.environment_names);
+  return best;
+}
+
+const std::vector<std::string>& CollisionModel::bodies() const { return impl_->names; }
+const std::vector<BodyPair>& CollisionModel::self_pairs() const { return impl_->self_names; }
+const std::vector<BodyPair>& CollisionModel::environment_pairs() const { return impl_->environment_names; }
+std::vector<Eigen::Isometry3d> CollisionModel::body_poses(const Configuration& x) const { return impl_->poses(x); }
+
+}  // namespace taskgrasp::planner
