@@ -37,9 +37,12 @@ class SolveStage final : public Stage {
     o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : static_cast<long>(param(spec, "max_boxes", 1e6));
     if (spec && spec->parameters.count("order")) o.search.depth_first = spec->parameters.at("order") != "breadth_first";
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    o.search.threads = limits_.threads > 0 ? limits_.threads : hw;
+    o.search.threads = limits_.threads > 0 ? limits_.threads : static_cast<int>(param(spec, "threads", hw));
     o.root_attempts = static_cast<int>(param(spec, "root_attempts", o.root_attempts));
-    o.use_lp = param(spec, "lp", 1.0) != 0.0;
+    if (spec && spec->parameters.count("lp")) {
+      const std::string& v = spec->parameters.at("lp");
+      o.use_lp = !(v == "false" || v == "no" || v == "off");
+    }
     o.seed = ctx.seed;
 
     const bool tty = isatty(fileno(stderr));
