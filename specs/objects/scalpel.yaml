@@ -37,6 +37,13 @@ patches:
     control_points:
       - [[8, -4.5, -0.9], [8, -4.5, 0.9]]
       - [[112, -4.5, -0.9], [112, -4.5, 0.9]]
+  # The handle's far end, as the line across its end face (x = 0, z = 0): a curve, so that a
+  # contact with it puts the end on a hand surface at any angle (no normal alignment).
+  - name: handle.end
+    degree: [1, 0]
+    control_points:
+      - [[0, -3.5, 0]]
+      - [[0, 3.5, 0]]
   # The blade's back (spine), y = 3 mm, x = 121..140 mm, where the index finger presses in the
   # pencil grasp; 0.3 of its 0.4 mm thickness. Normal +y.
   - name: blade.spine

@@ -58,7 +58,7 @@ with tempfile.TemporaryDirectory() as tmp:
         check(d["status"] == "infeasible" and d["certificate"]["kind"] == "proof-of-infeasibility",
               f"{ex.name} is proven infeasible")
     # A limit is a limit: exit 4, never "infeasible".
-    r = solve("specs/tasks/guitar/holding.yaml", tmp / "lim", "--max-boxes", "2")
+    r = solve("tests/cli/hard_scalpel.yaml", tmp / "lim", "--max-boxes", "2")
     check(r.returncode == 4, f"box limit exits 4 (got {r.returncode})")
     d = json.loads((tmp / "lim/grasp.json").read_text())
     check(d["status"] == "limit" and d["certificate"]["kind"] == "none", "box limit reports status limit")
