@@ -146,6 +146,27 @@ TEST(SolveDeterminism, SameSeedSameAnswerForOneAndTwoThreads) {
   EXPECT_EQ(a.root_attempt, c.root_attempt);
 }
 
+TEST(SolveDeterminism, TreeSearchOnTwoThreadsIsRepeatable) {
+  // No root sampling: the point must come from the local search on the boxes of the tree,
+  // processed in batches of two by two workers.
+  compiler::Configuration planted;
+  const Problem p = make_problem(
+      testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 21), planted));
+  auto o = fast_options(5);
+  o.root_attempts = 0;
+  o.box_attempts = 1;
+  o.lp_budget = 8;
+  o.search.threads = 2;
+  const auto a = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  const auto b = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  ASSERT_EQ(a.status, solver::SearchStatus::kFound) << a.reason;
+  ASSERT_TRUE(a.point && b.point);
+  EXPECT_EQ(*a.point, *b.point);
+  EXPECT_EQ(a.stats.boxes, b.stats.boxes);
+  EXPECT_EQ(a.lps, b.lps);
+  EXPECT_TRUE(runtime::check_grasp(p.task, *a.config).ok(1e-8));
+}
+
 TEST(PostureSearch, UnknownsAreTheAnglesMovingContactedLinks) {
   compiler::Configuration planted;
   const auto task = testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 5), planted);
