@@ -51,6 +51,14 @@ const std::vector<std::vector<std::string>>& patch_sets() {
   return sets;
 }
 
+// Under the sanitizers (./tg sanitize, about 20x slower) the batteries run a tenth of their
+// instances: enough to exercise every path, and CI stays well under its time budget.
+#ifdef TASKGRASP_SANITIZED
+constexpr unsigned kPlantedInstances = 10, kInfeasibleInstances = 3;
+#else
+constexpr unsigned kPlantedInstances = 100, kInfeasibleInstances = 20;
+#endif
+
 solver::GraspSolveOptions fast_options(std::uint64_t seed) {
   solver::GraspSolveOptions o;
   o.seed = seed;
@@ -61,7 +69,7 @@ solver::GraspSolveOptions fast_options(std::uint64_t seed) {
 
 TEST(SolvePlanted, HundredPlantedProblemsAreSolvedAndVerified) {
   int solved = 0, total = 0;
-  for (unsigned k = 0; k < 100; ++k) {
+  for (unsigned k = 0; k < kPlantedInstances; ++k) {
     const auto& patches = patch_sets()[k % patch_sets().size()];
     compiler::Configuration planted;
     const Problem p = make_problem(testing::planted_task(sah(), patches, compiler::random_angles(sah(), 7000 + k), planted));
@@ -107,7 +115,7 @@ grammar::TaskSpec wide_pinch(const std::string& finger, double width_mm) {
 
 TEST(SolveInfeasible, TwentyOutOfReachProblemsAreProvenInfeasible) {
   const char* fingers[] = {"index", "middle", "ring"};
-  for (unsigned k = 0; k < 20; ++k) {
+  for (unsigned k = 0; k < kInfeasibleInstances; ++k) {
     const Problem p = make_problem(wide_pinch(fingers[k % 3], 500.0 + 40.0 * k));
     const auto r = solver::solve_grasp(p.task, p.original, p.canonical, fast_options(k));
     EXPECT_EQ(r.status, solver::SearchStatus::kExhausted) << "instance " << k << " (" << fingers[k % 3] << ", "
