@@ -318,6 +318,19 @@ bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
   return impl_->any(impl_->arm_self, t);
 }
 
+bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
+  const auto links = impl_->arm.link_poses(q_rad);
+  std::vector<Eigen::Isometry3d> t(impl_->bodies.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
+    const Body& b = impl_->bodies[i];
+    if (b.kind == Kind::kArm) t[i] = impl_->world_base * links[b.index];
+    else if (b.kind == Kind::kObject) t[i] = impl_->world_object;
+  }
+  if (impl_->any(impl_->arm_self, t)) return true;
+  return std::any_of(impl_->environment.begin(), impl_->environment.end(),
+                     [&](const Pair& p) { return impl_->bodies[p.a].kind == Kind::kArm && impl_->collide(p, t); });
+}
+
 bool CollisionModel::environment_collision(const Configuration& x) const {
   return impl_->any(impl_->environment, impl_->poses(x));
 }

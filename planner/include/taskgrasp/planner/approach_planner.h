@@ -1,0 +1,136 @@
+// The approach-path planner of thesis Algorithm 7.4 (with Algorithms 7.1-7.3), on OMPL's
+// infrastructure: states of an ompl::base::RealVectorStateSpace over the normalised hand-arm
+// space (hand_arm_space.h), validity through its StateValidityChecker (the FCL model), nearest
+// neighbours with ompl::NearestNeighborsGNAT, smoothing with ompl::geometric::PathSimplifier
+// (its reduceVertices and shortcutPath, under the Manhattan motion validator, seeded).
+//
+// Deterministic for a seed: one thread, its own std::mt19937_64, neighbour lists sorted by
+// (distance, node id), the simplifier's RNG seeded from the same seed. Only max_seconds (wall
+// clock) can change the outcome, and only by stopping it.
+//
+// The algorithm, as implemented:
+//  - ADJUSTSIZE: at iteration k the half-sizes are rho * growth^(k-1) (rho_b for LINEAR in
+//    normalised units; rho_x, rho_alpha for SPHERE).
+//  - VANDERCORPUT: 2^m + 1 hypercube centres d = j / 2^m on the arm segment, the fewest whose
+//    spacing (in normalised arm distance) is at most rho_b, but at most 2^max_cubes_log2 + 1 (so
+//    that the boxes grow after a bounded number of samples), visited as 0, 1, 1/2, 1/4, 3/4, ...;
+//    UPDATESEQUENCE keeps only centres in [d_i, d_f] (the furthest centre reached by x_i's
+//    component and the nearest reached by x_f's; when d_i >= d_f, the components overlap along
+//    the segment and every centre is kept).
+//  - SAMPLEARM (Alg. 7.1): LINEAR, the point of the segment plus RAND(6, [-rho_b, rho_b]);
+//    SPHERE, the palm position of that point plus RAND(3, [-rho_x, rho_x]), the angle alpha
+//    about u plus RAND(1, [-rho_alpha, rho_alpha]), the palm frame of Eqs. 6.1-6.4 (u, the
+//    palm's x axis, towards the point of interest P) and the IK solution nearest the segment's
+//    point. Up to n_a arm configurations whose arm links are free (self-collision, and, beyond
+//    the thesis, the scene: no hand sample can free those), each given to SAMPLEHAND.
+//  - SAMPLEHAND (Alg. 7.2): eps in the box B_h over the thumb base and the first e PMDs,
+//    e = pmds, pmds + 1, ..., max_pmds; n_h tries each; x_h = MAP(eps) clamped to the limits
+//    (by default B_h is centred on the segment's hand posture, see hand_box_on_segment, and
+//    eps = 0 is tried first, see segment_posture_first). Without
+//    PMDs (use_pmds false): uniform over the hand's joint box.
+//  - CONNECTSAMPLE (Alg. 7.3): the K nearest within the threshold |x_i - x_f|, plus x_i for
+//    samples inside the hypercube B_a(x_i^a) (arm within rho_b of x_i's, or drawn from the first
+//    hypercube) and x_f for those inside B_a(x_f^a); a neighbour is tried if its
+//    thumb range (the thumb-base values free with every other joint fixed, explored lazily in
+//    thumb_step_rad steps) meets the sample's, and not already in the sample's component; the
+//    edge is the Manhattan motion (HandArmSpace::manhattan_valid).
+//  - FINDPATH: A* over the roadmap, then smoothing; the result is re-checked by check_path
+//    (path_check.h) at a finer resolution; a smoothed path that fails falls back to the
+//    roadmap path, a roadmap edge that fails is removed and the search goes on.
+//  - The loop ends when c (samples, failed ones included, from 2) reaches `samples` (N), or at
+//    max_seconds.
+#pragma once
+
+#include "taskgrasp/planner/hand_arm_space.h"
+#include "taskgrasp/planner/pmd.h"
+
+#include <Eigen/Geometry>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::planner {
+
+enum class ArmStrategy { kLinear, kSphere };
+
+struct PlannerParameters {
+  double rho_a = 0.001;          ///< initial rho_b, normalised (Table 7.1)
+  double rho_x_mm = 10.0;        ///< SPHERE: initial position half-size
+  double rho_x_max_mm = 250.0;   ///< SPHERE: its cap (rho_b is capped at 0.5, rho_alpha at pi)
+  double rho_alpha_rad = 0.05;   ///< SPHERE: initial half-size of alpha
+  double growth = 1.2;           ///< ADJUSTSIZE factor per iteration
+  int max_cubes_log2 = 5;        ///< at most 2^this + 1 hypercubes per iteration
+  int neighbours = 10;           ///< K
+  long samples = 1000;           ///< N
+  int n_a = 10;
+  int n_h = 10;
+  int pmds = 2;                  ///< PMDs in the first hand box (besides the thumb base)
+  int max_pmds = 5;              ///< h: PMDs in the last one (Table 7.2 went up to thumb base + 5)
+  bool use_pmds = true;
+  /// Centre B_h on the hand posture of the segment's point d (x_h^i + d (x_h^f - x_h^i): the
+  /// "task motion direction" of the thesis's ref. [114], which §6.1 allows adding to E) instead
+  /// of the posture data's mean; the PMDs and lambdas are the same.
+  bool hand_box_on_segment = true;
+  /// With hand_box_on_segment: try eps = 0 (the segment's hand posture itself) before the
+  /// PMD box, counted as "0 PMDs" in PlanStats::pmds_used.
+  bool segment_posture_first = true;
+  ArmStrategy strategy = ArmStrategy::kLinear;
+  unsigned seed = 1;
+  double max_seconds = 10.0;
+  double thumb_step_rad = 0.0872664626;  ///< 5 deg, thumb-range exploration
+  bool smooth = true;
+  StepOptions steps;             ///< planner's motion-check resolution
+  double check_factor = 4.0;     ///< the re-check is this many times finer
+};
+
+struct ApproachProblem {
+  Configuration start;
+  Configuration goal;
+  /// SPHERE: the point of interest P (world frame, mm). Default: on the goal palm's x axis,
+  /// 100 mm in front of the palm.
+  std::optional<Eigen::Vector3d> interest_point_world;
+  Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();  ///< arm base in the world
+};
+
+struct PlanStats {
+  long samples = 0;          ///< hand-arm configurations drawn (c of Alg. 7.4, from 0)
+  long arm_samples = 0;      ///< arm configurations drawn
+  long ik_failures = 0;      ///< SPHERE: poses without an IK solution
+  long prm_nodes = 0;
+  long prm_edges = 0;
+  long collision_checks = 0;
+  long iterations = 0;       ///< k
+  long hypercubes = 0;       ///< hypercubes visited
+  long edges_rejected_on_recheck = 0;
+  long connection_attempts = 0;     ///< neighbour pairs considered (different components)
+  long thumb_range_rejections = 0;  ///< of those, thumb ranges disjoint
+  long motion_rejections = 0;       ///< of those, the Manhattan motion collides
+  double final_rho = 0.0;
+  double seconds = 0.0;
+  double smoothing_seconds = 0.0;
+  int path_nodes = 0;        ///< roadmap nodes on the A* path
+  std::map<int, long> pmds_used;  ///< number of PMDs (besides the thumb base) -> nodes sampled with it
+};
+
+struct PlanResult {
+  bool solved = false;
+  std::string reason;                   ///< why not, when not solved
+  std::vector<Configuration> waypoints;  ///< start ... goal, Manhattan corners included
+  PlanStats stats;
+};
+
+/// Algorithm 7.4. `pmds` may be null only with use_pmds false.
+PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
+                         const PlannerParameters& parameters);
+
+/// Eqs. 6.1-6.4: the palm frame at `origin` (world) whose x axis points at P, obtained from
+/// `reference` by the smallest rotation R1 = Rot(beta, n) that turns its x axis onto r = P - O,
+/// then R2 = Rot(alpha, r).
+Eigen::Isometry3d wrist_constraint_frame(const Eigen::Vector3d& origin, double alpha, const Eigen::Vector3d& point,
+                                         const Eigen::Matrix3d& reference);
+/// GETORIENTATION: the alpha of wrist_constraint_frame nearest to the orientation `palm`.
+double wrist_constraint_alpha(const Eigen::Isometry3d& palm, const Eigen::Vector3d& point, const Eigen::Matrix3d& reference);
+
+}  // namespace taskgrasp::planner

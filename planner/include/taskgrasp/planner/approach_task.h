@@ -1,0 +1,60 @@
+// An approach task: the plan stage's problem built from a task spec (arm, scene, hand, object
+// and the `stages.plan` block), thesis ch.7.
+//
+// The plan block's `start` and `goal` are maps (angles in degrees, lengths in millimetres,
+// whatever the task's `units:`; the grammar keeps stage values as text, so they are read here):
+//   start: {arm: [q1, ..., q6], hand: {thumb.base: 10, index.mcp.flexion: 5, ...}}
+//   goal:  {hand: {...}, palm: {position: [x, y, z], rpy: [r, p, y]}}   # palm frame in the object frame
+//      or  {arm: [q1, ..., q6], hand: {...}}                             # joint angles directly
+//   goal may add `retreat: mm` (move the palm back along its -x, away from the grasping face)
+//   and `interest_point: [x, y, z]` (world, mm: P of the SPHERE strategy).
+// Hand angles not named are 0 clamped to their limits; followers are ignored (recomputed). A
+// palm goal is solved with the arm's closed-form IK (every branch and turn): the solution free
+// of collisions nearest to the start (normalised joint distance) is the goal.
+// Without a `goal` in the block, the goal comes from a grasp artefact (grasp.json of the solve
+// stage): its joint angles and its object pose in the palm frame, retreated by `retreat`
+// (default 50 mm) so that the fingers do not touch the object.
+#pragma once
+
+#include "taskgrasp/planner/approach_planner.h"
+#include "taskgrasp/planner/arm_model.h"
+#include "taskgrasp/planner/collision_model.h"
+#include "taskgrasp/planner/hand_arm_space.h"
+#include "taskgrasp/planner/pmd.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace taskgrasp::planner {
+
+/// The part of a grasp artefact the plan stage needs.
+struct GraspGoal {
+  std::map<std::string, double> hand_rad;
+  Eigen::Isometry3d object_in_palm = Eigen::Isometry3d::Identity();
+};
+
+struct ApproachSetup {
+  ArmModel arm;
+  grammar::HandSpec hand;
+  grammar::SceneSpec scene;
+  grammar::ObjectSpec object;
+  std::unique_ptr<CollisionModel> model;
+  std::unique_ptr<HandArmSpace> space;
+  std::optional<MotionDirections> pmds;
+  std::string postures_file;
+  ApproachProblem problem;
+  PlannerParameters parameters;
+  std::string goal_source;  ///< "joints", "palm pose", "grasp.json"
+  int goal_ik_branch = -1;  ///< IkBranch::index() of the chosen goal (palm goals)
+};
+
+/// Where the shipped posture set is (specs/postures/sah_free_motion.csv of the source tree).
+std::string default_postures_file();
+
+/// Builds the approach problem. Throws grammar::SpecError (at the plan block) for a task
+/// without arm or scene, a malformed start or goal, an unreachable or colliding goal, and a
+/// bad posture file; `grasp` is used when the block has no goal.
+std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp = {});
+
+}  // namespace taskgrasp::planner

@@ -1,0 +1,98 @@
+// The hand-arm configuration space X = X_a x X_h of thesis ch.7 as the planners see it: the six
+// arm joints then the hand's independent angles, each normalised to [0, 1] over its joint range
+// (the thesis: "each direction of the configuration space is normalized in the range [0, 1]"),
+// so distances and the hypercube half-sizes rho are non-dimensional.
+//
+// Also the motion checks every planner here shares:
+//  - valid(u): in_collision of the FCL model (self and environment), counted.
+//  - segment_valid(a, b): the straight segment, interpolated so that no arm joint moves more
+//    than StepOptions::arm_step_rad and no hand joint more than hand_step_rad between checked
+//    configurations (checked in bisection order, so collisions are found early).
+//  - the Manhattan-like motion of Algorithm 7.3 (M-LOCALPLAN): the thumb base never moves at
+//    the same time as the other hand joints. The arm's motion is split at its midpoint; in one
+//    phase the arm moves with the other hand joints, in the other with the thumb base only.
+//    Two orders (fingers first, or thumb first); the first valid one is used.
+// And ompl::base::SpaceInformation wiring: a RealVectorStateSpace over [0, 1]^dims with a
+// StateValidityChecker calling valid() and a MotionValidator doing the straight or Manhattan
+// check, for OMPL's planners and PathSimplifier.
+#pragma once
+
+#include "taskgrasp/planner/arm_model.h"
+#include "taskgrasp/planner/collision_model.h"
+#include "taskgrasp/planner/configuration.h"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl::base {
+class SpaceInformation;
+}
+
+namespace taskgrasp::planner {
+
+struct StepOptions {
+  double arm_step_rad = 0.01;   ///< ~10 mm at 1 m reach
+  double hand_step_rad = 0.02;  ///< ~2 mm at a 100 mm finger
+};
+
+enum class ManhattanOrder { kStraight, kFingersFirst, kThumbFirst };
+
+class HandArmSpace {
+ public:
+  HandArmSpace(const ArmModel& arm, const grammar::HandSpec& hand, const CollisionModel& model, StepOptions steps = {});
+
+  int dims() const { return static_cast<int>(lo_.size()); }
+  static constexpr int kArm = kArmJoints;
+  /// Coordinate of the thumb base in the normalised vector, -1 if the hand has none.
+  int thumb_index() const { return thumb_; }
+  const std::vector<std::string>& hand_joints() const { return hand_joints_; }
+  /// Joint names in coordinate order (arm joints, then hand angles).
+  std::vector<std::string> joint_names() const;
+  double lo(int i) const { return lo_[static_cast<std::size_t>(i)]; }
+  double hi(int i) const { return hi_[static_cast<std::size_t>(i)]; }
+
+  Eigen::VectorXd to_unit(const Configuration& x) const;
+  Configuration from_unit(const Eigen::VectorXd& u) const;
+  /// Joint values (rad) in coordinate order.
+  Eigen::VectorXd to_rad(const Eigen::VectorXd& u) const;
+  Eigen::VectorXd from_rad(const Eigen::VectorXd& q) const;
+
+  bool valid(const Eigen::VectorXd& u) const;
+  bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links only (CollisionModel::arm_collision)
+  bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  /// Intermediate configuration of the Manhattan motion (equal to a for kStraight).
+  Eigen::VectorXd manhattan_middle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order) const;
+  /// The first valid order, or false. kStraight when the thumb base or the other hand joints
+  /// do not move.
+  bool manhattan_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder* order = nullptr) const;
+  /// Appends the waypoints after a of the motion a -> b (the middle if any, then b).
+  void append_manhattan(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order,
+                        std::vector<Eigen::VectorXd>& out) const;
+
+  long checks() const { return checks_; }
+  void reset_checks() const { checks_ = 0; }
+
+  /// SpaceInformation over [0, 1]^dims with this space's validity checker and the Manhattan
+  /// (true) or straight (false) motion validator; set up and ready.
+  std::shared_ptr<ompl::base::SpaceInformation> space_information(bool manhattan) const;
+
+  const ArmModel& arm() const { return *arm_; }
+  const grammar::HandSpec& hand() const { return *hand_; }
+  const CollisionModel& model() const { return *model_; }
+  const StepOptions& steps() const { return steps_; }
+
+ private:
+  const ArmModel* arm_;
+  const grammar::HandSpec* hand_;
+  const CollisionModel* model_;
+  StepOptions steps_;
+  std::vector<std::string> hand_joints_;
+  std::vector<double> lo_, hi_;
+  int thumb_ = -1;
+  mutable long checks_ = 0;
+};
+
+}  // namespace taskgrasp::planner

@@ -1,0 +1,620 @@
+#include "taskgrasp/planner/approach_planner.h"
+
+#include "taskgrasp/planner/arm_ik.h"
+#include "taskgrasp/planner/path_check.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <queue>
+#include <random>
+
+namespace taskgrasp::planner {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed) * 2654435761u + 1u);
+  }
+};
+
+struct Node {
+  Eigen::VectorXd u;
+  double cube = -1.0;  ///< hypercube centre d, -1 for x_i / x_f themselves
+  // Thumb range, normalised thumb-base values known free with every other joint fixed.
+  double up = 0.0, down = 0.0;
+  bool up_blocked = false, down_blocked = false;
+};
+
+struct Edge {
+  int a = 0, b = 0;
+  ManhattanOrder order = ManhattanOrder::kStraight;
+  double cost = 0.0;
+  bool alive = true;
+};
+
+/// Radical inverse in base 2 (the Van der Corput sequence).
+double van_der_corput(unsigned long i) {
+  double r = 0.0, f = 0.5;
+  while (i) {
+    if (i & 1ul) r += f;
+    i >>= 1;
+    f *= 0.5;
+  }
+  return r;
+}
+
+class Planner {
+ public:
+  Planner(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem, const PlannerParameters& p)
+      : space_(space), pmds_(pmds), problem_(problem), p_(p), rng_(p.seed), ik_(space.arm()) {
+    nn_.setDistanceFunction([this](const int& a, const int& b) { return (nodes_[a].u - nodes_[b].u).norm(); });
+  }
+
+  PlanResult run() {
+    const auto t0 = Clock::now();
+    space_.reset_checks();
+    PlanResult res = search(t0);
+    res.stats.collision_checks = space_.checks();
+    res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    res.stats.prm_nodes = static_cast<long>(nodes_.size());
+    res.stats.prm_edges = std::count_if(edges_.begin(), edges_.end(), [](const Edge& e) { return e.alive; });
+    return res;
+  }
+
+ private:
+  double elapsed(Clock::time_point t0) const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+  int find(int a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+  void rebuild_components() {
+    std::iota(parent_.begin(), parent_.end(), 0);
+    for (const Edge& e : edges_)
+      if (e.alive) unite(e.a, e.b);
+  }
+
+  int add_node(Node n) {
+    const int id = static_cast<int>(nodes_.size());
+    const int t = space_.thumb_index();
+    if (t >= 0) n.up = n.down = n.u(t);
+    nodes_.push_back(std::move(n));
+    parent_.push_back(id);
+    adjacency_.emplace_back();
+    nn_.add(id);
+    return id;
+  }
+
+  void add_edge(int a, int b, ManhattanOrder order) {
+    Edge e{a, b, order, (nodes_[a].u - nodes_[b].u).norm(), true};
+    adjacency_[a].push_back(static_cast<int>(edges_.size()));
+    adjacency_[b].push_back(static_cast<int>(edges_.size()));
+    edges_.push_back(e);
+    unite(a, b);
+  }
+
+  /// Extends node n's thumb range one step up (dir > 0) or down; false when blocked.
+  bool extend_thumb(int id, int dir) {
+    Node& n = nodes_[id];
+    const int t = space_.thumb_index();
+    const double step = p_.thumb_step_rad / (space_.hi(t) - space_.lo(t));
+    bool& blocked = dir > 0 ? n.up_blocked : n.down_blocked;
+    double& edge = dir > 0 ? n.up : n.down;
+    if (blocked) return false;
+    const double next = std::clamp(edge + dir * step, 0.0, 1.0);
+    if (next == edge) {
+      blocked = true;
+      return false;
+    }
+    Eigen::VectorXd u = n.u;
+    u(t) = next;
+    if (!space_.valid(u)) {
+      blocked = true;
+      return false;
+    }
+    edge = next;
+    return true;
+  }
+
+  /// Do the thumb ranges of a and b intersect?
+  bool thumb_ranges_meet(int a, int b) {
+    const int t = space_.thumb_index();
+    if (t < 0) return true;
+    int lo = a, hi = b;  // lo has the smaller thumb value
+    if (nodes_[a].u(t) > nodes_[b].u(t)) std::swap(lo, hi);
+    while (nodes_[lo].up < nodes_[hi].down) {
+      const bool up = extend_thumb(lo, +1);
+      const bool down = nodes_[lo].up < nodes_[hi].down && extend_thumb(hi, -1);
+      if (!up && !down) return nodes_[lo].up >= nodes_[hi].down;
+    }
+    return true;
+  }
+
+  // ---- Algorithm 7.1 ----
+  Eigen::VectorXd segment_point(double d) const { return xi_.head(HandArmSpace::kArm) + d * (xf_.head(HandArmSpace::kArm) - xi_.head(HandArmSpace::kArm)); }
+
+  std::optional<Eigen::VectorXd> sample_arm(double d, double rho_b, double rho_x, double rho_alpha, PlanStats& st) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const Eigen::VectorXd base = segment_point(d);
+    st.arm_samples++;
+    Eigen::VectorXd a(HandArmSpace::kArm);
+    if (p_.strategy == ArmStrategy::kLinear) {
+      for (int i = 0; i < HandArmSpace::kArm; ++i) a(i) = std::clamp(base(i) + rho_b * unit(rng_), 0.0, 1.0);
+    } else {
+      ArmAngles qd{};
+      const Eigen::VectorXd qdv = space_.to_rad([&] {
+        Eigen::VectorXd u = xf_;
+        u.head(HandArmSpace::kArm) = base;
+        return u;
+      }());
+      for (int i = 0; i < HandArmSpace::kArm; ++i) qd[static_cast<std::size_t>(i)] = qdv(i);
+      const Eigen::Isometry3d palm_d = problem_.world_base * space_.arm().palm_pose(qd);
+      Eigen::Vector3d o = palm_d.translation();
+      for (int i = 0; i < 3; ++i) o(i) += rho_x * unit(rng_);
+      const double alpha = wrist_constraint_alpha(palm_d, interest_, reference_) + rho_alpha * unit(rng_);
+      const Eigen::Isometry3d T = wrist_constraint_frame(o, alpha, interest_, reference_);
+      const auto sols = ik_.solve_palm(problem_.world_base.inverse() * T, IkOptions{true, true});
+      if (sols.empty()) {
+        st.ik_failures++;
+        return std::nullopt;
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : sols) {
+        Eigen::VectorXd q = qdv;
+        for (int i = 0; i < HandArmSpace::kArm; ++i) q(i) = s.q_rad[static_cast<std::size_t>(i)];
+        const Eigen::VectorXd u = space_.from_rad(q).head(HandArmSpace::kArm);
+        if ((u.array() < 0).any() || (u.array() > 1).any()) continue;
+        const double dist = (u - base).norm();
+        if (dist < best) {
+          best = dist;
+          a = u;
+        }
+      }
+      if (!std::isfinite(best)) {
+        st.ik_failures++;
+        return std::nullopt;
+      }
+    }
+    return a;
+  }
+
+  // ---- Algorithm 7.2 ----
+  std::optional<Eigen::VectorXd> sample_hand(const Eigen::VectorXd& arm, double d, PlanStats& st, int* pmds_used) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> box(0.0, 1.0);
+    Eigen::VectorXd u(space_.dims());
+    u.head(HandArmSpace::kArm) = arm;
+    const int nh = space_.dims() - HandArmSpace::kArm;
+    if (!p_.use_pmds) {
+      for (int i = 0; i < p_.n_h; ++i) {
+        for (int k = 0; k < nh; ++k) u(HandArmSpace::kArm + k) = box(rng_);
+        st.samples++;
+        if (space_.valid(u)) {
+          *pmds_used = nh;
+          return u;
+        }
+      }
+      return std::nullopt;
+    }
+    const int extra = pmds_->has_thumb_direction() ? 1 : 0;
+    const int last = std::min(p_.max_pmds, pmds_->pmd_count());
+    if (p_.hand_box_on_segment && p_.segment_posture_first) {
+      // eps = 0 first: the hand on the task motion direction, the arm's deviation alone.
+      Eigen::VectorXd cand = xi_ + d * (xf_ - xi_);
+      cand.head(HandArmSpace::kArm) = arm;
+      st.samples++;
+      if (space_.valid(cand)) {
+        *pmds_used = 0;
+        return cand;
+      }
+    }
+    for (int e = std::min(p_.pmds, last); e <= last; ++e) {
+      for (int i = 0; i < p_.n_h; ++i) {
+        Eigen::VectorXd eps(e + extra);
+        for (int k = 0; k < e + extra; ++k) eps(k) = pmds_->lambda_rad(k) * unit(rng_);
+        Eigen::VectorXd q = space_.to_rad(u);
+        if (p_.hand_box_on_segment) {
+          // B_h centred on the task motion direction's point (thesis ref. [114]), not the mean.
+          const Eigen::VectorXd seg = space_.to_rad(xi_ + d * (xf_ - xi_)).tail(nh);
+          q.tail(nh) = pmds_->map(eps) - pmds_->mean_rad + seg;
+        } else {
+          q.tail(nh) = pmds_->map(eps);
+        }
+        for (int k = HandArmSpace::kArm; k < space_.dims(); ++k) q(k) = std::clamp(q(k), space_.lo(k), space_.hi(k));
+        Eigen::VectorXd cand = space_.from_rad(q);
+        cand.head(HandArmSpace::kArm) = arm;
+        st.samples++;
+        if (space_.valid(cand)) {
+          *pmds_used = e;
+          return cand;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  // ---- Algorithm 7.3 ----
+  void connect(int id, double threshold) {
+    std::vector<int> near;
+    nn_.nearestK(id, static_cast<std::size_t>(p_.neighbours) + 1, near);
+    std::vector<std::pair<double, int>> cand;
+    for (int n : near)
+      if (n != id) cand.emplace_back((nodes_[n].u - nodes_[id].u).norm(), n);
+    const double cube = nodes_[id].cube;
+    const auto force = [&](int n) {
+      if (std::none_of(cand.begin(), cand.end(), [&](const auto& c) { return c.second == n; }))
+        cand.emplace_back((nodes_[n].u - nodes_[id].u).norm(), n);
+    };
+    // Samples inside the hypercube B_a(x_i^a) (or B_a(x_f^a)) always try x_i (x_f).
+    const auto inside = [&](int end) {
+      return (nodes_[id].u.head(HandArmSpace::kArm) - nodes_[end].u.head(HandArmSpace::kArm)).cwiseAbs().maxCoeff() <= rho_b_ + 1e-12;
+    };
+    const bool near_start = cube == 0.0 || inside(0), near_goal = cube == 1.0 || inside(1);
+    if (near_start) force(0);
+    if (near_goal) force(1);
+    std::sort(cand.begin(), cand.end());
+    for (const auto& [dist, n] : cand) {
+      const bool forced = (near_start && n == 0) || (near_goal && n == 1);
+      if (!forced && dist > threshold) continue;
+      if (find(n) == find(id)) continue;
+      ++stats_->connection_attempts;
+      if (!thumb_ranges_meet(id, n)) {
+        ++stats_->thumb_range_rejections;
+        continue;
+      }
+      ManhattanOrder order;
+      if (space_.manhattan_valid(nodes_[n].u, nodes_[id].u, &order)) add_edge(n, id, order);
+      else ++stats_->motion_rejections;
+    }
+  }
+
+  std::vector<int> astar(int from, int to) const {
+    const std::size_t n = nodes_.size();
+    std::vector<double> g(n, std::numeric_limits<double>::infinity());
+    std::vector<int> prev(n, -1);
+    std::vector<char> closed(n, 0);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    g[from] = 0;
+    open.emplace((nodes_[from].u - nodes_[to].u).norm(), from);
+    while (!open.empty()) {
+      const int v = open.top().second;
+      open.pop();
+      if (closed[v]) continue;
+      closed[v] = 1;
+      if (v == to) break;
+      for (int ei : adjacency_[v]) {
+        const Edge& e = edges_[ei];
+        if (!e.alive) continue;
+        const int w = e.a == v ? e.b : e.a;
+        const double ng = g[v] + e.cost;
+        if (ng < g[w]) {
+          g[w] = ng;
+          prev[w] = v;
+          open.emplace(ng + (nodes_[w].u - nodes_[to].u).norm(), w);
+        }
+      }
+    }
+    std::vector<int> path;
+    if (prev[to] < 0 && to != from) return path;
+    for (int v = to; v >= 0; v = prev[v]) path.insert(path.begin(), v);
+    return path;
+  }
+
+  int edge_between(int a, int b) const {
+    for (int ei : adjacency_[a]) {
+      const Edge& e = edges_[ei];
+      if (e.alive && ((e.a == a && e.b == b) || (e.a == b && e.b == a))) return ei;
+    }
+    return -1;
+  }
+
+  std::vector<Configuration> to_configurations(const std::vector<Eigen::VectorXd>& us) const {
+    std::vector<Configuration> out;
+    for (const auto& u : us) out.push_back(space_.from_unit(u));
+    out.front() = problem_.start;  // exactly the requested endpoints
+    out.back() = problem_.goal;
+    return out;
+  }
+
+  PathCheck recheck(const std::vector<Configuration>& path) const {
+    PathCheckOptions o;
+    o.arm_step_rad = p_.steps.arm_step_rad / p_.check_factor;
+    o.hand_step_rad = p_.steps.hand_step_rad / p_.check_factor;
+    o.endpoint_tolerance_rad = 1e-9;
+    return check_path(space_.arm(), space_.hand(), space_.model(), path, problem_.start, problem_.goal, o);
+  }
+
+  /// FINDPATH: A*, smoothing, re-check. Empty when a roadmap edge failed the re-check (it is
+  /// then removed).
+  std::optional<std::vector<Configuration>> find_path(PlanStats& st) {
+    const std::vector<int> nodes = astar(0, 1);
+    st.path_nodes = static_cast<int>(nodes.size());
+    // The roadmap path with its Manhattan corners.
+    std::vector<Eigen::VectorXd> raw{nodes_[nodes[0]].u};
+    std::vector<int> segment_edge;  // edge of each raw segment
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      const int ei = edge_between(nodes[i], nodes[i + 1]);
+      const Edge& e = edges_[ei];
+      const Eigen::VectorXd& a = nodes_[nodes[i]].u;
+      const Eigen::VectorXd& b = nodes_[nodes[i + 1]].u;
+      // The edge was checked from e.a to e.b; walk it in that direction's mirror if needed.
+      if (e.a == nodes[i]) {
+        space_.append_manhattan(a, b, e.order, raw);
+      } else {
+        std::vector<Eigen::VectorXd> rev{b};
+        space_.append_manhattan(b, a, e.order, rev);
+        for (std::size_t k = rev.size() - 1; k-- > 0;) raw.push_back(rev[k]);
+      }
+      while (segment_edge.size() + 1 < raw.size()) segment_edge.push_back(ei);
+    }
+    std::vector<Configuration> path = to_configurations(raw);
+    if (p_.smooth && nodes.size() > 2) {
+      const auto ts = Clock::now();
+      og::PathGeometric g(si_);
+      for (int v : nodes) {
+        ob::State* s = si_->allocState();
+        auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+        for (int i = 0; i < space_.dims(); ++i) r->values[i] = nodes_[v].u(i);
+        g.append(s);
+        si_->freeState(s);
+      }
+      SeededSimplifier simplifier(si_, p_.seed);
+      simplifier.reduceVertices(g);
+      simplifier.shortcutPath(g);
+      simplifier.reduceVertices(g);
+      std::vector<Eigen::VectorXd> vs;
+      for (std::size_t i = 0; i < g.getStateCount(); ++i) {
+        const auto* r = g.getState(static_cast<unsigned>(i))->as<ob::RealVectorStateSpace::StateType>();
+        Eigen::VectorXd u(space_.dims());
+        for (int k = 0; k < space_.dims(); ++k) u(k) = r->values[k];
+        vs.push_back(u);
+      }
+      vs.front() = nodes_[0].u;
+      vs.back() = nodes_[1].u;
+      std::vector<Eigen::VectorXd> smooth{vs.front()};
+      bool ok = true;
+      for (std::size_t i = 0; i + 1 < vs.size() && ok; ++i) {
+        ManhattanOrder order;
+        ok = space_.manhattan_valid(vs[i], vs[i + 1], &order);
+        if (ok) space_.append_manhattan(vs[i], vs[i + 1], order, smooth);
+      }
+      st.smoothing_seconds += std::chrono::duration<double>(Clock::now() - ts).count();
+      if (ok) {
+        std::vector<Configuration> sp = to_configurations(smooth);
+        if (recheck(sp).ok) return sp;
+      }
+    }
+    const PathCheck chk = recheck(path);
+    if (chk.ok) return path;
+    if (chk.failing_segment >= 0 && chk.failing_segment < static_cast<int>(segment_edge.size())) {
+      edges_[segment_edge[chk.failing_segment]].alive = false;
+    } else {
+      // Not a collision (should not happen): drop every edge of the path.
+      for (int ei : segment_edge) edges_[ei].alive = false;
+    }
+    st.edges_rejected_on_recheck++;
+    rebuild_components();
+    return std::nullopt;
+  }
+
+  PlanResult search(Clock::time_point t0) {
+    PlanResult res;
+    PlanStats& st = res.stats;
+    stats_ = &st;
+    si_ = space_.space_information(true);
+    xi_ = space_.to_unit(problem_.start);
+    xf_ = space_.to_unit(problem_.goal);
+    for (const auto* u : {&xi_, &xf_})
+      if ((u->array() < -1e-9).any() || (u->array() > 1 + 1e-9).any()) {
+        res.reason = std::string(u == &xi_ ? "the start" : "the goal") + " is outside the joint limits";
+        return res;
+      }
+    xi_ = xi_.cwiseMax(0.0).cwiseMin(1.0);
+    xf_ = xf_.cwiseMax(0.0).cwiseMin(1.0);
+    if (!space_.valid(xi_)) {
+      res.reason = "the start configuration is in collision";
+      return res;
+    }
+    if (!space_.valid(xf_)) {
+      res.reason = "the goal configuration is in collision";
+      return res;
+    }
+    if (p_.use_pmds && !pmds_) {
+      res.reason = "no principal motion directions given";
+      return res;
+    }
+    // SPHERE's reference frame and point of interest.
+    {
+      ArmAngles qf{};
+      const Eigen::VectorXd q = space_.to_rad(xf_);
+      for (int i = 0; i < HandArmSpace::kArm; ++i) qf[static_cast<std::size_t>(i)] = q(i);
+      const Eigen::Isometry3d palm_f = problem_.world_base * space_.arm().palm_pose(qf);
+      reference_ = palm_f.linear();
+      interest_ = problem_.interest_point_world ? *problem_.interest_point_world
+                                                : Eigen::Vector3d(palm_f.translation() + 100.0 * palm_f.linear().col(0));
+    }
+    Node ni;
+    ni.u = xi_;
+    add_node(ni);
+    Node nf;
+    nf.u = xf_;
+    add_node(nf);
+    const double threshold = (xi_ - xf_).norm();
+    const double arm_length = (xf_.head(HandArmSpace::kArm) - xi_.head(HandArmSpace::kArm)).norm();
+
+    const auto try_finish = [&]() -> bool {
+      while (find(0) == find(1)) {
+        if (auto path = find_path(st)) {
+          res.waypoints = std::move(*path);
+          res.solved = true;
+          return true;
+        }
+      }
+      return false;
+    };
+    // The direct motion first.
+    {
+      ManhattanOrder order;
+      if (space_.manhattan_valid(xi_, xf_, &order)) add_edge(0, 1, order);
+      if (try_finish()) return res;
+    }
+
+    long c = 2;
+    double di = 0.0, df = 1.0;
+    const auto update_sequence = [&]() {
+      di = 0.0;
+      df = 1.0;
+      const int ci = find(0), cf = find(1);
+      for (const Node& n : nodes_) {
+        if (n.cube < 0) continue;
+        const int cn = find(static_cast<int>(&n - nodes_.data()));
+        if (cn == ci) di = std::max(di, n.cube);
+        if (cn == cf) df = std::min(df, n.cube);
+      }
+      if (di >= df) {  // the components overlap along the segment: the bridge may be anywhere
+        di = 0.0;
+        df = 1.0;
+      }
+    };
+    for (long k = 1; c < p_.samples; ++k) {
+      st.iterations = k;
+      const double scale = std::pow(p_.growth, static_cast<double>(k - 1));
+      const double rho_b = std::min(0.5, p_.rho_a * scale);
+      const double rho_x = std::min(p_.rho_x_max_mm, p_.rho_x_mm * scale);
+      const double rho_alpha = std::min(std::numbers::pi, p_.rho_alpha_rad * scale);
+      st.final_rho = rho_b;
+      rho_b_ = rho_b;
+      // VANDERCORPUT: 2^m intervals of length <= rho_b (m <= max_cubes_log2).
+      unsigned m = 0;
+      while (static_cast<int>(m) < p_.max_cubes_log2 && arm_length / static_cast<double>(1ul << m) > rho_b) ++m;
+      m = static_cast<unsigned>(p_.max_cubes_log2);  // a fixed grid, so d_i and d_f stay on it
+      const unsigned long count = 1ul << m;
+      std::vector<double> D{0.0, 1.0};
+      for (unsigned long i = 1; i < count; ++i) D.push_back(van_der_corput(i));
+      // One iteration draws at least D's size of samples: passes over D (restricted to
+      // [d_i, d_f]) repeat until then, so the boxes grow with the samples drawn, not with how
+      // narrow [d_i, d_f] has become.
+      std::vector<double> pass;
+      const std::size_t wanted = std::max(D.size(), (std::size_t{1} << p_.max_cubes_log2) + 1);
+      long visited = 0;
+      for (std::size_t q = 0; q < 64 * wanted && pass.size() < wanted; ++q) {
+        const double d = D[q % D.size()];
+        if (d >= di - 1e-12 && d <= df + 1e-12) pass.push_back(d);
+      }
+      for (double d : pass) {
+        if (c >= p_.samples) break;
+        if (elapsed(t0) > p_.max_seconds) {
+          res.reason = "time limit reached (d_i = " + std::to_string(di) + ", d_f = " + std::to_string(df) + ")";
+          return res;
+        }
+        if (d < di - 1e-12 || d > df + 1e-12) continue;  // UPDATESEQUENCE
+        st.hypercubes++;
+        visited++;
+        std::optional<Eigen::VectorXd> x;
+        int used = 0;
+        for (int a = 0; a < p_.n_a && !x; ++a) {
+          const auto arm = sample_arm(d, rho_b, rho_x, rho_alpha, st);
+          if (!arm) {
+            if (p_.strategy == ArmStrategy::kSphere) break;  // NoIKSolution: NULL
+            continue;
+          }
+          Eigen::VectorXd probe = xf_;
+          probe.head(HandArmSpace::kArm) = *arm;
+          if (!space_.arm_valid(probe)) continue;
+          x = sample_hand(*arm, d, st, &used);
+        }
+        ++c;
+        if (!x) continue;  // NULL
+        Node n;
+        n.u = *x;
+        n.cube = d;
+        const int id = add_node(n);
+        st.pmds_used[used]++;
+        connect(id, threshold);
+        if (try_finish()) return res;
+        update_sequence();
+      }
+      if (visited == 0) {  // no centre of this D falls in [d_i, d_f]: sample the whole segment
+        di = 0.0;
+        df = 1.0;
+      }
+    }
+    res.reason = "sample limit N = " + std::to_string(p_.samples) + " reached (components met up to d_i = " +
+                 std::to_string(di) + " and from d_f = " + std::to_string(df) + ")";
+    return res;
+  }
+
+  const HandArmSpace& space_;
+  const MotionDirections* pmds_;
+  const ApproachProblem& problem_;
+  PlannerParameters p_;
+  std::mt19937_64 rng_;
+  ArmIk ik_;
+  ob::SpaceInformationPtr si_;
+  Eigen::VectorXd xi_, xf_;
+  double rho_b_ = 0.0;
+  PlanStats* stats_ = nullptr;
+  Eigen::Matrix3d reference_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d interest_ = Eigen::Vector3d::Zero();
+  std::vector<Node> nodes_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<int>> adjacency_;
+  std::vector<int> parent_;
+  ompl::NearestNeighborsGNAT<int> nn_;
+};
+
+}  // namespace
+
+Eigen::Isometry3d wrist_constraint_frame(const Eigen::Vector3d& origin, double alpha, const Eigen::Vector3d& point,
+                                         const Eigen::Matrix3d& reference) {
+  Eigen::Vector3d r = point - origin;
+  const double len = r.norm();
+  r = len > 1e-12 ? Eigen::Vector3d(r / len) : Eigen::Vector3d(reference.col(0));
+  const Eigen::Vector3d u = reference.col(0);
+  Eigen::Vector3d n = u.cross(r);                                 // Eq. 6.2
+  const double beta = std::atan2(n.norm(), u.dot(r));
+  if (n.norm() < 1e-12) n = std::abs(beta) > 1.0 ? Eigen::Vector3d(reference.col(2)) : Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d R1 = Eigen::AngleAxisd(beta, n.normalized()).toRotationMatrix();  // Eq. 6.1
+  const Eigen::Matrix3d R2 = Eigen::AngleAxisd(alpha, r).toRotationMatrix();             // Eq. 6.3
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();                                    // Eq. 6.4
+  T.linear() = R2 * R1 * reference;
+  T.translation() = origin;
+  return T;
+}
+
+double wrist_constraint_alpha(const Eigen::Isometry3d& palm, const Eigen::Vector3d& point, const Eigen::Matrix3d& reference) {
+  const Eigen::Isometry3d zero = wrist_constraint_frame(palm.translation(), 0.0, point, reference);
+  const Eigen::Vector3d r = zero.linear().col(0);
+  const Eigen::Vector3d v0 = zero.linear().col(1);
+  Eigen::Vector3d v = palm.linear().col(1);
+  v -= r * r.dot(v);
+  if (v.norm() < 1e-12) return 0.0;
+  return std::atan2(r.dot(v0.cross(v)), v0.dot(v));
+}
+
+PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
+                         const PlannerParameters& parameters) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  Planner planner(space, pmds, problem, parameters);
+  return planner.run();
+}
+
+}  // namespace taskgrasp::planner

@@ -1,0 +1,118 @@
+#include "taskgrasp/planner/baselines.h"
+
+#include "taskgrasp/planner/path_check.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+
+namespace taskgrasp::planner {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed) * 2654435761u + 7u);
+  }
+};
+
+void set(ob::State* s, const Eigen::VectorXd& u) {
+  auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  for (Eigen::Index i = 0; i < u.size(); ++i) r->values[i] = u(i);
+}
+
+Eigen::VectorXd get(const ob::State* s, int n) {
+  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  Eigen::VectorXd u(n);
+  for (int i = 0; i < n; ++i) u(i) = r->values[i];
+  return u;
+}
+
+}  // namespace
+
+const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "ompl-rrtconnect"; }
+
+PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
+                         double max_seconds, bool smooth, double check_factor) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res;
+  space.reset_checks();
+  auto si = space.space_information(false);
+  std::uint_fast32_t counter = static_cast<std::uint_fast32_t>(seed) * 2654435761u;
+  si->getStateSpace()->setStateSamplerAllocator([&counter](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, ++counter);
+  });
+  const Eigen::VectorXd xi = space.to_unit(problem.start), xf = space.to_unit(problem.goal);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(si), g(si);
+  set(s.get(), xi);
+  set(g.get(), xf);
+  pdef->setStartAndGoalStates(s, g);
+  ob::PlannerPtr planner;
+  if (which == Baseline::kPrm) planner = std::make_shared<og::PRM>(si);
+  else planner = std::make_shared<og::RRTConnect>(si);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(max_seconds);
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  res.stats.prm_nodes = static_cast<long>(data.numVertices());
+  res.stats.prm_edges = static_cast<long>(data.numEdges());
+  res.stats.samples = space.checks();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    res.reason = std::string(to_string(which)) + ": " + status.asString();
+  } else {
+    auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    res.stats.path_nodes = static_cast<int>(path->getStateCount());
+    const auto ts = std::chrono::steady_clock::now();
+    og::PathGeometric simplified(*path);
+    if (smooth) {
+      SeededSimplifier simplifier(si, seed);
+      simplifier.reduceVertices(simplified);
+      simplifier.shortcutPath(simplified);
+      simplifier.reduceVertices(simplified);
+    }
+    res.stats.smoothing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    PathCheckOptions o;
+    o.arm_step_rad = space.steps().arm_step_rad / check_factor;
+    o.hand_step_rad = space.steps().hand_step_rad / check_factor;
+    for (const og::PathGeometric* p : {&simplified, path}) {
+      std::vector<Configuration> w;
+      for (std::size_t i = 0; i < p->getStateCount(); ++i) w.push_back(space.from_unit(get(p->getState(static_cast<unsigned>(i)), space.dims())));
+      w.front() = problem.start;
+      w.back() = problem.goal;
+      const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, o);
+      if (chk.ok) {
+        res.solved = true;
+        res.waypoints = std::move(w);
+        break;
+      }
+      res.reason = std::string(to_string(which)) + ": the path fails the re-check: " + chk.problem;
+    }
+    if (res.solved) res.reason.clear();
+  }
+  res.stats.collision_checks = space.checks();
+  res.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace taskgrasp::planner

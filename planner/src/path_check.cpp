@@ -1,0 +1,97 @@
+#include "taskgrasp/planner/path_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace taskgrasp::planner {
+namespace {
+
+double angle(const Configuration& x, const std::string& name) {
+  const auto it = x.hand_rad.find(name);
+  return it == x.hand_rad.end() ? 0.0 : it->second;
+}
+
+}  // namespace
+
+PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const CollisionModel& model,
+                     const std::vector<Configuration>& path, const Configuration& start, const Configuration& goal,
+                     const PathCheckOptions& options) {
+  PathCheck out;
+  if (path.size() < 2) {
+    out.problem = "a path needs at least two waypoints";
+    return out;
+  }
+  std::set<std::string> followers;
+  for (const auto& c : hand.couplings) followers.insert(c.follower);
+  std::map<std::string, grammar::Range> limits;
+  for (const auto& j : hand.joints)
+    for (const auto& a : j.angles)
+      if (!followers.count(a.name) && a.limited) limits[a.name] = a.limits;
+  std::set<std::string> names;
+  for (const auto& x : {start, goal})
+    for (const auto& [n, v] : x.hand_rad)
+      if (!followers.count(n)) names.insert(n);
+  for (const auto& x : path)
+    for (const auto& [n, v] : x.hand_rad)
+      if (!followers.count(n)) names.insert(n);
+
+  const auto differs = [&](const Configuration& a, const Configuration& b) {
+    for (std::size_t k = 0; k < kArmJoints; ++k)
+      if (std::abs(a.arm_rad[k] - b.arm_rad[k]) > options.endpoint_tolerance_rad) return "arm joint " + arm.joints()[k].name;
+    for (const auto& n : names)
+      if (std::abs(angle(a, n) - angle(b, n)) > options.endpoint_tolerance_rad) return "hand angle " + n;
+    return std::string();
+  };
+  if (const std::string d = differs(path.front(), start); !d.empty()) {
+    out.problem = "the path does not start at the requested configuration (" + d + ")";
+    return out;
+  }
+  if (const std::string d = differs(path.back(), goal); !d.empty()) {
+    out.problem = "the path does not end at the requested configuration (" + d + ")";
+    return out;
+  }
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (!arm.within_limits(path[i].arm_rad, options.limit_tolerance_rad)) {
+      out.problem = "waypoint " + std::to_string(i) + " is outside the arm's joint limits";
+      return out;
+    }
+    for (const auto& [n, r] : limits) {
+      const double v = angle(path[i], n);
+      if (v < r.lo - options.limit_tolerance_rad || v > r.hi + options.limit_tolerance_rad) {
+        out.problem = "waypoint " + std::to_string(i) + ": hand angle " + n + " is outside its limits";
+        return out;
+      }
+    }
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Configuration& a = path[i];
+    const Configuration& b = path[i + 1];
+    double steps = 0.0;
+    for (std::size_t k = 0; k < kArmJoints; ++k) steps = std::max(steps, std::abs(b.arm_rad[k] - a.arm_rad[k]) / options.arm_step_rad);
+    for (const auto& n : names) steps = std::max(steps, std::abs(angle(b, n) - angle(a, n)) / options.hand_step_rad);
+    const int count = std::max(1, static_cast<int>(std::ceil(steps)));
+    for (int s = (i == 0 ? 0 : 1); s <= count; ++s) {
+      const double t = static_cast<double>(s) / count;
+      Configuration x;
+      for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = a.arm_rad[k] + t * (b.arm_rad[k] - a.arm_rad[k]);
+      for (const auto& n : names) x.hand_rad[n] = angle(a, n) + t * (angle(b, n) - angle(a, n));
+      ++out.configurations;
+      if (model.in_collision(x)) {
+        const auto pairs = model.colliding_pairs(x);
+        std::ostringstream m;
+        m << "segment " << i << " collides at t = " << t;
+        if (!pairs.empty()) m << " (" << pairs.front().first << " / " << pairs.front().second << ")";
+        out.problem = m.str();
+        out.failing_segment = static_cast<int>(i);
+        return out;
+      }
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace taskgrasp::planner

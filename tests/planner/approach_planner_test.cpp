@@ -1,0 +1,241 @@
+// The approach planner (Algorithm 7.4), the wrist orientation constraint (Eqs. 6.1-6.4), the
+// approach tasks and the baselines. Every returned path is re-checked independently
+// (check_path, 4x finer than the planner's resolution), starts and ends at the requested
+// configurations, and respects the joint limits.
+#include "planner_test_support.h"
+
+#include "taskgrasp/planner/approach_task.h"
+#include "taskgrasp/planner/baselines.h"
+#include "taskgrasp/planner/path_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace {
+
+using namespace taskgrasp::planner;
+using namespace taskgrasp::planner::testing;
+using taskgrasp::grammar::SpecError;
+using taskgrasp::grammar::TaskSpec;
+
+std::unique_ptr<ApproachSetup> setup(const std::string& task) {
+  return make_approach(load<TaskSpec>("specs/tasks/approach/" + task + ".yaml"));
+}
+
+/// The test's own re-check, independent of the planner's: 8x finer than the planner's steps.
+void expect_valid_path(const ApproachSetup& s, const PlanResult& r, bool manhattan = true) {
+  ASSERT_TRUE(r.solved) << r.reason;
+  ASSERT_GE(r.waypoints.size(), 2u);
+  PathCheckOptions o;
+  o.arm_step_rad = 0.01 / 8;
+  o.hand_step_rad = 0.02 / 8;
+  const PathCheck chk = check_path(s.arm, s.hand, *s.model, r.waypoints, s.problem.start, s.problem.goal, o);
+  EXPECT_TRUE(chk.ok) << chk.problem;
+  // Endpoints exactly, limits at every waypoint (check_path tests both; assert directly too).
+  EXPECT_EQ(r.waypoints.front().arm_rad, s.problem.start.arm_rad);
+  EXPECT_EQ(r.waypoints.back().arm_rad, s.problem.goal.arm_rad);
+  for (const auto& [k, v] : s.problem.goal.hand_rad) EXPECT_EQ(r.waypoints.back().hand_rad.at(k), v) << k;
+  for (const auto& w : r.waypoints) {
+    EXPECT_TRUE(s.arm.within_limits(w.arm_rad));
+    const Eigen::VectorXd u = s.space->to_unit(w);
+    EXPECT_GE(u.minCoeff(), -1e-12);
+    EXPECT_LE(u.maxCoeff(), 1 + 1e-12);
+  }
+  // The thumb base never moves together with the other hand joints (Manhattan motions).
+  const int t = s.space->thumb_index();
+  for (std::size_t i = 0; manhattan && i + 1 < r.waypoints.size(); ++i) {
+    const Eigen::VectorXd a = s.space->to_unit(r.waypoints[i]), b = s.space->to_unit(r.waypoints[i + 1]);
+    Eigen::VectorXd fingers = (b - a).tail(a.size() - HandArmSpace::kArm);
+    fingers(t - HandArmSpace::kArm) = 0;
+    EXPECT_FALSE(std::abs(b(t) - a(t)) > 1e-12 && fingers.norm() > 1e-12) << "segment " << i << " moves thumb base and fingers";
+  }
+}
+
+TEST(ArmCollision, AgreesWithTheArmPairsOfTheFullModel) {
+  // CollisionModel::arm_collision (used by SAMPLEARM) is the arm-arm and arm-scene part of the
+  // full model's pairs, whatever the hand does.
+  const auto s = setup("can_on_table");
+  std::mt19937_64 rng(3);
+  int colliding = 0;
+  for (int i = 0; i < 60; ++i) {
+    Configuration x;
+    for (std::size_t k = 0; k < kArmJoints; ++k) {
+      const auto& l = s->arm.joints()[k].limits;
+      x.arm_rad[k] = std::uniform_real_distribution<double>(l.lo, l.hi)(rng);
+    }
+    bool arm_pair = false;
+    for (const auto& p : s->model->colliding_pairs(x))
+      arm_pair = arm_pair || (p.first.rfind("hand:", 0) != 0 && p.second.rfind("hand:", 0) != 0);
+    EXPECT_EQ(s->model->arm_collision(x.arm_rad), arm_pair) << "sample " << i;
+    colliding += arm_pair;
+  }
+  EXPECT_GT(colliding, 5);
+  EXPECT_LT(colliding, 60);
+  EXPECT_FALSE(s->model->arm_collision(s->problem.goal.arm_rad));
+}
+
+TEST(WristConstraint, FramePointsAtTheTargetAndAlphaRoundTrips) {
+  const Eigen::Matrix3d ref = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d p(700, -100, 600);
+  for (const Eigen::Vector3d& o : {Eigen::Vector3d(300, 200, 900), Eigen::Vector3d(650, -90, 620), Eigen::Vector3d(100, 0, 100)}) {
+    for (double alpha : {-2.0, -0.5, 0.0, 0.7, 3.0}) {
+      const Eigen::Isometry3d T = wrist_constraint_frame(o, alpha, p, ref);
+      EXPECT_LT((T.linear().col(0) - (p - o).normalized()).norm(), 1e-12);  // u towards P
+      EXPECT_LT((T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+      EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
+      EXPECT_LT((T.translation() - o).norm(), 1e-12);
+      EXPECT_NEAR(wrist_constraint_alpha(T, p, ref), alpha > std::numbers::pi ? alpha - 2 * std::numbers::pi : alpha, 1e-9);
+    }
+  }
+  // At the reference orientation, pointing at P already: R1 is the identity.
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
+  palm.linear() = ref;
+  palm.translation() = p - 100 * ref.col(0);
+  EXPECT_LT((wrist_constraint_frame(palm.translation(), 0, p, ref).linear() - ref).norm(), 1e-12);
+  EXPECT_NEAR(wrist_constraint_alpha(palm, p, ref), 0.0, 1e-12);
+}
+
+TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
+  for (const char* t : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
+    const auto s = setup(t);
+    EXPECT_EQ(s->goal_source, "palm pose") << t;
+    EXPECT_FALSE(s->model->in_collision(s->problem.start)) << t;
+    EXPECT_FALSE(s->model->in_collision(s->problem.goal)) << t;
+    EXPECT_TRUE(s->arm.within_limits(s->problem.goal.arm_rad)) << t;
+    EXPECT_EQ(s->space->dims(), 19) << t;  // 6 + 13
+  }
+}
+
+TEST(ApproachTask, GoalFromAGraspArtefact) {
+  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+  for (auto& st : task.stages)
+    if (st.name == "plan") st.parameters.erase("goal");
+  EXPECT_THROW(make_approach(task), SpecError);  // neither goal nor grasp
+  // The palm pose of the task's goal, as a grasp artefact's object-in-palm pose.
+  const auto reference = setup("can_on_table");
+  GraspGoal g;
+  g.hand_rad = reference->problem.goal.hand_rad;
+  const Eigen::Isometry3d palm_world = to_isometry(reference->scene.arm_base) * reference->arm.palm_pose(reference->problem.goal.arm_rad);
+  g.object_in_palm = palm_world.inverse() * to_isometry(reference->scene.object_pose);
+  for (auto& st : task.stages)
+    if (st.name == "plan") st.parameters["goal"] = "{retreat: 0}";
+  {
+    const auto exact = make_approach(task, g);  // the grasp with `retreat: 0`: the same goal
+    EXPECT_EQ(exact->goal_source, "grasp.json");
+    const Eigen::Isometry3d at = to_isometry(exact->scene.arm_base) * exact->arm.palm_pose(exact->problem.goal.arm_rad);
+    EXPECT_LT((at.translation() - palm_world.translation()).norm(), 1e-6);
+  }
+  for (auto& st : task.stages)
+    if (st.name == "plan") st.parameters.erase("goal");
+  const auto s = make_approach(task, g);
+  EXPECT_EQ(s->goal_source, "grasp.json");
+  // Retreated 50 mm along the palm's -x.
+  const Eigen::Isometry3d got = to_isometry(s->scene.arm_base) * s->arm.palm_pose(s->problem.goal.arm_rad);
+  EXPECT_LT((got.translation() - (palm_world.translation() - 50 * palm_world.linear().col(0))).norm(), 1e-6);
+  EXPECT_LT((got.linear() - palm_world.linear()).norm(), 1e-9);
+}
+
+TEST(ApproachTask, BadBlocksAreSpecErrors) {
+  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+  const auto with = [&](const std::string& key, const std::string& value) {
+    TaskSpec t = task;
+    for (auto& st : t.stages)
+      if (st.name == "plan") st.parameters[key] = value;
+    try {
+      make_approach(t);
+    } catch (const SpecError& e) {
+      return e.report();
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(with("start", "{arm: [0, 0, 0]}").find("must list 6 joint angles"), std::string::npos);
+  EXPECT_NE(with("start", "{arm: [0, 0, 0, 0, 0, 0], hand: {pinky: 3}}").find("has no angle 'pinky'"), std::string::npos);
+  EXPECT_NE(with("start", "{arm: [0, 0, 0, 0, 0, 0], hand: {thumb.base: 120}}").find("outside its limits"), std::string::npos);
+  EXPECT_NE(with("goal", "{hand: {}, palm: {position: [5000, 0, 0]}}").find("out of the arm's reach"), std::string::npos);
+  EXPECT_NE(with("goal", "{hand: {}, palm: {position: [0, 0, 0]}}").find("in collision"), std::string::npos);
+  EXPECT_NE(with("goal", "{hand: {}, bogus: 1}").find("unknown key 'bogus'"), std::string::npos);
+  EXPECT_NE(with("postures", "missing.csv").find("cannot read posture file"), std::string::npos);
+  TaskSpec no_arm = task;
+  no_arm.arm.reset();
+  EXPECT_THROW(make_approach(no_arm), SpecError);
+}
+
+TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
+  const auto s = setup("can_on_table");
+  PlannerParameters p = s->parameters;
+  p.max_seconds = 20;
+  const PlanResult a = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  expect_valid_path(*s, a);
+  const PlanResult b = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  ASSERT_TRUE(b.solved);
+  EXPECT_EQ(a.stats.samples, b.stats.samples);
+  EXPECT_EQ(a.stats.prm_nodes, b.stats.prm_nodes);
+  EXPECT_EQ(a.stats.collision_checks, b.stats.collision_checks);
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad);
+    EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad);
+  }
+}
+
+TEST(ApproachPlanner, CanInBoxNeedsARoadmap) {
+  // The straight motion collides here (the thumb passes the box's near wall), so the path
+  // comes from sampled hypercubes: several seeds, each re-checked.
+  const auto s = setup("can_in_box");
+  EXPECT_FALSE(check_path(s->arm, s->hand, *s->model, {s->problem.start, s->problem.goal}, s->problem.start, s->problem.goal).ok);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    PlannerParameters p = s->parameters;
+    p.seed = seed;
+    p.max_seconds = 20;
+    const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, r);
+    EXPECT_GT(r.stats.samples, 0);
+    EXPECT_GT(r.stats.prm_nodes, 2);
+    long used = 0;
+    for (const auto& [k, v] : r.stats.pmds_used) {
+      if (k != 0) EXPECT_GE(k, p.pmds);  // 0: the segment's own hand posture (segment_posture_first)
+      EXPECT_LE(k, p.max_pmds);
+      used += v;
+    }
+    EXPECT_EQ(used, r.stats.prm_nodes - 2);
+  }
+}
+
+TEST(ApproachPlanner, SphereStrategyFindsValidPaths) {
+  // SPHERE sampling (Alg. 7.1 through the arm's IK) on the can-in-box task; the sphere scene
+  // itself is in the benchmark.
+  const auto s = setup("can_in_box");
+  PlannerParameters p = s->parameters;
+  p.strategy = ArmStrategy::kSphere;
+  p.max_seconds = 20;
+  const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  expect_valid_path(*s, r);
+}
+
+TEST(ApproachPlanner, RejectsCollidingEndpoints) {
+  const auto s = setup("can_on_table");
+  ApproachProblem bad = s->problem;
+  bad.goal.arm_rad = {0, 1.9, 1.2, 0, 0, 0};  // folded into the table
+  if (!s->model->in_collision(bad.goal)) GTEST_SKIP() << "pose unexpectedly free";
+  const PlanResult r = plan_approach(*s->space, &*s->pmds, bad, s->parameters);
+  EXPECT_FALSE(r.solved);
+  EXPECT_NE(r.reason.find("goal configuration is in collision"), std::string::npos);
+}
+
+TEST(Baselines, RrtConnectAndPrmPathsAreValid) {
+  const auto s = setup("can_in_box");
+  const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);
+  expect_valid_path(*s, rrt, false);  // its straight segments move the thumb base with the fingers
+  const PlanResult rrt2 = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);
+  EXPECT_EQ(rrt.stats.samples, rrt2.stats.samples);  // RRTConnect is repeatable for a seed
+  const PlanResult prm = plan_baseline(*s->space, s->problem, Baseline::kPrm, 1, 5.0);
+  if (prm.solved) {
+    PathCheckOptions o;
+    EXPECT_TRUE(check_path(s->arm, s->hand, *s->model, prm.waypoints, s->problem.start, s->problem.goal, o).ok);
+  }
+}
+
+}  // namespace
