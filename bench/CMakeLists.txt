@@ -5,3 +5,9 @@ target_compile_definitions(taskgrasp_bench PRIVATE TASKGRASP_SOURCE_DIR="${PROJE
 add_executable(taskgrasp_solve_bench solve_bench.cpp)
 target_link_libraries(taskgrasp_solve_bench PRIVATE taskgrasp::runtime taskgrasp::solver taskgrasp_warnings)
 target_compile_definitions(taskgrasp_solve_bench PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(TARGET taskgrasp::planner)
+  add_executable(taskgrasp_plan_bench plan_bench.cpp)
+  target_link_libraries(taskgrasp_plan_bench PRIVATE taskgrasp::planner taskgrasp::urdf taskgrasp_warnings)
+  target_compile_definitions(taskgrasp_plan_bench PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

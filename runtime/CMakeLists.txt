@@ -14,6 +14,11 @@ target_link_libraries(taskgrasp_runtime
   PRIVATE taskgrasp::urdf taskgrasp::mesh nlohmann_json::nlohmann_json taskgrasp_warnings)
 target_compile_definitions(taskgrasp_runtime PRIVATE
   TASKGRASP_YAMLCPP_VERSION="${yaml-cpp_VERSION}" TASKGRASP_URDFDOM_VERSION="${urdfdom_VERSION}")
+if(TARGET taskgrasp::planner)  # the plan stage (thesis ch.7), with OMPL and FCL
+  target_sources(taskgrasp_runtime PRIVATE src/plan_stage.cpp)
+  target_link_libraries(taskgrasp_runtime PRIVATE taskgrasp::planner)
+  target_compile_definitions(taskgrasp_runtime PUBLIC TASKGRASP_HAS_PLANNER=1)
+endif()
 
 add_executable(taskgrasp cli/main.cpp)
 target_link_libraries(taskgrasp PRIVATE taskgrasp::runtime CLI11::CLI11 taskgrasp_warnings)

@@ -52,3 +52,7 @@ target_link_libraries(solver_timing PRIVATE taskgrasp_test_support taskgrasp::so
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.solve COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py $<TARGET_FILE:taskgrasp> ${PROJECT_SOURCE_DIR})
+if(TASKGRASP_PLANNER)
+  add_test(NAME cli.plan COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_test.py $<TARGET_FILE:taskgrasp> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.plan PROPERTIES LABELS planner)
+endif()

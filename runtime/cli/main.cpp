@@ -89,6 +89,17 @@ int main(int argc, char** argv) {
   run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up");
   run->add_option("--threads", limits.threads, "solve stage: worker threads");
 
+  runtime::PlanLimits plan_limits;
+  long plan_seed = -1;
+  auto* plan = app.add_subcommand("plan", "plan an approach path for the hand on the arm (thesis ch.7) into DIR/path.json");
+  plan->add_option("SPEC", spec, "approach task spec (arm, scene, stages.plan)")->required();
+  plan->add_option("-o,--output", out_dir, "output directory")->required();
+  plan->add_flag("--force", force, "replace an earlier run in the output directory");
+  plan->add_option("--max-time", plan_limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 10");
+  plan->add_option("--seed", plan_seed, "random seed (default: the spec's, else 1); same seed, same path");
+  plan->add_option("--grasp", plan_limits.grasp_file, "grasp.json to take the goal from (when the plan block has no goal)")
+      ->check(CLI::ExistingFile);
+
   std::string diff_a, diff_b;
   bool canonical = false;
   auto* diff = app.add_subcommand("diff", "semantic diff of two specs or two .eqs files; exit 0 when equal, 1 when different");
@@ -120,6 +131,26 @@ int main(int argc, char** argv) {
       }
       return status;
     }
+    if (*plan) {
+#ifdef TASKGRASP_HAS_PLANNER
+      plan_limits.seed = plan_seed;
+      runtime::RunDirectory out(out_dir, force);
+      const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
+      print_warnings(task.loaded);
+      if (!task.task().arm || !task.task().scene)
+        throw runtime::UsageError(spec + ": the plan verb needs a task with `arm:` and `scene:`");
+      std::vector<std::unique_ptr<runtime::Stage>> stages;
+      stages.push_back(runtime::make_plan_stage(plan_limits));
+      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, plan_seed >= 0 ? static_cast<unsigned>(plan_seed) : 1u);
+      out.commit();
+      if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
+      for (const auto& line : r.summaries) std::cout << line << "\n";
+      std::cout << "wrote " << out.target().string() << "/path.json\n";
+      return exit_for(r.status);
+#else
+      throw runtime::UsageError("this taskgrasp was built without the planner (TASKGRASP_PLANNER=OFF)");
+#endif
+    }
     if (*compile || *run || *solve) {
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
@@ -127,7 +158,7 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
       else if (*solve) stages.push_back(runtime::make_solve_stage(limits));
-      else stages = runtime::available_stages(limits);
+      else stages = runtime::available_stages(task.task(), limits);
       const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";

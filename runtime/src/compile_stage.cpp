@@ -56,4 +56,27 @@ std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
   return s;
 }
 
+bool has_plan_stage(const grammar::TaskSpec& task) {
+#ifdef TASKGRASP_HAS_PLANNER
+  return task.arm && task.scene && task.stage("plan");
+#else
+  (void)task;
+  return false;
+#endif
+}
+
+std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan) {
+  if (!has_plan_stage(task)) return available_stages(limits);
+  std::vector<std::unique_ptr<Stage>> s;
+  s.push_back(make_compile_stage());
+  const grammar::StageSpec* p = task.stage("plan");
+  if (!p->parameters.count("goal")) s.push_back(make_solve_stage(limits));  // the goal comes from grasp.json
+#ifdef TASKGRASP_HAS_PLANNER
+  s.push_back(make_plan_stage(plan));
+#else
+  (void)plan;
+#endif
+  return s;
+}
+
 }  // namespace taskgrasp::runtime

@@ -57,6 +57,25 @@ std::unique_ptr<Stage> make_solve_stage(SolveLimits limits = {});
 /// The stages that exist, in pipeline order.
 std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
 
+/// Command-line settings of the plan stage.
+struct PlanLimits {
+  double max_seconds = 0.0;  ///< 0: the spec's max_time (or 10 s)
+  long seed = -1;            ///< -1: the spec's seed, else the run's
+  std::string grasp_file;    ///< a grasp.json for the goal (else the run's own, if any)
+};
+
+/// The plan stage (thesis ch.7): path.json, a ROS-JointTrajectory-like approach path from the
+/// task's start to its goal (given in the plan block, or from grasp.json), with statistics.
+/// Exists only when taskgrasp is built with the planner (TASKGRASP_PLANNER).
+std::unique_ptr<Stage> make_plan_stage(PlanLimits limits = {});
+
+/// True when the planner is built in and the task has an arm, a scene and a plan block.
+bool has_plan_stage(const grammar::TaskSpec& task);
+
+/// The stages for this task: compile, solve (unless the plan block gives its goal directly),
+/// and plan when has_plan_stage(task).
+std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan = {});
+
 struct PipelineResult {
   StageStatus status = StageStatus::kOk;
   std::string message;                ///< the failing stage's message

@@ -1,0 +1,132 @@
+// The plan-stage benchmark (issue 4): per approach task (specs/tasks/approach/) and planner,
+// success rate over N seeds, median and spread (interquartile range) of the time, samples and
+// PRM nodes, and the median collision checks. Planners: `pmd` (Algorithm 7.4 with the PMDs),
+// `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
+// hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space, baselines.h).
+// Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
+//
+// Usage: taskgrasp_plan_bench [--seeds N] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
+// Not part of ctest: 100 seeds x 6 tasks x 3 planners takes a long time.
+#include "taskgrasp/compiler/urdf_import.h"
+#include "taskgrasp/grammar/loader.h"
+#include "taskgrasp/planner/approach_task.h"
+#include "taskgrasp/planner/baselines.h"
+#include "taskgrasp/planner/path_check.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace taskgrasp;
+using namespace taskgrasp::planner;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 10;
+  double max_time = 10.0;
+  std::vector<std::string> planners{"pmd", "prm", "rrtc"};
+  std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "missing value after " << a << "\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--seeds") seeds = std::stoi(next());
+    else if (a == "--max-time") max_time = std::stod(next());
+    else if (a == "--planners") planners = split(next());
+    else if (a == "--tasks") tasks = split(next());
+    else {
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--max-time S] [--planners pmd,nopmd,prm,rrtc] [--tasks a,b]\n";
+      return 2;
+    }
+  }
+  grammar::LoadOptions options;
+  options.urdf_importer = compiler::import_urdf_hand;
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %10s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "samples", "nodes", "checks", "path_pts");
+  for (const auto& task_name : tasks) {
+    const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
+    const auto loaded = grammar::load_spec_file(path, options);
+    const auto& task = std::get<grammar::TaskSpec>(loaded.spec);
+    const auto setup = make_approach(task);
+    if (std::getenv("PLAN_BENCH_VERBOSE")) {
+      const auto chk = check_path(setup->arm, setup->hand, *setup->model, {setup->problem.start, setup->problem.goal},
+                                  setup->problem.start, setup->problem.goal);
+      std::fprintf(stderr, "%s: straight start-goal motion: %s\n", task_name.c_str(), chk.ok ? "free" : chk.problem.c_str());
+    }
+    for (const auto& pl : planners) {
+      std::vector<double> times, samples, nodes, checks, points;
+      int ok = 0;
+      for (int s = 1; s <= seeds; ++s) {
+        PlanResult r;
+        if (pl == "pmd" || pl == "nopmd") {
+          PlannerParameters p = setup->parameters;
+          p.seed = static_cast<unsigned>(s);
+          p.max_seconds = max_time;
+          p.use_pmds = pl == "pmd";
+          if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
+          if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
+          if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
+          r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
+        } else {
+          r = plan_baseline(*setup->space, setup->problem, pl == "prm" ? Baseline::kPrm : Baseline::kRrtConnect,
+                            static_cast<unsigned>(s), max_time);
+        }
+        const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
+                                                   setup->problem.goal)
+                                             .ok;
+        if (solved) ++ok;
+        if (std::getenv("PLAN_BENCH_VERBOSE")) {
+          std::fprintf(stderr, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f pmds",
+                       task_name.c_str(), pl.c_str(), s, r.solved ? "solved" : "FAILED", r.reason.c_str(), r.stats.samples,
+                       r.stats.arm_samples, r.stats.ik_failures, r.stats.prm_nodes, r.stats.prm_edges, r.stats.collision_checks,
+                       r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds);
+          for (const auto& [k, v] : r.stats.pmds_used) std::fprintf(stderr, " %d:%ld", k, v);
+          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld", r.stats.connection_attempts, r.stats.thumb_range_rejections,
+                       r.stats.motion_rejections);
+          std::fprintf(stderr, "\n");
+        }
+        times.push_back(r.stats.seconds);
+        samples.push_back(static_cast<double>(r.stats.samples));
+        nodes.push_back(static_cast<double>(r.stats.prm_nodes));
+        checks.push_back(static_cast<double>(r.stats.collision_checks));
+        points.push_back(static_cast<double>(r.waypoints.size()));
+      }
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f\n", task_name.c_str(),
+                  pl == "pmd" ? "pmd(Alg 7.4)" : pl == "nopmd" ? "no-pmd(Alg 7.4)" : pl == "prm" ? "ompl-prm" : "ompl-rrtconnect",
+                  100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(samples, 0.5),
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

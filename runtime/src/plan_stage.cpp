@@ -1,0 +1,178 @@
+// The plan stage (thesis ch.7): an approach path for the SA hand on the arm, from the plan
+// block's start to its goal (or to the pre-grasp of the run's grasp.json), with the planner of
+// Algorithm 7.4 (planner/approach_planner.h). The path is re-checked independently
+// (planner/path_check.h, 8 times finer than the planner's steps) before it is written; a
+// failure there is a planner bug, never a path. Writes path.json:
+//   joint_names, points (positions in rad, time_from_start {sec, nanosec}) as a ROS
+//   trajectory_msgs/JointTrajectory, the hand's coupled followers included; plus status,
+//   planner, strategy, seed, goal_source, statistics and the re-check.
+#include "taskgrasp/planner/approach_task.h"
+#include "taskgrasp/planner/path_check.h"
+#include "taskgrasp/runtime/stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace taskgrasp::runtime {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+planner::GraspGoal parse_grasp(const std::string& text, const std::string& name) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw UsageError(name + ": not JSON: " + e.what());
+  }
+  if (j.value("status", "") != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + j.value("status", "") + "')");
+  planner::GraspGoal g;
+  try {
+    for (const auto& [k, v] : j.at("joints").items()) g.hand_rad[k] = v.get<double>();
+    const auto& op = j.at("object_pose");
+    for (int i = 0; i < 3; ++i) {
+      g.object_in_palm.translation()(i) = op.at("position").at(i).get<double>();
+      for (int c = 0; c < 3; ++c) g.object_in_palm.linear()(i, c) = op.at("rotation").at(i).at(c).get<double>();
+    }
+  } catch (const json::exception& e) {
+    throw UsageError(name + ": missing joints or object_pose: " + e.what());
+  }
+  return g;
+}
+
+class PlanStage final : public Stage {
+ public:
+  explicit PlanStage(PlanLimits limits) : limits_(std::move(limits)) {}
+  std::string name() const override { return "plan"; }
+  std::vector<std::string> inputs() const override { return {"grasp.json"}; }
+  std::vector<std::string> outputs() const override { return {"path.json"}; }
+
+  StageOutcome run(StageContext& ctx) const override {
+    const grammar::TaskSpec& task = ctx.task.task();
+    const grammar::StageSpec* spec = task.stage("plan");
+    std::optional<planner::GraspGoal> grasp;
+    if (!spec || !spec->parameters.count("goal")) {
+      if (!limits_.grasp_file.empty()) {
+        std::ifstream in(limits_.grasp_file, std::ios::binary);
+        if (!in) throw UsageError("cannot read " + limits_.grasp_file);
+        std::ostringstream ss;
+        ss << in.rdbuf();
+        grasp = parse_grasp(ss.str(), limits_.grasp_file);
+      } else if (ctx.out.has("grasp.json")) {
+        grasp = parse_grasp(ctx.out.read("grasp.json"), "grasp.json");
+      }
+    }
+    const auto setup = planner::make_approach(task, grasp);
+    planner::PlannerParameters p = setup->parameters;
+    if (limits_.seed >= 0) p.seed = static_cast<unsigned>(limits_.seed);
+    else if (!spec || !spec->parameters.count("seed")) p.seed = ctx.seed;
+    if (limits_.max_seconds > 0) p.max_seconds = limits_.max_seconds;
+    const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
+
+    json j;
+    j["status"] = r.solved ? "solved" : "limit";
+    j["task"] = task.name;
+    j["planner"] = "pmd-prm (thesis Algorithm 7.4)";
+    j["strategy"] = p.strategy == planner::ArmStrategy::kSphere ? "sphere" : "linear";
+    j["seed"] = p.seed;
+    j["goal_source"] = setup->goal_source;
+    j["postures"] = setup->postures_file;
+    // Joint names: the arm's, then every hand angle (followers from their couplings).
+    std::vector<std::string> names;
+    for (const auto& aj : setup->arm.joints()) names.push_back(aj.name);
+    for (const auto& hj : setup->hand.joints)
+      for (const auto& a : hj.angles) names.push_back(a.name);
+    j["joint_names"] = names;
+    json points = json::array();
+    planner::PathCheck check;
+    if (r.solved) {
+      planner::PathCheckOptions o;
+      o.arm_step_rad = p.steps.arm_step_rad / 8;
+      o.hand_step_rad = p.steps.hand_step_rad / 8;
+      check = planner::check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start, setup->problem.goal, o);
+      if (!check.ok) throw std::logic_error("plan: the planner's path fails the independent re-check: " + check.problem);
+      double t = 0.0;
+      std::vector<double> prev;
+      for (const auto& w : r.waypoints) {
+        std::map<std::string, double> hand = w.hand_rad;
+        for (const auto& c : setup->hand.couplings) {
+          const auto it = hand.find(c.leader);
+          hand[c.follower] = c.ratio * (it == hand.end() ? 0.0 : it->second) + c.offset;
+        }
+        std::vector<double> q(w.arm_rad.begin(), w.arm_rad.end());
+        for (std::size_t k = planner::kArmJoints; k < names.size(); ++k) {
+          const auto it = hand.find(names[k]);
+          q.push_back(it == hand.end() ? 0.0 : it->second);
+        }
+        if (!prev.empty()) {
+          // Time: the slowest joint at 0.5 rad/s (arm) or 1 rad/s (hand), at least 10 ms.
+          double dt = 0.01;
+          for (std::size_t k = 0; k < q.size(); ++k)
+            dt = std::max(dt, std::abs(q[k] - prev[k]) / (k < planner::kArmJoints ? 0.5 : 1.0));
+          t += dt;
+        }
+        prev = q;
+        json pt;
+        pt["positions"] = q;
+        const double sec = std::floor(t);
+        pt["time_from_start"] = {{"sec", static_cast<long>(sec)}, {"nanosec", static_cast<long>(std::llround((t - sec) * 1e9))}};
+        points.push_back(pt);
+      }
+    }
+    j["points"] = points;
+    json st;
+    st["samples"] = r.stats.samples;
+    st["prm_nodes"] = r.stats.prm_nodes;
+    st["prm_edges"] = r.stats.prm_edges;
+    json used = json::object();
+    for (const auto& [k, v] : r.stats.pmds_used) used[std::to_string(k)] = v;
+    st["pmds_used"] = used;  // PMDs besides the thumb base -> nodes sampled with that many
+    st["collision_checks"] = r.stats.collision_checks;
+    st["seconds"] = r.stats.seconds;
+    st["smoothing_seconds"] = r.stats.smoothing_seconds;
+    st["iterations"] = r.stats.iterations;
+    st["hypercubes"] = r.stats.hypercubes;
+    st["final_rho"] = r.stats.final_rho;
+    st["arm_samples"] = r.stats.arm_samples;
+    st["ik_failures"] = r.stats.ik_failures;
+    st["path_nodes"] = r.stats.path_nodes;
+    st["edges_rejected_on_recheck"] = r.stats.edges_rejected_on_recheck;
+    j["statistics"] = st;
+    if (r.solved)
+      j["check"] = {{"ok", check.ok},
+                    {"configurations", check.configurations},
+                    {"arm_step_rad", p.steps.arm_step_rad / 8},
+                    {"hand_step_rad", p.steps.hand_step_rad / 8}};
+    else
+      j["reason"] = r.reason;
+    ctx.out.write("path.json", j.dump(2) + "\n");
+
+    StageOutcome out;
+    char line[256];
+    if (r.solved) {
+      std::snprintf(line, sizeof line, "approach path of %zu waypoints in %.3f s (%ld samples, %ld PRM nodes, %ld collision checks)",
+                    r.waypoints.size(), r.stats.seconds, r.stats.samples, r.stats.prm_nodes, r.stats.collision_checks);
+    } else {
+      out.status = StageStatus::kLimit;
+      std::snprintf(line, sizeof line, "no approach path (%s) after %.3f s, %ld samples", r.reason.c_str(), r.stats.seconds,
+                    r.stats.samples);
+    }
+    out.message = line;
+    return out;
+  }
+
+ private:
+  PlanLimits limits_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> make_plan_stage(PlanLimits limits) { return std::make_unique<PlanStage>(std::move(limits)); }
+
+}  // namespace taskgrasp::runtime

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""End-to-end tests of the taskgrasp CLI's plan verb (issue 4): path.json as a ROS
+JointTrajectory (joint_names, points with positions and time_from_start) plus statistics,
+exit statuses 0 / 2 / 4, determinism for a seed, and no artefacts on bad input.
+
+Usage: plan_test.py TASKGRASP_BINARY SOURCE_DIR
+"""
+import json
+import math
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+exe, root = sys.argv[1], pathlib.Path(sys.argv[2])
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def plan(spec, out, *extra):
+    return subprocess.run([exe, "plan", str(root / spec), "-o", str(out), "--force", *extra],
+                          capture_output=True, text=True)
+
+
+def without_times(j):
+    j = json.loads(json.dumps(j))
+    for k in ("seconds", "smoothing_seconds"):
+        j["statistics"].pop(k, None)
+    return j
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    tmp = pathlib.Path(tmp)
+    r = plan("specs/tasks/approach/can_in_box.yaml", tmp / "a")
+    check(r.returncode == 0, f"can_in_box exits 0 (got {r.returncode}: {r.stderr})")
+    j = json.loads((tmp / "a/path.json").read_text())
+    check(j["status"] == "solved", "status solved")
+    names = j["joint_names"]
+    check(names[:6] == [f"joint_{i}" for i in range(1, 7)], "arm joints first")
+    check(len(names) == 6 + 17, f"6 arm + 17 hand angles (got {len(names)})")
+    pts = j["points"]
+    check(len(pts) >= 2, "at least two points")
+    check(all(len(p["positions"]) == len(names) for p in pts), "one position per joint name")
+    times = [p["time_from_start"]["sec"] + 1e-9 * p["time_from_start"]["nanosec"] for p in pts]
+    check(times[0] == 0 and all(b > a for a, b in zip(times, times[1:])), "time_from_start starts at 0 and increases")
+    # Starts at the spec's start (degrees in the spec).
+    start_arm = [-8.11647, 21.6063, 26.5844, -45.4212, 76.5349, 56.7887]
+    check(all(abs(p - math.radians(s)) < 1e-9 for p, s in zip(pts[0]["positions"][:6], start_arm)), "starts at the requested arm angles")
+    tb = names.index("thumb.base")
+    check(abs(pts[0]["positions"][tb] - math.radians(20)) < 1e-12, "starts at the requested thumb base")
+    check(abs(pts[-1]["positions"][tb]) < 1e-12, "ends at the goal's thumb base")
+    # Coupled followers follow.
+    for p in pts:
+        check(abs(p["positions"][names.index("index.dip")] - p["positions"][names.index("index.pip")]) < 1e-12, "dip = pip")
+    st = j["statistics"]
+    for k in ("samples", "prm_nodes", "pmds_used", "collision_checks", "seconds"):
+        check(k in st, f"statistics has {k}")
+    check(st["prm_nodes"] > 2, "a roadmap was built (the straight motion collides)")
+    check(j["check"]["ok"], "re-check recorded")
+    # Deterministic for a seed.
+    r2 = plan("specs/tasks/approach/can_in_box.yaml", tmp / "b")
+    j2 = json.loads((tmp / "b/path.json").read_text())
+    check(r2.returncode == 0 and without_times(j) == without_times(j2), "same seed, same path.json (timings aside)")
+    r3 = plan("specs/tasks/approach/can_in_box.yaml", tmp / "c", "--seed", "7")
+    j3 = json.loads((tmp / "c/path.json").read_text())
+    check(r3.returncode == 0 and j3["seed"] == 7, "--seed 7 is used")
+    # Another task.
+    r = plan("specs/tasks/approach/can_on_table.yaml", tmp / "d")
+    check(r.returncode == 0, f"can_on_table exits 0 ({r.stderr})")
+    # A limit: exit 4, path.json with status limit and no points.
+    r = plan("specs/tasks/approach/cans_on_shelf.yaml", tmp / "e", "--max-time", "0.001")
+    check(r.returncode == 4, f"time limit exits 4 (got {r.returncode}: {r.stderr})")
+    if (tmp / "e/path.json").exists():
+        j = json.loads((tmp / "e/path.json").read_text())
+        check(j["status"] == "limit" and j["points"] == [] and "reason" in j, "limit: status, no points, a reason")
+    else:
+        check(False, "limit writes path.json")
+    # Bad input: a task without arm and scene exits 2 and writes nothing.
+    r = plan("examples/default.yaml", tmp / "f")
+    check(r.returncode == 2, f"no arm: exit 2 (got {r.returncode})")
+    check(not (tmp / "f").exists(), "no arm: no output directory")
+    # A malformed start block: exit 2 with file:line:col.
+    bad = tmp / "bad.yaml"
+    text = (root / "specs/tasks/approach/can_on_table.yaml").read_text()
+    text = text.replace("hand: hands/sah.yaml", f"hand: {root}/specs/hands/sah.yaml")
+    text = text.replace("object: objects/can.yaml", f"object: {root}/specs/objects/can.yaml")
+    text = text.replace("arm: arms/tx90.yaml", f"arm: {root}/specs/arms/tx90.yaml")
+    text = text.replace("scene: scenes/can_on_table.yaml", f"scene: {root}/specs/scenes/can_on_table.yaml")
+    text = text.replace("start: {arm: [", "start: {arm: [1000, ")
+    bad.write_text(text)
+    r = subprocess.run([exe, "plan", str(bad), "-o", str(tmp / "g")], capture_output=True, text=True)
+    check(r.returncode == 2 and "bad.yaml:" in r.stderr and "error:" in r.stderr, f"bad start: exit 2 with a location ({r.stderr})")
+    check(not (tmp / "g").exists(), "bad start: no output directory")
+
+    # The goal from a grasp artefact (--grasp): the task without a goal, the grasp's object pose
+    # in the palm frame the inverse of can_on_table's palm pose in the object frame.
+    def rot(r, p, y):
+        r, p, y = map(math.radians, (r, p, y))
+        cz, sz, cy, sy, cx, sx = math.cos(y), math.sin(y), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
+        return [[cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx],
+                [sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx],
+                [-sy, cy * sx, cy * cx]]
+    R = rot(45, 120, 90)
+    pos = [-70.7107, 23.4265, 242.997]
+    Rt = [[R[c][r] for c in range(3)] for r in range(3)]
+    inv_pos = [-sum(Rt[r][c] * pos[c] for c in range(3)) for r in range(3)]
+    grasp = {"status": "feasible", "task": "x", "joints": {"thumb.base": 0.0, "index.pip": 0.1, "middle.pip": 0.1, "ring.pip": 0.1,
+             "thumb.pip": 0.1}, "object_pose": {"position": inv_pos, "rotation": Rt}, "certificate": {"kind": "none", "detail": ""},
+             "stats": {}}
+    (tmp / "grasp.json").write_text(json.dumps(grasp))
+    lines = [l for l in text.splitlines() if not l.strip().startswith(("goal:", "hand: {thumb.base: 0", "palm:"))]
+    nogoal = tmp / "nogoal.yaml"
+    nogoal.write_text("\n".join(lines).replace("start: {arm: [1000, ", "start: {arm: [") + "\n")
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
+    check(r.returncode == 0, f"--grasp: exit 0 ({r.stderr})")
+    if r.returncode == 0:
+        j = json.loads((tmp / "h/path.json").read_text())
+        check(j["goal_source"] == "grasp.json", "goal from grasp.json")
+        check(abs(j["points"][-1]["positions"][names.index("index.pip")] - 0.1) < 1e-12, "ends at the grasp's hand angles")
+    grasp["status"] = "limit"
+    (tmp / "grasp.json").write_text(json.dumps(grasp))
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
+    check(r.returncode == 2 and not (tmp / "i").exists(), f"--grasp of an infeasible grasp: exit 2 ({r.returncode})")
+
+print("plan_test:", "ok" if not failures else f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
