@@ -25,6 +25,11 @@ target_compile_options(taskgrasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 if(TASKGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen picks its own aligned allocator under ASan (__SANITIZE_ADDRESS__), while OMPL's
+  # un-instrumented inline Eigen code frees with plain free(): the two mix in one process
+  # (ASan: "free on address which was not malloc()-ed" in ompl::base::ProjectionMatrix).
+  # glibc's malloc is 16-byte aligned on x86-64, which is all Eigen needs here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
