@@ -20,9 +20,8 @@ json mat(const Eigen::Matrix3d& r) {
 }
 json pose(const Eigen::Matrix3d& r, const Eigen::Vector3d& p) { return json{{"position", vec(p)}, {"rotation", mat(r)}}; }
 
-const grammar::PatchSpec& find_patch(const std::vector<grammar::PatchSpec>& ps, const std::string& n) {
-  for (const auto& p : ps)
-    if (p.name == n) return p;
+const grammar::PatchSpec& patch_named(const std::vector<grammar::PatchSpec>& ps, const std::string& n) {
+  if (const grammar::PatchSpec* p = grammar::find_patch(ps, n)) return *p;
   throw std::logic_error("unknown patch " + n);
 }
 
@@ -32,8 +31,8 @@ struct ContactGeometry {
 
 ContactGeometry contact_geometry(const grammar::TaskSpec& task, const compiler::Configuration& cfg,
                                  const std::map<std::string, compiler::LinkPose>& poses, const grammar::ContactSpec& c) {
-  const auto& hp = find_patch(task.hand.patches, c.hand_patch);
-  const auto& op = find_patch(task.object.patches, c.object_patch);
+  const auto& hp = patch_named(task.hand.patches, c.hand_patch);
+  const auto& op = patch_named(task.object.patches, c.object_patch);
   const auto prm = cfg.contact_params.at(c.name());
   const auto& lk = poses.at(hp.link);
   const auto opatch = op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi);
@@ -108,9 +107,9 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
       patches[p.name] = {{"link", link}, {"degree", json::array({bp.degree_u(), bp.degree_v()})}, {"control_points", grid}};
     };
     for (const auto& c : task.contacts) {
-      const auto& hp = find_patch(task.hand.patches, c.hand_patch);
+      const auto& hp = patch_named(task.hand.patches, c.hand_patch);
       add_patch(hp, hp.link, hp.patch);
-      const auto& op = find_patch(task.object.patches, c.object_patch);
+      const auto& op = patch_named(task.object.patches, c.object_patch);
       add_patch(op, "object", op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi));
     }
     j["patches"] = patches;

@@ -15,9 +15,8 @@
 namespace taskgrasp::solver {
 namespace {
 
-const grammar::PatchSpec& find_patch(const std::vector<grammar::PatchSpec>& ps, const std::string& n) {
-  for (const auto& p : ps)
-    if (p.name == n) return p;
+const grammar::PatchSpec& patch_named(const std::vector<grammar::PatchSpec>& ps, const std::string& n) {
+  if (const grammar::PatchSpec* p = grammar::find_patch(ps, n)) return *p;
   throw std::logic_error("posture search: unknown patch " + n);
 }
 
@@ -47,8 +46,8 @@ PostureSearch::PostureSearch(const grammar::TaskSpec& task, PostureSearchOptions
   std::set<std::string> contacted;
   for (const auto& c : task.contacts) {
     ContactRef ref;
-    ref.hand = &find_patch(task.hand.patches, c.hand_patch);
-    const auto& op = find_patch(task.object.patches, c.object_patch);
+    ref.hand = &patch_named(task.hand.patches, c.hand_patch);
+    const auto& op = patch_named(task.object.patches, c.object_patch);
     ref.object = op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi);
     ref.name = c.name();
     ref.aligned = ref.hand->patch.is_surface() && ref.object.is_surface();

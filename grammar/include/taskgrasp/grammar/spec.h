@@ -183,6 +183,13 @@ struct TaskSpec {
   const StageSpec* stage(const std::string& name) const;
 };
 
+/// The patch of that name, or nullptr.
+inline const PatchSpec* find_patch(const std::vector<PatchSpec>& patches, const std::string& name) {
+  for (const auto& p : patches)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 /// Whatever a document defines, by its `kind:`.
 using Spec = std::variant<HandSpec, ObjectSpec, ArmSpec, SceneSpec, TaskSpec>;
 
