@@ -8,6 +8,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -51,6 +52,8 @@ struct Body {
   std::shared_ptr<Bvh> bvh;
   Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();  ///< bounding sphere, body frame
   double radius = 0.0;
+  Eigen::Vector3d box_centre_local = Eigen::Vector3d::Zero();  ///< bounding box, body frame
+  Eigen::Vector3d box_half_local = Eigen::Vector3d::Zero();
   Eigen::Vector3d first_vertex_local = Eigen::Vector3d::Zero();
   std::vector<Solid> solids;  ///< the primitives among its geometry, body frame
 };
@@ -76,9 +79,18 @@ void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
     hi = hi.cwiseMax(v);
   }
   b.centre_local = 0.5 * (lo + hi);
+  b.box_centre_local = b.centre_local;
+  b.box_half_local = 0.5 * (hi - lo);
   b.radius = 0.0;
   for (const auto& v : mesh.vertices_mm) b.radius = std::max(b.radius, (v - b.centre_local).norm());
   b.first_vertex_local = mesh.vertices_mm.front();
+}
+
+/// Is the sphere (centre in the world frame) clear of the body's bounding box (body at pose t)?
+bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Body& b, const Eigen::Isometry3d& t) {
+  const Eigen::Vector3d p = t.inverse(Eigen::Isometry) * centre_world - b.box_centre_local;
+  const Eigen::Vector3d outside = (p.cwiseAbs() - b.box_half_local).cwiseMax(0.0);
+  return outside.squaredNorm() > radius * radius;
 }
 
 /// Is the point (in the shape's frame) inside the primitive?
@@ -108,6 +120,20 @@ struct Pair {
   std::size_t b = 0;
 };
 
+/// The pair of a list that collided last: checked first next time. Samples drawn near each
+/// other tend to collide on the same pair, so a rejected sample usually costs one FCL call.
+/// Only the order of the checks changes, never their boolean result (relaxed atomics, so
+/// threads sharing a model stay race-free).
+struct PairHint {
+  mutable std::atomic<std::size_t> index{0};
+  PairHint() = default;
+  PairHint(const PairHint& o) : index(o.index.load(std::memory_order_relaxed)) {}
+  PairHint& operator=(const PairHint& o) {
+    index.store(o.index.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    return *this;
+  }
+};
+
 }  // namespace
 
 struct CollisionModel::Impl {
@@ -118,6 +144,8 @@ struct CollisionModel::Impl {
   std::vector<Body> bodies;
   std::vector<std::string> names;
   std::vector<Pair> self, arm_self, environment;
+  std::vector<Pair> flange_self, flange_environment;  ///< pairs of bodies rigid_with_flange()
+  PairHint self_hint, arm_self_hint, environment_hint, flange_self_hint, flange_environment_hint;
   std::vector<BodyPair> self_names, environment_names;
 
   std::vector<Eigen::Isometry3d> poses(const Configuration& x) const {
@@ -157,7 +185,11 @@ struct CollisionModel::Impl {
   bool collide(const Pair& p, const std::vector<Eigen::Isometry3d>& t) const {
     const Body& a = bodies[p.a];
     const Body& b = bodies[p.b];
-    if ((t[p.a] * a.centre_local - t[p.b] * b.centre_local).norm() > a.radius + b.radius) return false;
+    // Cheap rejections before FCL: bounding spheres, then each sphere against the other's
+    // bounding box (what rejects the pairs with large flat obstacles, whose spheres are huge).
+    const Eigen::Vector3d ca = t[p.a] * a.centre_local, cb = t[p.b] * b.centre_local;
+    if ((ca - cb).norm() > a.radius + b.radius) return false;
+    if (sphere_clear_of_box(ca, a.radius, b, t[p.b]) || sphere_clear_of_box(cb, b.radius, a, t[p.a])) return false;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
@@ -169,8 +201,21 @@ struct CollisionModel::Impl {
 
   DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
 
-  bool any(const std::vector<Pair>& pairs, const std::vector<Eigen::Isometry3d>& t) const {
-    return std::any_of(pairs.begin(), pairs.end(), [&](const Pair& p) { return collide(p, t); });
+  /// Arm links and the hand's root link (the palm): placed by the arm angles alone.
+  bool rigid_with_flange(const Body& b) const { return b.kind == Kind::kArm || (b.kind == Kind::kHand && b.link == hand.root); }
+
+  bool any(const std::vector<Pair>& pairs, const PairHint& hint, const std::vector<Eigen::Isometry3d>& t) const {
+    const std::size_t n = pairs.size();
+    if (n == 0) return false;
+    const std::size_t first = hint.index.load(std::memory_order_relaxed) % n;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = (first + k) % n;
+      if (collide(pairs[i], t)) {
+        hint.index.store(i, std::memory_order_relaxed);
+        return true;
+      }
+    }
+    return false;
   }
 };
 
@@ -282,6 +327,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
       m.self.push_back({i, j});
       m.self_names.push_back({m.bodies[i].name, m.bodies[j].name});
       if (m.bodies[i].kind == Kind::kArm && m.bodies[j].kind == Kind::kArm) m.arm_self.push_back({i, j});
+      if (m.rigid_with_flange(m.bodies[i]) && m.rigid_with_flange(m.bodies[j])) m.flange_self.push_back({i, j});
     }
   }
   for (std::size_t i = 0; i < robot_count; ++i) {
@@ -289,6 +335,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     if (r.kind == Kind::kArm && arm.links()[r.index].segment == 0) continue;  // static
     for (std::size_t j = robot_count; j < m.bodies.size(); ++j) {
       m.environment.push_back({i, j});
+      if (m.rigid_with_flange(r)) m.flange_environment.push_back({i, j});
       m.environment_names.push_back({r.name, m.bodies[j].name});
     }
   }
@@ -305,17 +352,17 @@ CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
 
 bool CollisionModel::in_collision(const Configuration& x) const {
   const auto t = impl_->poses(x);
-  return impl_->any(impl_->self, t) || impl_->any(impl_->environment, t);
+  return impl_->any(impl_->self, impl_->self_hint, t) || impl_->any(impl_->environment, impl_->environment_hint, t);
 }
 
-bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->poses(x)); }
+bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->poses(x)); }
 
 bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
   const auto links = impl_->arm.link_poses(q_rad);
   std::vector<Eigen::Isometry3d> t(impl_->bodies.size(), Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
     if (impl_->bodies[i].kind == Kind::kArm) t[i] = impl_->world_base * links[impl_->bodies[i].index];
-  return impl_->any(impl_->arm_self, t);
+  return impl_->any(impl_->arm_self, impl_->arm_self_hint, t);
 }
 
 bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
@@ -325,14 +372,14 @@ bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
     const Body& b = impl_->bodies[i];
     if (b.kind == Kind::kArm) t[i] = impl_->world_base * links[b.index];
     else if (b.kind == Kind::kObject) t[i] = impl_->world_object;
+    else if (b.kind == Kind::kHand && b.link == impl_->hand.root) t[i] = impl_->world_base * impl_->arm.palm_pose(q_rad);
   }
-  if (impl_->any(impl_->arm_self, t)) return true;
-  return std::any_of(impl_->environment.begin(), impl_->environment.end(),
-                     [&](const Pair& p) { return impl_->bodies[p.a].kind == Kind::kArm && impl_->collide(p, t); });
+  return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
+         impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }
 
 bool CollisionModel::environment_collision(const Configuration& x) const {
-  return impl_->any(impl_->environment, impl_->poses(x));
+  return impl_->any(impl_->environment, impl_->environment_hint, impl_->poses(x));
 }
 
 std::vector<BodyPair> CollisionModel::colliding_pairs(const Configuration& x) const {

@@ -54,9 +54,12 @@ void expect_valid_path(const ApproachSetup& s, const PlanResult& r, bool manhatt
   }
 }
 
+bool placed_by_arm(const std::string& body) { return body.rfind("hand:", 0) != 0 || body == "hand:palm"; }
+
 TEST(ArmCollision, AgreesWithTheArmPairsOfTheFullModel) {
-  // CollisionModel::arm_collision (used by SAMPLEARM) is the arm-arm and arm-scene part of the
-  // full model's pairs, whatever the hand does.
+  // CollisionModel::arm_collision (used by SAMPLEARM) is the part of the full model's pairs
+  // between bodies the arm alone places (arm links and the palm) and the scene, whatever the
+  // fingers do.
   const auto s = setup("can_on_table");
   std::mt19937_64 rng(3);
   int colliding = 0;
@@ -68,7 +71,7 @@ TEST(ArmCollision, AgreesWithTheArmPairsOfTheFullModel) {
     }
     bool arm_pair = false;
     for (const auto& p : s->model->colliding_pairs(x))
-      arm_pair = arm_pair || (p.first.rfind("hand:", 0) != 0 && p.second.rfind("hand:", 0) != 0);
+      arm_pair = arm_pair || (placed_by_arm(p.first) && placed_by_arm(p.second));
     EXPECT_EQ(s->model->arm_collision(x.arm_rad), arm_pair) << "sample " << i;
     colliding += arm_pair;
   }
@@ -196,7 +199,7 @@ TEST(ApproachPlanner, CanInBoxNeedsARoadmap) {
     EXPECT_GT(r.stats.prm_nodes, 2);
     long used = 0;
     for (const auto& [k, v] : r.stats.pmds_used) {
-      if (k != 0) EXPECT_GE(k, p.pmds);  // 0: the segment's own hand posture (segment_posture_first)
+      if (k != 0) { EXPECT_GE(k, p.pmds); }  // 0: the segment's own hand posture (segment_posture_first)
       EXPECT_LE(k, p.max_pmds);
       used += v;
     }

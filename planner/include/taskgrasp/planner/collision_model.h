@@ -69,8 +69,9 @@ class CollisionModel {
   bool self_collision(const Configuration& x) const;
   /// SELFCOLLISION(x_a) of Algorithm 7.1: the arm-arm self pairs only (no hand needed).
   bool arm_self_collision(const ArmAngles& q_rad) const;
-  /// The arm links only (no hand): arm-arm self pairs and arm-obstacle/object pairs. No hand
-  /// configuration can make such an arm configuration free.
+  /// The bodies the arm angles alone place (the arm links and the palm, the hand's root link):
+  /// their self pairs and their obstacle/object pairs. No hand configuration can make such an
+  /// arm configuration free.
   bool arm_collision(const ArmAngles& q_rad) const;
   /// COLLISION(x): the environment pairs only.
   bool environment_collision(const Configuration& x) const;

@@ -61,7 +61,7 @@ class HandArmSpace {
   Eigen::VectorXd from_rad(const Eigen::VectorXd& q) const;
 
   bool valid(const Eigen::VectorXd& u) const;
-  bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links only (CollisionModel::arm_collision)
+  bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links and the palm (CollisionModel::arm_collision)
   bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// Intermediate configuration of the Manhattan motion (equal to a for kStraight).
   Eigen::VectorXd manhattan_middle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order) const;
