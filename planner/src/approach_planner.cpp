@@ -150,12 +150,13 @@ class Planner {
   // ---- Algorithm 7.1 ----
   Eigen::VectorXd segment_point(double d) const { return xi_.head(HandArmSpace::kArm) + d * (xf_.head(HandArmSpace::kArm) - xi_.head(HandArmSpace::kArm)); }
 
-  std::optional<Eigen::VectorXd> sample_arm(double d, double rho_b, double rho_x, double rho_alpha, PlanStats& st) {
+  /// Around `base` (normalised arm angles: the segment's point, or a node's arm in an expansion).
+  std::optional<Eigen::VectorXd> sample_arm(const Eigen::VectorXd& base, double rho_b, double rho_x, double rho_alpha, PlanStats& st,
+                                            bool linear) {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const Eigen::VectorXd base = segment_point(d);
     st.arm_samples++;
     Eigen::VectorXd a(HandArmSpace::kArm);
-    if (p_.strategy == ArmStrategy::kLinear) {
+    if (linear) {
       for (int i = 0; i < HandArmSpace::kArm; ++i) a(i) = std::clamp(base(i) + rho_b * unit(rng_), 0.0, 1.0);
     } else {
       ArmAngles qd{};
@@ -196,7 +197,9 @@ class Planner {
   }
 
   // ---- Algorithm 7.2 ----
-  std::optional<Eigen::VectorXd> sample_hand(const Eigen::VectorXd& arm, double d, PlanStats& st, int* pmds_used) {
+  /// `centre`: the full configuration whose hand posture centres B_h (the segment's point, or a
+  /// node's configuration in an expansion).
+  std::optional<Eigen::VectorXd> sample_hand(const Eigen::VectorXd& arm, const Eigen::VectorXd& centre, PlanStats& st, int* pmds_used) {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     std::uniform_real_distribution<double> box(0.0, 1.0);
     Eigen::VectorXd u(space_.dims());
@@ -217,7 +220,7 @@ class Planner {
     const int last = std::min(p_.max_pmds, pmds_->pmd_count());
     if (p_.hand_box_on_segment && p_.segment_posture_first) {
       // eps = 0 first: the hand on the task motion direction, the arm's deviation alone.
-      Eigen::VectorXd cand = xi_ + d * (xf_ - xi_);
+      Eigen::VectorXd cand = centre;
       cand.head(HandArmSpace::kArm) = arm;
       st.samples++;
       if (space_.valid(cand)) {
@@ -232,7 +235,7 @@ class Planner {
         Eigen::VectorXd q = space_.to_rad(u);
         if (p_.hand_box_on_segment) {
           // B_h centred on the task motion direction's point (thesis ref. [114]), not the mean.
-          const Eigen::VectorXd seg = space_.to_rad(xi_ + d * (xf_ - xi_)).tail(nh);
+          const Eigen::VectorXd seg = space_.to_rad(centre).tail(nh);
           q.tail(nh) = pmds_->map(eps) - pmds_->mean_rad + seg;
         } else {
           q.tail(nh) = pmds_->map(eps);
@@ -269,9 +272,24 @@ class Planner {
     const bool near_start = cube == 0.0 || inside(0), near_goal = cube == 1.0 || inside(1);
     if (near_start) force(0);
     if (near_goal) force(1);
+    std::vector<int> component_nearest;  // beyond the thesis: the nearest of x_i's and x_f's components
+    if (p_.connect_to_ends) {
+      std::vector<int> wide;
+      nn_.nearestK(id, static_cast<std::size_t>(p_.end_neighbours) + 1, wide);
+      for (const int end : {0, 1}) {
+        const int ce = find(end);
+        for (int n : wide)
+          if (n != id && find(n) == ce) {
+            force(n);
+            component_nearest.push_back(n);
+            break;
+          }
+      }
+    }
     std::sort(cand.begin(), cand.end());
     for (const auto& [dist, n] : cand) {
-      const bool forced = (near_start && n == 0) || (near_goal && n == 1);
+      const bool forced = (near_start && n == 0) || (near_goal && n == 1) ||
+                          std::find(component_nearest.begin(), component_nearest.end(), n) != component_nearest.end();
       if (!forced && dist > threshold) continue;
       if (find(n) == find(id)) continue;
       ++stats_->connection_attempts;
@@ -479,6 +497,8 @@ class Planner {
 
     long c = 2;
     double di = 0.0, df = 1.0;
+    bool overlap = false;
+    unsigned long visit = 0;
     const auto update_sequence = [&]() {
       di = 0.0;
       df = 1.0;
@@ -489,7 +509,8 @@ class Planner {
         if (cn == ci) di = std::max(di, n.cube);
         if (cn == cf) df = std::min(df, n.cube);
       }
-      if (di >= df) {  // the components overlap along the segment: the bridge may be anywhere
+      overlap = di >= df;
+      if (overlap) {  // the components overlap along the segment: the bridge may be anywhere
         di = 0.0;
         df = 1.0;
       }
@@ -528,24 +549,48 @@ class Planner {
         if (d < di - 1e-12 || d > df + 1e-12) continue;  // UPDATESEQUENCE
         st.hypercubes++;
         visited++;
+        // Beyond the thesis: once x_i's and x_f's components reach past each other along the
+        // segment, more samples along it rarely bridge them; every other visit then expands the
+        // smaller of the two instead (the expansion step of Kavraki et al.'s PRM): the same
+        // hypercube and hand box, centred on one of its nodes.
+        Eigen::VectorXd arm_base = segment_point(d);
+        Eigen::VectorXd hand_centre = xi_ + d * (xf_ - xi_);
+        double cube = d;
+        const bool expansion = p_.expand_ends && overlap && (visit++ % 2 == 1);
+        if (expansion) {
+          const int c0 = find(0), c1 = find(1);
+          std::vector<int> members0, members1;
+          for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) {
+            const int ci = find(i);
+            if (ci == c0) members0.push_back(i);
+            else if (ci == c1) members1.push_back(i);
+          }
+          const std::vector<int>& smaller = members1.size() < members0.size() ? members1 : members0;
+          const int pick = smaller[std::uniform_int_distribution<std::size_t>(0, smaller.size() - 1)(rng_)];
+          arm_base = nodes_[pick].u.head(HandArmSpace::kArm);
+          hand_centre = nodes_[pick].u;
+          cube = -1.0;  // not on the segment's sequence
+          st.expansions++;
+        }
         std::optional<Eigen::VectorXd> x;
         int used = 0;
         for (int a = 0; a < p_.n_a && !x; ++a) {
-          const auto arm = sample_arm(d, rho_b, rho_x, rho_alpha, st);
+          const auto arm = expansion ? sample_arm(arm_base, std::min(rho_b, p_.expand_rho), 0.0, 0.0, st, true)
+                                     : sample_arm(arm_base, rho_b, rho_x, rho_alpha, st, p_.strategy == ArmStrategy::kLinear);
           if (!arm) {
-            if (p_.strategy == ArmStrategy::kSphere) break;  // NoIKSolution: NULL
+            if (p_.strategy == ArmStrategy::kSphere && !expansion) break;  // NoIKSolution: NULL
             continue;
           }
           Eigen::VectorXd probe = xf_;
           probe.head(HandArmSpace::kArm) = *arm;
           if (!space_.arm_valid(probe)) continue;
-          x = sample_hand(*arm, d, st, &used);
+          x = sample_hand(*arm, hand_centre, st, &used);
         }
         ++c;
         if (!x) continue;  // NULL
         Node n;
         n.u = *x;
-        n.cube = d;
+        n.cube = cube;
         const int id = add_node(n);
         st.pmds_used[used]++;
         connect(id, threshold);

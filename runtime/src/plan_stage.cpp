@@ -139,6 +139,10 @@ class PlanStage final : public Stage {
     st["iterations"] = r.stats.iterations;
     st["hypercubes"] = r.stats.hypercubes;
     st["final_rho"] = r.stats.final_rho;
+    st["expansions"] = r.stats.expansions;
+    st["connection_attempts"] = r.stats.connection_attempts;
+    st["thumb_range_rejections"] = r.stats.thumb_range_rejections;
+    st["motion_rejections"] = r.stats.motion_rejections;
     st["arm_samples"] = r.stats.arm_samples;
     st["ik_failures"] = r.stats.ik_failures;
     st["path_nodes"] = r.stats.path_nodes;

@@ -76,6 +76,14 @@ struct PlannerParameters {
   /// With hand_box_on_segment: try eps = 0 (the segment's hand posture itself) before the
   /// PMD box, counted as "0 PMDs" in PlanStats::pmds_used.
   bool segment_posture_first = true;
+  /// Beyond the thesis: also try the nearest node of x_i's and of x_f's component among the
+  /// end_neighbours nearest (bridging the two components, like RRT-Connect's greedy connection).
+  bool connect_to_ends = true;
+  int end_neighbours = 50;
+  /// Beyond the thesis: when the two components overlap along the segment, every other
+  /// hypercube visit samples around a node of the smaller one (PRM expansion).
+  bool expand_ends = true;
+  double expand_rho = 0.05;      ///< an expansion's arm half-size (normalised; LINEAR sampling, both strategies)
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
   double max_seconds = 10.0;
@@ -103,6 +111,7 @@ struct PlanStats {
   long collision_checks = 0;
   long iterations = 0;       ///< k
   long hypercubes = 0;       ///< hypercubes visited
+  long expansions = 0;       ///< of those, centred on a node of the smaller end component
   long edges_rejected_on_recheck = 0;
   long connection_attempts = 0;     ///< neighbour pairs considered (different components)
   long thumb_range_rejections = 0;  ///< of those, thumb ranges disjoint
