@@ -56,10 +56,13 @@ namespace taskgrasp::planner {
 enum class ArmStrategy { kLinear, kSphere };
 
 struct PlannerParameters {
-  double rho_a = 0.001;          ///< initial rho_b, normalised (Table 7.1)
-  double rho_x_mm = 10.0;        ///< SPHERE: initial position half-size
+  /// Initial rho_b, normalised (each joint's range is 1). Table 7.1 gives 0.001 in the thesis's
+  /// units; here 0.02 was best of {0.001, 0.003, 0.01, 0.02} over the six shipped scenes
+  /// (10 seeds each; 0.001 wastes ~20 iterations on boxes too small to leave the segment).
+  double rho_a = 0.02;
+  double rho_x_mm = 30.0;        ///< SPHERE: initial position half-size (30 mm beat 10 mm on sphere)
   double rho_x_max_mm = 250.0;   ///< SPHERE: its cap (rho_b is capped at 0.5, rho_alpha at pi)
-  double rho_alpha_rad = 0.05;   ///< SPHERE: initial half-size of alpha
+  double rho_alpha_rad = 0.15;   ///< SPHERE: initial half-size of alpha
   double growth = 1.2;           ///< ADJUSTSIZE factor per iteration
   int max_cubes_log2 = 5;        ///< at most 2^this + 1 hypercubes per iteration
   int neighbours = 10;           ///< K
