@@ -218,6 +218,23 @@ TEST(ApproachPlanner, SphereStrategyFindsValidPaths) {
   expect_valid_path(*s, r);
 }
 
+TEST(ApproachPlanner, EveryShippedTaskIsSolvedOnSeveralSeeds) {
+  // The six approach tasks with their own parameters (the benchmark runs 100 seeds each); the
+  // cluttered ones (shelf, sphere) need the component connection and expansion of
+  // approach_planner.h. A generous time limit: sanitizer builds run ~10x slower.
+  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
+    const auto s = setup(task);
+    for (unsigned seed : {1u, 2u}) {
+      SCOPED_TRACE(std::string(task) + " seed " + std::to_string(seed));
+      PlannerParameters p = s->parameters;
+      p.seed = seed;
+      p.max_seconds = 120;
+      const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+      expect_valid_path(*s, r);
+    }
+  }
+}
+
 TEST(ApproachPlanner, RejectsCollidingEndpoints) {
   const auto s = setup("can_on_table");
   ApproachProblem bad = s->problem;
