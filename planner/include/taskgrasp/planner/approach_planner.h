@@ -34,6 +34,13 @@
 //    thumb range (the thumb-base values free with every other joint fixed, explored lazily in
 //    thumb_step_rad steps) meets the sample's, and not already in the sample's component; the
 //    edge is the Manhattan motion (HandArmSpace::manhattan_valid).
+//  - Beyond the thesis (both on by default, PlannerParameters::connect_to_ends, expand_ends):
+//    each sample also tries the nearest node of x_i's and of x_f's component among its
+//    end_neighbours nearest; and once the two components reach past each other along the
+//    segment (d_i >= d_f), every other hypercube visit samples around a node of the smaller
+//    one (Kavraki et al.'s PRM expansion; LINEAR, half-size min(rho_b, expand_rho)). Without
+//    them the sphere task failed 7 seeds of 10: x_f's component stayed at ~40 nodes among
+//    the posts while x_i's grew past it.
 //  - FINDPATH: A* over the roadmap, then smoothing; the result is re-checked by check_path
 //    (path_check.h) at a finer resolution; a smoothed path that fails falls back to the
 //    roadmap path, a roadmap edge that fails is removed and the search goes on.
