@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     for (const char* t : {"scalpel/upholding", "scalpel/handling", "scalpel/incision", "teapot/lid_lifting", "teapot/service",
                           "teapot/transportation", "guitar/tuning", "guitar/playing", "guitar/holding"})
       tasks.push_back(root + "/specs/tasks/" + t + ".yaml");
-    for (const char* t : {"far_pinch", "palm_and_tip_apart", "spread_fingers", "scalpel_flat_on_palm"})
+    for (const char* t : {"far_pinch", "palm_and_tip_apart", "spread_fingers", "scalpel_flat_on_palm", "scalpel_incision_palm_web"})
       tasks.push_back(root + "/examples/infeasible/" + t + ".yaml");
   }
   std::vector<Row> rows;

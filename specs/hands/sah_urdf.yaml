@@ -54,3 +54,23 @@ patches:
     control_points:
       - [[12, 55, 95], [12, 25, 95]]
       - [[12, 55, 140], [12, 25, 140]]
+  # Added for scalpel incision (the pencil grasp of Fig. 3.1, see specs/tasks/scalpel/incision.yaml):
+  # the radial side of the middle finger's distal phalanx, where the middle finger supports a
+  # pencil in the tripod grip; a half round from dorsal-radial (v = 0, normal ~(0, .76, .65))
+  # over the radial side (v = 0.5, normal +y) to palmar-radial (v = 1, normal ~(0, .8, -.6)).
+  - name: middle.radial
+    link: middle.distal
+    degree: [1, 2]
+    control_points:
+      - [[8, 5, 7], [8, 11, 0], [8, 5, -8]]
+      - [[28, 5, 7], [28, 11, 0], [28, 5, -8]]
+  # Also for incision: the palmar side of the thumb's proximal phalanx (its capsule, r = 10),
+  # x = 4..64 mm, a half round from the +y side (v = 0) over palmar -z (v = 0.5) to the -y side
+  # (v = 1), bulging 1.5 mm along x; normals outwards. A pencil's rear rests against the thumb.
+  - name: thumb.web
+    link: thumb.proximal
+    degree: [2, 2]
+    control_points:
+      - [[4, 10, -3], [4, 0, -17], [4, -10, -3]]
+      - [[34, 11, -3], [34, 0, -19], [34, -11, -3]]
+      - [[64, 10, -3], [64, 0, -17], [64, -10, -3]]

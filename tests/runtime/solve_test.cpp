@@ -225,22 +225,23 @@ TEST_P(SolveTable32, SolvedOrProvenAndReVerified) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Feasible, SolveTable32,
-                         ::testing::Values("scalpel/upholding", "scalpel/handling", "teapot/lid_lifting",
+                         ::testing::Values("scalpel/upholding", "scalpel/handling", "scalpel/incision", "teapot/lid_lifting",
                                            "teapot/service", "teapot/transportation", "guitar/tuning",
                                            "guitar/playing", "guitar/holding"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& test_info) {
+                           std::string n = test_info.param;
                            for (char& ch : n)
                              if (ch == '/') ch = '_';
                            return n;
                          });
 
-// scalpel/incision as specified (index on the blade's spine, thumb and middle finger on the
-// handle's faces, the palm's web on its top edge) has no grasp for this hand, and the solver
-// proves it: a regression test of that proof, not a claim that the thesis's task is infeasible.
-TEST(SolveTable32Incision, AsSpecifiedIsProvenInfeasible) {
+// The literal reading of incision (index on the blade's spine, thumb and middle fingertip pads
+// on the handle's faces, the handle's top edge on the palm's web) has no grasp for this hand,
+// and the solver proves it: a regression test of that proof (the shipped incision task is the
+// pencil grasp the SA hand can make).
+TEST(SolveTable32Incision, LiteralPalmWebDesignIsProvenInfeasible) {
   const runtime::CompiledTask t = runtime::compile_task_file(
-      std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/scalpel/incision.yaml", runtime::default_load_options());
+      std::string(TASKGRASP_SOURCE_DIR) + "/examples/infeasible/scalpel_incision_palm_web.yaml", runtime::default_load_options());
   solver::GraspSolveOptions o;
   o.search.threads = 1;
   o.search.max_seconds = 30.0;
