@@ -71,8 +71,10 @@ int main(int argc, char** argv) {
   }
   grammar::LoadOptions options;
   options.urdf_importer = compiler::import_urdf_hand;
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %10s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "samples", "nodes", "checks", "path_pts");
+  // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
+  // the time limit for failures. t_med/p25/p75: the whole plan, smoothing and re-check included.
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "t_sol_med", "samples", "nodes", "checks", "path_pts");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: straight start-goal motion: %s\n", task_name.c_str(), chk.ok ? "free" : chk.problem.c_str());
     }
     for (const auto& pl : planners) {
-      std::vector<double> times, samples, nodes, checks, points;
+      std::vector<double> times, solution_times, samples, nodes, checks, points;
       int ok = 0;
       for (int s = 1; s <= seeds; ++s) {
         PlanResult r;
@@ -116,14 +118,16 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "\n");
         }
         times.push_back(r.stats.seconds);
+        solution_times.push_back(solved ? r.stats.solution_seconds : r.stats.seconds);
         samples.push_back(static_cast<double>(r.stats.samples));
         nodes.push_back(static_cast<double>(r.stats.prm_nodes));
         checks.push_back(static_cast<double>(r.stats.collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
       }
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f\n", task_name.c_str(),
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f\n", task_name.c_str(),
                   pl == "pmd" ? "pmd(Alg 7.4)" : pl == "nopmd" ? "no-pmd(Alg 7.4)" : pl == "prm" ? "ompl-prm" : "ompl-rrtconnect",
-                  100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(samples, 0.5),
+                  100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
+                  quantile(samples, 0.5),
                   quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5));
       std::fflush(stdout);
     }

@@ -480,6 +480,7 @@ class Planner {
 
     const auto try_finish = [&]() -> bool {
       while (find(0) == find(1)) {
+        st.solution_seconds = elapsed(t0);
         if (auto path = find_path(st)) {
           res.waypoints = std::move(*path);
           res.solved = true;

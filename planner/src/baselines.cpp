@@ -73,6 +73,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(max_seconds);
+  res.stats.solution_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ob::PlannerData data(si);
   planner->getPlannerData(data);
   res.stats.prm_nodes = static_cast<long>(data.numVertices());

@@ -135,6 +135,7 @@ class PlanStage final : public Stage {
     st["pmds_used"] = used;  // PMDs besides the thumb base -> nodes sampled with that many
     st["collision_checks"] = r.stats.collision_checks;
     st["seconds"] = r.stats.seconds;
+    st["solution_seconds"] = r.stats.solution_seconds;
     st["smoothing_seconds"] = r.stats.smoothing_seconds;
     st["iterations"] = r.stats.iterations;
     st["hypercubes"] = r.stats.hypercubes;

@@ -128,6 +128,9 @@ struct PlanStats {
   long motion_rejections = 0;       ///< of those, the Manhattan motion collides
   double final_rho = 0.0;
   double seconds = 0.0;
+  /// Time to find a solution (thesis Table 7.2's first row): until the roadmap (or tree) first
+  /// joined x_i and x_f by the path that is returned, before smoothing and the re-check.
+  double solution_seconds = 0.0;
   double smoothing_seconds = 0.0;
   int path_nodes = 0;        ///< roadmap nodes on the A* path
   std::map<int, long> pmds_used;  ///< number of PMDs (besides the thumb base) -> nodes sampled with it
