@@ -29,7 +29,7 @@ def plan(spec, out, *extra):
 
 def without_times(j):
     j = json.loads(json.dumps(j))
-    for k in ("seconds", "smoothing_seconds"):
+    for k in ("seconds", "solution_seconds", "smoothing_seconds"):
         j["statistics"].pop(k, None)
     return j
 
