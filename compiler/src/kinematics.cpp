@@ -69,8 +69,21 @@ std::map<std::string, double> random_angles(const grammar::HandSpec& hand, unsig
       out[a.name] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
   }
-  for (const auto& c : hand.couplings) out[c.follower] = c.ratio * out[c.leader] + c.offset;
+  apply_couplings(hand, out);
   return out;
+}
+
+std::set<std::string> coupled_followers(const grammar::HandSpec& hand) {
+  std::set<std::string> out;
+  for (const auto& c : hand.couplings) out.insert(c.follower);
+  return out;
+}
+
+void apply_couplings(const grammar::HandSpec& hand, std::map<std::string, double>& angles) {
+  for (const auto& c : hand.couplings) {
+    const auto it = angles.find(c.leader);
+    angles[c.follower] = c.ratio * (it == angles.end() ? 0.0 : it->second) + c.offset;
+  }
 }
 
 }  // namespace taskgrasp::compiler

@@ -152,10 +152,7 @@ struct CollisionModel::Impl {
     std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
     const auto arm_links = arm.link_poses(x.arm_rad);
     std::map<std::string, double> angles = x.hand_rad;
-    for (const auto& c : hand.couplings) {
-      const auto it = angles.find(c.leader);
-      angles[c.follower] = c.ratio * (it == angles.end() ? 0.0 : it->second) + c.offset;
-    }
+    compiler::apply_couplings(hand, angles);
     const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(x.arm_rad);
     std::map<std::string, compiler::LinkPose> hand_links;
     bool hand_done = false;

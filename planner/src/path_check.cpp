@@ -1,5 +1,7 @@
 #include "taskgrasp/planner/path_check.h"
 
+#include "taskgrasp/compiler/kinematics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -24,8 +26,7 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     out.problem = "a path needs at least two waypoints";
     return out;
   }
-  std::set<std::string> followers;
-  for (const auto& c : hand.couplings) followers.insert(c.follower);
+  const std::set<std::string> followers = compiler::coupled_followers(hand);
   std::map<std::string, grammar::Range> limits;
   for (const auto& j : hand.joints)
     for (const auto& a : j.angles)

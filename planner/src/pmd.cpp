@@ -1,5 +1,7 @@
 #include "taskgrasp/planner/pmd.h"
 
+#include "taskgrasp/compiler/kinematics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -44,8 +46,7 @@ std::vector<Cell> split(const std::string& line) {
 }  // namespace
 
 std::vector<std::string> independent_angles(const grammar::HandSpec& hand) {
-  std::set<std::string> followers;
-  for (const auto& c : hand.couplings) followers.insert(c.follower);
+  const std::set<std::string> followers = compiler::coupled_followers(hand);
   std::vector<std::string> out;
   for (const auto& j : hand.joints)
     for (const auto& a : j.angles)
@@ -63,8 +64,7 @@ PostureSet read_postures_csv(const std::string& path, const grammar::HandSpec& h
 
 PostureSet parse_postures_csv(const std::string& text, const std::string& name, const grammar::HandSpec& hand) {
   std::map<std::string, grammar::Range> limits;
-  std::set<std::string> followers;
-  for (const auto& c : hand.couplings) followers.insert(c.follower);
+  const std::set<std::string> followers = compiler::coupled_followers(hand);
   std::vector<std::string> all;
   for (const auto& j : hand.joints)
     for (const auto& a : j.angles) {

@@ -6,6 +6,7 @@
 //   joint_names, points (positions in rad, time_from_start {sec, nanosec}) as a ROS
 //   trajectory_msgs/JointTrajectory, the hand's coupled followers included; plus status,
 //   planner, strategy, seed, goal_source, statistics and the re-check.
+#include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/planner/approach_task.h"
 #include "taskgrasp/planner/path_check.h"
 #include "taskgrasp/runtime/stage.h"
@@ -101,10 +102,7 @@ class PlanStage final : public Stage {
       std::vector<double> prev;
       for (const auto& w : r.waypoints) {
         std::map<std::string, double> hand = w.hand_rad;
-        for (const auto& c : setup->hand.couplings) {
-          const auto it = hand.find(c.leader);
-          hand[c.follower] = c.ratio * (it == hand.end() ? 0.0 : it->second) + c.offset;
-        }
+        compiler::apply_couplings(setup->hand, hand);
         std::vector<double> q(w.arm_rad.begin(), w.arm_rad.end());
         for (std::size_t k = planner::kArmJoints; k < names.size(); ++k) {
           const auto it = hand.find(names[k]);

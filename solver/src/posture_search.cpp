@@ -41,8 +41,7 @@ Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
 // Unknowns: [free angles | object rotation increment w (3) | object position (3) | (u,v,s,t) per contact].
 PostureSearch::PostureSearch(const grammar::TaskSpec& task, PostureSearchOptions options)
     : task_(&task), options_(options) {
-  std::set<std::string> followers;
-  for (const auto& c : task.hand.couplings) followers.insert(c.follower);
+  const std::set<std::string> followers = compiler::coupled_followers(task.hand);
   std::set<std::string> contacted;
   for (const auto& c : task.contacts) {
     ContactRef ref;
@@ -82,7 +81,7 @@ compiler::Configuration PostureSearch::configuration(const std::vector<double>& 
   compiler::Configuration cfg = base;
   const std::size_t na = free_angles_.size();
   for (std::size_t i = 0; i < na; ++i) cfg.angles[free_angles_[i]] = x[i];
-  for (const auto& c : task_->hand.couplings) cfg.angles[c.follower] = c.ratio * cfg.angles[c.leader] + c.offset;
+  compiler::apply_couplings(task_->hand, cfg.angles);
   cfg.object_rotation = exp_so3(Eigen::Vector3d(x[na], x[na + 1], x[na + 2])) * base.object_rotation;
   cfg.object_position_mm = Eigen::Vector3d(x[na + 3], x[na + 4], x[na + 5]);
   for (std::size_t c = 0; c < contacts_.size(); ++c) {

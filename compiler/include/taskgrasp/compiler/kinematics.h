@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ std::map<std::string, LinkPose> forward_kinematics(const grammar::HandSpec& hand
 
 /// The angle names of a hand in joint order (universal joints contribute two).
 std::vector<std::string> angle_names(const grammar::HandSpec& hand);
+
+/// The angles that follow a leader through a coupling (the others are independent).
+std::set<std::string> coupled_followers(const grammar::HandSpec& hand);
+
+/// Sets every coupled follower from its leader: follower = ratio * leader + offset, a leader
+/// missing from `angles` counting as 0. Couplings apply in spec order.
+void apply_couplings(const grammar::HandSpec& hand, std::map<std::string, double>& angles);
 
 /// Joint angles drawn uniformly within their limits (continuous joints: [-pi, pi]), with
 /// couplings applied; deterministic for a seed.
