@@ -2,6 +2,7 @@
 
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/path_check.h"
+#include "ompl_state.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -25,13 +26,6 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
-
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed) * 2654435761u + 1u);
-  }
-};
 
 struct Node {
   Eigen::VectorXd u;
@@ -255,50 +249,51 @@ class Planner {
 
   // ---- Algorithm 7.3 ----
   void connect(int id, double threshold) {
+    // One neighbour query serves both the K nearest and, beyond the thesis, the search for the
+    // nearest node of x_i's and of x_f's components among the end_neighbours nearest.
+    const int wanted = p_.connect_to_ends ? std::max(p_.neighbours, p_.end_neighbours) : p_.neighbours;
     std::vector<int> near;
-    nn_.nearestK(id, static_cast<std::size_t>(p_.neighbours) + 1, near);
-    std::vector<std::pair<double, int>> cand;
-    for (int n : near)
-      if (n != id) cand.emplace_back((nodes_[n].u - nodes_[id].u).norm(), n);
-    const double cube = nodes_[id].cube;
-    const auto force = [&](int n) {
-      if (std::none_of(cand.begin(), cand.end(), [&](const auto& c) { return c.second == n; }))
-        cand.emplace_back((nodes_[n].u - nodes_[id].u).norm(), n);
+    nn_.nearestK(id, static_cast<std::size_t>(wanted) + 1, near);
+    struct Candidate {
+      double dist;
+      int node;
+      bool forced;  ///< tried beyond the distance threshold
     };
+    std::vector<Candidate> cand;
+    const auto add = [&](int n, bool forced) {
+      const auto it = std::find_if(cand.begin(), cand.end(), [&](const Candidate& c) { return c.node == n; });
+      if (it != cand.end()) it->forced = it->forced || forced;
+      else cand.push_back({(nodes_[n].u - nodes_[id].u).norm(), n, forced});
+    };
+    for (std::size_t k = 0; k < near.size() && k <= static_cast<std::size_t>(p_.neighbours); ++k)
+      if (near[k] != id) add(near[k], false);
     // Samples inside the hypercube B_a(x_i^a) (or B_a(x_f^a)) always try x_i (x_f).
     const auto inside = [&](int end) {
       return (nodes_[id].u.head(HandArmSpace::kArm) - nodes_[end].u.head(HandArmSpace::kArm)).cwiseAbs().maxCoeff() <= rho_b_ + 1e-12;
     };
-    const bool near_start = cube == 0.0 || inside(0), near_goal = cube == 1.0 || inside(1);
-    if (near_start) force(0);
-    if (near_goal) force(1);
-    std::vector<int> component_nearest;  // beyond the thesis: the nearest of x_i's and x_f's components
+    const double cube = nodes_[id].cube;
+    if (cube == 0.0 || inside(0)) add(0, true);
+    if (cube == 1.0 || inside(1)) add(1, true);
     if (p_.connect_to_ends) {
-      std::vector<int> wide;
-      nn_.nearestK(id, static_cast<std::size_t>(p_.end_neighbours) + 1, wide);
       for (const int end : {0, 1}) {
         const int ce = find(end);
-        for (int n : wide)
-          if (n != id && find(n) == ce) {
-            force(n);
-            component_nearest.push_back(n);
-            break;
-          }
+        const auto it = std::find_if(near.begin(), near.end(), [&](int n) { return n != id && find(n) == ce; });
+        if (it != near.end()) add(*it, true);
       }
     }
-    std::sort(cand.begin(), cand.end());
-    for (const auto& [dist, n] : cand) {
-      const bool forced = (near_start && n == 0) || (near_goal && n == 1) ||
-                          std::find(component_nearest.begin(), component_nearest.end(), n) != component_nearest.end();
-      if (!forced && dist > threshold) continue;
-      if (find(n) == find(id)) continue;
+    std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
+      return a.dist != b.dist ? a.dist < b.dist : a.node < b.node;
+    });
+    for (const Candidate& c : cand) {
+      if (!c.forced && c.dist > threshold) continue;
+      if (find(c.node) == find(id)) continue;
       ++stats_->connection_attempts;
-      if (!thumb_ranges_meet(id, n)) {
+      if (!thumb_ranges_meet(id, c.node)) {
         ++stats_->thumb_range_rejections;
         continue;
       }
       ManhattanOrder order;
-      if (space_.manhattan_valid(nodes_[n].u, nodes_[id].u, &order)) add_edge(n, id, order);
+      if (space_.manhattan_valid(nodes_[c.node].u, nodes_[id].u, &order)) add_edge(c.node, id, order);
       else ++stats_->motion_rejections;
     }
   }
@@ -389,22 +384,16 @@ class Planner {
       og::PathGeometric g(si_);
       for (int v : nodes) {
         ob::State* s = si_->allocState();
-        auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-        for (int i = 0; i < space_.dims(); ++i) r->values[i] = nodes_[v].u(i);
+        set_state(s, nodes_[v].u);
         g.append(s);
         si_->freeState(s);
       }
-      SeededSimplifier simplifier(si_, p_.seed);
+      SeededSimplifier simplifier(si_, p_.seed, 1u);
       simplifier.reduceVertices(g);
       simplifier.shortcutPath(g);
       simplifier.reduceVertices(g);
       std::vector<Eigen::VectorXd> vs;
-      for (std::size_t i = 0; i < g.getStateCount(); ++i) {
-        const auto* r = g.getState(static_cast<unsigned>(i))->as<ob::RealVectorStateSpace::StateType>();
-        Eigen::VectorXd u(space_.dims());
-        for (int k = 0; k < space_.dims(); ++k) u(k) = r->values[k];
-        vs.push_back(u);
-      }
+      for (std::size_t i = 0; i < g.getStateCount(); ++i) vs.push_back(state_vector(g.getState(static_cast<unsigned>(i)), space_.dims()));
       vs.front() = nodes_[0].u;
       vs.back() = nodes_[1].u;
       std::vector<Eigen::VectorXd> smooth{vs.front()};

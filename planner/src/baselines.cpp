@@ -1,6 +1,7 @@
 #include "taskgrasp/planner/baselines.h"
 
 #include "taskgrasp/planner/path_check.h"
+#include "ompl_state.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -27,25 +28,6 @@ class SeededSampler : public ob::RealVectorStateSampler {
   }
 };
 
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed) * 2654435761u + 7u);
-  }
-};
-
-void set(ob::State* s, const Eigen::VectorXd& u) {
-  auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  for (Eigen::Index i = 0; i < u.size(); ++i) r->values[i] = u(i);
-}
-
-Eigen::VectorXd get(const ob::State* s, int n) {
-  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  Eigen::VectorXd u(n);
-  for (int i = 0; i < n; ++i) u(i) = r->values[i];
-  return u;
-}
-
 }  // namespace
 
 const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "ompl-rrtconnect"; }
@@ -64,8 +46,8 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   const Eigen::VectorXd xi = space.to_unit(problem.start), xf = space.to_unit(problem.goal);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> s(si), g(si);
-  set(s.get(), xi);
-  set(g.get(), xf);
+  set_state(s.get(), xi);
+  set_state(g.get(), xf);
   pdef->setStartAndGoalStates(s, g);
   ob::PlannerPtr planner;
   if (which == Baseline::kPrm) planner = std::make_shared<og::PRM>(si);
@@ -87,7 +69,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     const auto ts = std::chrono::steady_clock::now();
     og::PathGeometric simplified(*path);
     if (smooth) {
-      SeededSimplifier simplifier(si, seed);
+      SeededSimplifier simplifier(si, seed, 7u);
       simplifier.reduceVertices(simplified);
       simplifier.shortcutPath(simplified);
       simplifier.reduceVertices(simplified);
@@ -98,7 +80,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     o.hand_step_rad = space.steps().hand_step_rad / check_factor;
     for (const og::PathGeometric* p : {&simplified, path}) {
       std::vector<Configuration> w;
-      for (std::size_t i = 0; i < p->getStateCount(); ++i) w.push_back(space.from_unit(get(p->getState(static_cast<unsigned>(i)), space.dims())));
+      for (std::size_t i = 0; i < p->getStateCount(); ++i) w.push_back(space.from_unit(state_vector(p->getState(static_cast<unsigned>(i)), space.dims())));
       w.front() = problem.start;
       w.back() = problem.goal;
       const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, o);

@@ -198,6 +198,20 @@ struct CollisionModel::Impl {
 
   DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
 
+  /// The poses of the bodies the arm angles alone place (rigid_with_flange) and of the
+  /// static ones; the fingers' entries are left at the identity (not to be used).
+  std::vector<Eigen::Isometry3d> arm_placed_poses(const ArmAngles& q_rad) const {
+    const auto links = arm.link_poses(q_rad);
+    std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const Body& b = bodies[i];
+      if (b.kind == Kind::kArm) out[i] = world_base * links[b.index];
+      else if (b.kind == Kind::kObject) out[i] = world_object;
+      else if (b.kind == Kind::kHand && b.link == hand.root) out[i] = world_base * arm.palm_pose(q_rad);
+    }
+    return out;
+  }
+
   /// Arm links and the hand's root link (the palm): placed by the arm angles alone.
   bool rigid_with_flange(const Body& b) const { return b.kind == Kind::kArm || (b.kind == Kind::kHand && b.link == hand.root); }
 
@@ -355,22 +369,11 @@ bool CollisionModel::in_collision(const Configuration& x) const {
 bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->poses(x)); }
 
 bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
-  const auto links = impl_->arm.link_poses(q_rad);
-  std::vector<Eigen::Isometry3d> t(impl_->bodies.size(), Eigen::Isometry3d::Identity());
-  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
-    if (impl_->bodies[i].kind == Kind::kArm) t[i] = impl_->world_base * links[impl_->bodies[i].index];
-  return impl_->any(impl_->arm_self, impl_->arm_self_hint, t);
+  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->arm_placed_poses(q_rad));
 }
 
 bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
-  const auto links = impl_->arm.link_poses(q_rad);
-  std::vector<Eigen::Isometry3d> t(impl_->bodies.size(), Eigen::Isometry3d::Identity());
-  for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
-    const Body& b = impl_->bodies[i];
-    if (b.kind == Kind::kArm) t[i] = impl_->world_base * links[b.index];
-    else if (b.kind == Kind::kObject) t[i] = impl_->world_object;
-    else if (b.kind == Kind::kHand && b.link == impl_->hand.root) t[i] = impl_->world_base * impl_->arm.palm_pose(q_rad);
-  }
+  const auto t = impl_->arm_placed_poses(q_rad);
   return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }

@@ -1,6 +1,7 @@
 #include "taskgrasp/planner/hand_arm_space.h"
 
 #include "taskgrasp/planner/pmd.h"
+#include "ompl_state.h"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
@@ -16,18 +17,11 @@ namespace {
 
 namespace ob = ompl::base;
 
-Eigen::VectorXd vec(const ob::State* s, int n) {
-  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v(i) = r->values[i];
-  return v;
-}
-
 class Checker final : public ob::StateValidityChecker {
  public:
   Checker(const ob::SpaceInformationPtr& si, const HandArmSpace* space) : ob::StateValidityChecker(si), space_(space) {}
   bool isValid(const ob::State* s) const override {
-    const Eigen::VectorXd u = vec(s, space_->dims());
+    const Eigen::VectorXd u = state_vector(s, space_->dims());
     if ((u.array() < 0.0).any() || (u.array() > 1.0).any()) return false;
     return space_->valid(u);
   }
@@ -41,7 +35,7 @@ class Motion final : public ob::MotionValidator {
   Motion(const ob::SpaceInformationPtr& si, const HandArmSpace* space, bool manhattan)
       : ob::MotionValidator(si), space_(space), manhattan_(manhattan) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const Eigen::VectorXd a = vec(s1, space_->dims()), b = vec(s2, space_->dims());
+    const Eigen::VectorXd a = state_vector(s1, space_->dims()), b = state_vector(s2, space_->dims());
     const bool ok = manhattan_ ? (space_->valid(b) && space_->manhattan_valid(a, b)) : (space_->valid(b) && space_->segment_valid(a, b));
     if (ok) ++valid_;
     else ++invalid_;
