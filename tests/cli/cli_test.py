@@ -7,25 +7,17 @@ Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
 import json
 import pathlib
 import subprocess
-import sys
 import tempfile
 
 import jsonschema
 
-exe, root = sys.argv[1], pathlib.Path(sys.argv[2])
+from harness import check, exe, finish, root, run_verb
+
 schema = json.loads((root / "grammar/schema/grasp.schema.json").read_text())
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def solve(spec, out, *extra):
-    return subprocess.run([exe, "solve", str(root / spec), "-o", str(out), "--force", *extra],
-                          capture_output=True, text=True)
+    return run_verb("solve", spec, out, *extra)
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -70,5 +62,4 @@ with tempfile.TemporaryDirectory() as tmp:
     check("bad.yaml:3:" in r.stderr, f"bad input names file:line:col ({r.stderr.strip()})")
     check(not (tmp / "nothing").exists(), "no artefacts on bad input")
 
-print("cli tests:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
-sys.exit(1 if failures else 0)
+finish("cli tests")

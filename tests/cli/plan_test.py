@@ -9,22 +9,13 @@ import json
 import math
 import pathlib
 import subprocess
-import sys
 import tempfile
 
-exe, root = sys.argv[1], pathlib.Path(sys.argv[2])
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+from harness import check, exe, finish, root, run_verb
 
 
 def plan(spec, out, *extra):
-    return subprocess.run([exe, "plan", str(root / spec), "-o", str(out), "--force", *extra],
-                          capture_output=True, text=True)
+    return run_verb("plan", spec, out, *extra)
 
 
 def without_times(j):
@@ -127,5 +118,4 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and not (tmp / "i").exists(), f"--grasp of an infeasible grasp: exit 2 ({r.returncode})")
 
-print("plan_test:", "ok" if not failures else f"{len(failures)} failures")
-sys.exit(1 if failures else 0)
+finish("plan_test")
