@@ -142,7 +142,8 @@ class Planner {
   }
 
   // ---- Algorithm 7.1 ----
-  Eigen::VectorXd segment_point(double d) const { return xi_.head(HandArmSpace::kArm) + d * (xf_.head(HandArmSpace::kArm) - xi_.head(HandArmSpace::kArm)); }
+  /// The point d of the segment x_i -> x_f (all coordinates; its head is the arm's).
+  Eigen::VectorXd segment_point(double d) const { return xi_ + d * (xf_ - xi_); }
 
   /// Around `base` (normalised arm angles: the segment's point, or a node's arm in an expansion).
   std::optional<Eigen::VectorXd> sample_arm(const Eigen::VectorXd& base, double rho_b, double rho_x, double rho_alpha, PlanStats& st,
@@ -222,14 +223,15 @@ class Planner {
         return cand;
       }
     }
+    // Joint values (rad) of the candidates; the arm's part is replaced by `arm` below.
+    Eigen::VectorXd q = space_.to_rad(centre);
+    const Eigen::VectorXd seg = q.tail(nh);  // B_h's centre with hand_box_on_segment
     for (int e = std::min(p_.pmds, last); e <= last; ++e) {
       for (int i = 0; i < p_.n_h; ++i) {
         Eigen::VectorXd eps(e + extra);
         for (int k = 0; k < e + extra; ++k) eps(k) = pmds_->lambda_rad(k) * unit(rng_);
-        Eigen::VectorXd q = space_.to_rad(u);
         if (p_.hand_box_on_segment) {
           // B_h centred on the task motion direction's point (thesis ref. [114]), not the mean.
-          const Eigen::VectorXd seg = space_.to_rad(centre).tail(nh);
           q.tail(nh) = pmds_->map(eps) - pmds_->mean_rad + seg;
         } else {
           q.tail(nh) = pmds_->map(eps);
@@ -465,7 +467,10 @@ class Planner {
     nf.u = xf_;
     add_node(nf);
     const double threshold = (xi_ - xf_).norm();
-    const double arm_length = (xf_.head(HandArmSpace::kArm) - xi_.head(HandArmSpace::kArm)).norm();
+    // VANDERCORPUT: the hypercube centres, a fixed grid of 2^max_cubes_log2 intervals (so that
+    // d_i and d_f stay on it) in Van der Corput order.
+    std::vector<double> D{0.0, 1.0};
+    for (unsigned long i = 1; i < (1ul << p_.max_cubes_log2); ++i) D.push_back(van_der_corput(i));
 
     const auto try_finish = [&]() -> bool {
       while (find(0) == find(1)) {
@@ -513,18 +518,11 @@ class Planner {
       const double rho_alpha = std::min(std::numbers::pi, p_.rho_alpha_rad * scale);
       st.final_rho = rho_b;
       rho_b_ = rho_b;
-      // VANDERCORPUT: 2^m intervals of length <= rho_b (m <= max_cubes_log2).
-      unsigned m = 0;
-      while (static_cast<int>(m) < p_.max_cubes_log2 && arm_length / static_cast<double>(1ul << m) > rho_b) ++m;
-      m = static_cast<unsigned>(p_.max_cubes_log2);  // a fixed grid, so d_i and d_f stay on it
-      const unsigned long count = 1ul << m;
-      std::vector<double> D{0.0, 1.0};
-      for (unsigned long i = 1; i < count; ++i) D.push_back(van_der_corput(i));
       // One iteration draws at least D's size of samples: passes over D (restricted to
       // [d_i, d_f]) repeat until then, so the boxes grow with the samples drawn, not with how
       // narrow [d_i, d_f] has become.
       std::vector<double> pass;
-      const std::size_t wanted = std::max(D.size(), (std::size_t{1} << p_.max_cubes_log2) + 1);
+      const std::size_t wanted = D.size();
       long visited = 0;
       for (std::size_t q = 0; q < 64 * wanted && pass.size() < wanted; ++q) {
         const double d = D[q % D.size()];
@@ -543,8 +541,8 @@ class Planner {
         // segment, more samples along it rarely bridge them; every other visit then expands the
         // smaller of the two instead (the expansion step of Kavraki et al.'s PRM): the same
         // hypercube and hand box, centred on one of its nodes.
-        Eigen::VectorXd arm_base = segment_point(d);
-        Eigen::VectorXd hand_centre = xi_ + d * (xf_ - xi_);
+        Eigen::VectorXd hand_centre = segment_point(d);
+        Eigen::VectorXd arm_base = hand_centre.head(HandArmSpace::kArm);
         double cube = d;
         const bool expansion = p_.expand_ends && overlap && (visit++ % 2 == 1);
         if (expansion) {

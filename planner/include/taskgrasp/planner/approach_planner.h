@@ -11,9 +11,9 @@
 // The algorithm, as implemented:
 //  - ADJUSTSIZE: at iteration k the half-sizes are rho * growth^(k-1) (rho_b for LINEAR in
 //    normalised units; rho_x, rho_alpha for SPHERE).
-//  - VANDERCORPUT: 2^m + 1 hypercube centres d = j / 2^m on the arm segment, the fewest whose
-//    spacing (in normalised arm distance) is at most rho_b, but at most 2^max_cubes_log2 + 1 (so
-//    that the boxes grow after a bounded number of samples), visited as 0, 1, 1/2, 1/4, 3/4, ...;
+//  - VANDERCORPUT: 2^m + 1 hypercube centres d = j / 2^m on the arm segment, m = max_cubes_log2
+//    (a fixed grid, so that d_i and d_f stay on it and the boxes grow after a bounded number of
+//    samples), visited as 0, 1, 1/2, 1/4, 3/4, ...;
 //    UPDATESEQUENCE keeps only centres in [d_i, d_f] (the furthest centre reached by x_i's
 //    component and the nearest reached by x_f's; when d_i >= d_f, the components overlap along
 //    the segment and every centre is kept).
