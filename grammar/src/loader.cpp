@@ -29,6 +29,12 @@ const StageSpec* TaskSpec::stage(const std::string& stage_name) const {
   return nullptr;
 }
 
+Eigen::Matrix3d rotation_from_rpy(double roll_rad, double pitch_rad, double yaw_rad) {
+  return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
 std::string kind_of(const Spec& spec) {
   static const char* names[] = {"hand", "object", "arm", "scene", "task"};
   return names[spec.index()];
@@ -78,9 +84,7 @@ Pose read_pose(const Value& v, ReadContext& ctx, const std::string& what) {
     if (!rpy->is_sequence() || rpy->items.size() != 3) throw SpecError(rpy->where, "rpy must be [roll, pitch, yaw]");
     const double a = read_angle(rpy->items[0], ctx, "roll"), b = read_angle(rpy->items[1], ctx, "pitch"),
                  c = read_angle(rpy->items[2], ctx, "yaw");
-    p.rotation = (Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    p.rotation = rotation_from_rpy(a, b, c);
   }
   if (rot) p.rotation = read_rotation_rows(*rot, ctx, what + " rotation");
   return p;

@@ -79,9 +79,7 @@ Eigen::Isometry3d pose(const YAML::Node& n, const grammar::SourceLocation& where
   if (n["position"]) t.translation() = vec3(n["position"], where, what + ".position");
   if (n["rpy"]) {
     const Eigen::Vector3d r = vec3(n["rpy"], where, what + ".rpy") * kDeg;
-    t.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    t.linear() = grammar::rotation_from_rpy(r.x(), r.y(), r.z());
   }
   return t;
 }

@@ -30,6 +30,10 @@ struct Pose {
   Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
 };
 
+/// The rotation of a pose's `rpy: [roll, pitch, yaw]` (rad): about the fixed x, then y, then z
+/// axes (URDF's convention), i.e. Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d rotation_from_rpy(double roll_rad, double pitch_rad, double yaw_rad);
+
 /// A Bézier contact region fixed to a link (hand) or to the object.
 struct PatchSpec {
   std::string name;   ///< e.g. "index.tip", "handle.top"
