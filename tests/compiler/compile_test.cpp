@@ -53,7 +53,9 @@ TEST(Compile, CanonicalAndEliminatedFormsHoldToo) {
     const auto xc = compiler::extend_point(built.system, *built.point, canonical);
     EXPECT_LT(compiler::max_residual(canonical, xc), 1e-9);
     for (const auto& e : canonical.equations)
-      if (e.kind == compiler::Equation::Kind::kPolynomial) EXPECT_LE(e.poly.degree(), 1) << e.tag;
+      if (e.kind == compiler::Equation::Kind::kPolynomial) {
+        EXPECT_LE(e.poly.degree(), 1) << e.tag;
+      }
     const auto eliminated = compiler::eliminate_positions(built.system);
     EXPECT_EQ(eliminated.index_of("object.r.x"), -1);
     EXPECT_EQ(eliminated.index_of("index.distal.r.x"), -1);

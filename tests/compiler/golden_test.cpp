@@ -55,8 +55,8 @@ TEST_P(Golden, CompilingTwiceGivesTheSameText) {
   EXPECT_EQ(a.planner_yaml, b.planner_yaml);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThesisTable32, Golden, ::testing::ValuesIn(kTasks), [](const auto& info) {
-  std::string n = info.param;
+INSTANTIATE_TEST_SUITE_P(ThesisTable32, Golden, ::testing::ValuesIn(kTasks), [](const auto& test_info) {
+  std::string n = test_info.param;
   std::replace(n.begin(), n.end(), '/', '_');
   return n;
 });
