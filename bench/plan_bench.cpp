@@ -1,7 +1,8 @@
 // The plan-stage benchmark (issue 4): per approach task (specs/tasks/approach/) and planner,
 // success rate over N seeds, median and spread (interquartile range) of the time, samples and
 // PRM nodes, and the median collision checks. Planners: `pmd` (Algorithm 7.4 with the PMDs),
-// `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
+// `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
+// edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
 // hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space, baselines.h).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 //
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--max-time S] [--planners pmd,nopmd,prm,rrtc] [--tasks a,b]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc] [--tasks a,b]\n";
       return 2;
     }
   }
@@ -90,11 +91,13 @@ int main(int argc, char** argv) {
       int ok = 0;
       for (int s = 1; s <= seeds; ++s) {
         PlanResult r;
-        if (pl == "pmd" || pl == "nopmd") {
+        if (pl == "pmd" || pl == "nopmd" || pl == "pmd-eager") {
           PlannerParameters p = setup->parameters;
           p.seed = static_cast<unsigned>(s);
           p.max_seconds = max_time;
-          p.use_pmds = pl == "pmd";
+          p.use_pmds = pl != "nopmd";
+          if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
+          if (const char* v = std::getenv("PLAN_BENCH_LAZY"); v && pl == "pmd") p.lazy_edge_points = std::atoi(v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
@@ -108,13 +111,14 @@ int main(int argc, char** argv) {
                                              .ok;
         if (solved) ++ok;
         if (std::getenv("PLAN_BENCH_VERBOSE")) {
-          std::fprintf(stderr, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f pmds",
+          std::fprintf(stderr, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f t_sol %.3f smooth %.3f pmds",
                        task_name.c_str(), pl.c_str(), s, r.solved ? "solved" : "FAILED", r.reason.c_str(), r.stats.samples,
                        r.stats.arm_samples, r.stats.ik_failures, r.stats.prm_nodes, r.stats.prm_edges, r.stats.collision_checks,
-                       r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds);
+                       r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds,
+                       r.stats.solution_seconds, r.stats.smoothing_seconds);
           for (const auto& [k, v] : r.stats.pmds_used) std::fprintf(stderr, " %d:%ld", k, v);
-          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld", r.stats.connection_attempts, r.stats.thumb_range_rejections,
-                       r.stats.motion_rejections);
+          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld", r.stats.connection_attempts,
+                       r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected);
           std::fprintf(stderr, "\n");
         }
         times.push_back(r.stats.seconds);
@@ -125,7 +129,11 @@ int main(int argc, char** argv) {
         points.push_back(static_cast<double>(r.waypoints.size()));
       }
       std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f\n", task_name.c_str(),
-                  pl == "pmd" ? "pmd(Alg 7.4)" : pl == "nopmd" ? "no-pmd(Alg 7.4)" : pl == "prm" ? "ompl-prm" : "ompl-rrtconnect",
+                  pl == "pmd"         ? "pmd(Alg 7.4)"
+                  : pl == "pmd-eager" ? "pmd-eager"
+                  : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
+                  : pl == "prm"       ? "ompl-prm"
+                                      : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
                   quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5));

@@ -40,6 +40,7 @@ struct Edge {
   ManhattanOrder order = ManhattanOrder::kStraight;
   double cost = 0.0;
   bool alive = true;
+  bool verified = true;  ///< checked at the planner's full resolution (false: coarse only, lazy_edge_points)
 };
 
 /// Radical inverse in base 2 (the Van der Corput sequence).
@@ -96,8 +97,8 @@ class Planner {
     return id;
   }
 
-  void add_edge(int a, int b, ManhattanOrder order) {
-    Edge e{a, b, order, (nodes_[a].u - nodes_[b].u).norm(), true};
+  void add_edge(int a, int b, ManhattanOrder order, bool verified) {
+    Edge e{a, b, order, (nodes_[a].u - nodes_[b].u).norm(), true, verified};
     adjacency_[a].push_back(static_cast<int>(edges_.size()));
     adjacency_[b].push_back(static_cast<int>(edges_.size()));
     edges_.push_back(e);
@@ -295,8 +296,10 @@ class Planner {
         continue;
       }
       ManhattanOrder order;
-      if (space_.manhattan_valid(nodes_[c.node].u, nodes_[id].u, &order)) add_edge(c.node, id, order);
-      else ++stats_->motion_rejections;
+      if (space_.manhattan_valid(nodes_[c.node].u, nodes_[id].u, &order, p_.lazy_edge_points))
+        add_edge(c.node, id, order, p_.lazy_edge_points < 0);
+      else
+        ++stats_->motion_rejections;
     }
   }
 
@@ -357,11 +360,33 @@ class Planner {
     return check_path(space_.arm(), space_.hand(), space_.model(), path, problem_.start, problem_.goal, o);
   }
 
-  /// FINDPATH: A*, smoothing, re-check. Empty when a roadmap edge failed the re-check (it is
-  /// then removed).
-  std::optional<std::vector<Configuration>> find_path(PlanStats& st) {
+  /// Lazy edges: checks the A* path's coarse-only edges at full resolution (both Manhattan
+  /// orders, from e.a to e.b as connect() did). False when one collides; it is then removed.
+  bool verify_path_edges(const std::vector<int>& nodes, PlanStats& st) {
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      Edge& e = edges_[edge_between(nodes[i], nodes[i + 1])];
+      if (e.verified) continue;
+      ManhattanOrder order;
+      if (space_.manhattan_valid(nodes_[e.a].u, nodes_[e.b].u, &order)) {
+        e.order = order;
+        e.verified = true;
+        continue;
+      }
+      e.alive = false;
+      st.lazy_edges_rejected++;
+      rebuild_components();
+      return false;
+    }
+    return true;
+  }
+
+  /// FINDPATH: A*, smoothing, re-check. Empty when a roadmap edge failed the full-resolution
+  /// check or the re-check (it is then removed).
+  std::optional<std::vector<Configuration>> find_path(PlanStats& st, Clock::time_point t0) {
     const std::vector<int> nodes = astar(0, 1);
     st.path_nodes = static_cast<int>(nodes.size());
+    if (!verify_path_edges(nodes, st)) return std::nullopt;
+    st.solution_seconds = elapsed(t0);
     // The roadmap path with its Manhattan corners.
     std::vector<Eigen::VectorXd> raw{nodes_[nodes[0]].u};
     std::vector<int> segment_edge;  // edge of each raw segment
@@ -474,8 +499,7 @@ class Planner {
 
     const auto try_finish = [&]() -> bool {
       while (find(0) == find(1)) {
-        st.solution_seconds = elapsed(t0);
-        if (auto path = find_path(st)) {
+        if (auto path = find_path(st, t0)) {
           res.waypoints = std::move(*path);
           res.solved = true;
           return true;
@@ -486,7 +510,7 @@ class Planner {
     // The direct motion first.
     {
       ManhattanOrder order;
-      if (space_.manhattan_valid(xi_, xf_, &order)) add_edge(0, 1, order);
+      if (space_.manhattan_valid(xi_, xf_, &order, p_.lazy_edge_points)) add_edge(0, 1, order, p_.lazy_edge_points < 0);
       if (try_finish()) return res;
     }
 

@@ -126,7 +126,7 @@ bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {
   return !model_->arm_collision(a);
 }
 
-bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points) const {
   double steps = 0.0;
   for (int i = 0; i < dims(); ++i) {
     const double step = i < kArm ? steps_.arm_step_rad : steps_.hand_step_rad;
@@ -136,9 +136,11 @@ bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd
   if (n <= 1) return true;  // endpoints are checked by the caller
   // Interior points i/n, i = 1..n-1, in bisection order.
   std::vector<std::pair<int, int>> queue{{0, n}};
+  int checked = 0;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const auto [l, r] = queue[q];
     if (r - l < 2) continue;
+    if (max_points >= 0 && checked++ >= max_points) return true;
     const int m = (l + r) / 2;
     if (!valid(a + (b - a) * (static_cast<double>(m) / n))) return false;
     queue.emplace_back(l, m);
@@ -155,18 +157,18 @@ Eigen::VectorXd HandArmSpace::manhattan_middle(const Eigen::VectorXd& a, const E
   return m;
 }
 
-bool HandArmSpace::manhattan_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder* order) const {
+bool HandArmSpace::manhattan_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder* order, int max_points) const {
   bool fingers_move = false;
   for (int i = kArm; i < dims(); ++i)
     if (i != thumb_ && std::abs(a(i) - b(i)) > 1e-12) fingers_move = true;
   const bool thumb_moves = thumb_ >= 0 && std::abs(a(thumb_) - b(thumb_)) > 1e-12;
   if (!fingers_move || !thumb_moves) {
     if (order) *order = ManhattanOrder::kStraight;
-    return segment_valid(a, b);
+    return segment_valid(a, b, max_points);
   }
   for (ManhattanOrder o : {ManhattanOrder::kFingersFirst, ManhattanOrder::kThumbFirst}) {
     const Eigen::VectorXd m = manhattan_middle(a, b, o);
-    if (valid(m) && segment_valid(a, m) && segment_valid(m, b)) {
+    if (valid(m) && segment_valid(a, m, max_points) && segment_valid(m, b, max_points)) {
       if (order) *order = o;
       return true;
     }

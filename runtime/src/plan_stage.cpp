@@ -146,6 +146,7 @@ class PlanStage final : public Stage {
     st["ik_failures"] = r.stats.ik_failures;
     st["path_nodes"] = r.stats.path_nodes;
     st["edges_rejected_on_recheck"] = r.stats.edges_rejected_on_recheck;
+    st["lazy_edges_rejected"] = r.stats.lazy_edges_rejected;
     j["statistics"] = st;
     if (r.solved)
       j["check"] = {{"ok", check.ok},

@@ -235,6 +235,41 @@ TEST(ApproachPlanner, EveryShippedTaskIsSolvedOnSeveralSeeds) {
   }
 }
 
+TEST(HandArmSpace, CoarseSegmentTestChecksOnlyItsFirstPoints) {
+  // The straight start-goal motion of can_in_box collides; a test of no interior point cannot
+  // see it, the full test does, and a coarse test is never stricter than the full one.
+  const auto s = setup("can_in_box");
+  const Eigen::VectorXd a = s->space->to_unit(s->problem.start), b = s->space->to_unit(s->problem.goal);
+  EXPECT_FALSE(s->space->segment_valid(a, b));
+  EXPECT_TRUE(s->space->segment_valid(a, b, 0));
+  s->space->reset_checks();
+  s->space->segment_valid(a, b, 3);
+  EXPECT_LE(s->space->checks(), 3);
+}
+
+TEST(ApproachPlanner, LazyEdgesAreCheckedInFullBeforeAPathUsesThem) {
+  // With the coarsest edge test (no interior point at connection time), colliding edges enter
+  // the roadmap; the full-resolution check of the A* path's edges must catch them, and the
+  // returned paths still pass the independent re-check. Eager edges are never rejected late.
+  const auto s = setup("can_in_box");
+  long rejected = 0;
+  for (unsigned seed : {1u, 2u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    PlannerParameters p = s->parameters;
+    p.seed = seed;
+    p.max_seconds = 120;
+    p.lazy_edge_points = 0;
+    const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, r);
+    rejected += r.stats.lazy_edges_rejected;
+    p.lazy_edge_points = -1;
+    const PlanResult eager = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, eager);
+    EXPECT_EQ(eager.stats.lazy_edges_rejected, 0);
+  }
+  EXPECT_GT(rejected, 0);
+}
+
 TEST(ApproachPlanner, RejectsCollidingEndpoints) {
   const auto s = setup("can_on_table");
   ApproachProblem bad = s->problem;

@@ -93,6 +93,13 @@ struct PlannerParameters {
   /// Beyond the thesis: when the two components overlap along the segment, every other
   /// hypercube visit samples around a node of the smaller one (PRM expansion).
   bool expand_ends = true;
+  /// Beyond the thesis (lazy edge evaluation, after Bohlin and Kavraki's Lazy PRM, in a mild
+  /// form): CONNECTSAMPLE checks only the first lazy_edge_points interior configurations of each
+  /// Manhattan segment in bisection order, which catches most colliding edges; an edge is
+  /// checked at full resolution only when it lies on an A* path x_i -> x_f, and removed if it
+  /// then collides. -1: every edge at full resolution when it is made, as in Alg. 7.3.
+  /// 3 was best of {0, 1, 2, 3, 5, 7, 15} on shelf and sphere (20 seeds): 1.7x faster than -1.
+  int lazy_edge_points = 3;
   double expand_rho = 0.05;      ///< an expansion's arm half-size (normalised; LINEAR sampling, both strategies)
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
@@ -123,13 +130,15 @@ struct PlanStats {
   long hypercubes = 0;       ///< hypercubes visited
   long expansions = 0;       ///< of those, centred on a node of the smaller end component
   long edges_rejected_on_recheck = 0;
+  long lazy_edges_rejected = 0;     ///< coarse-valid edges that collided at full resolution
   long connection_attempts = 0;     ///< neighbour pairs considered (different components)
   long thumb_range_rejections = 0;  ///< of those, thumb ranges disjoint
   long motion_rejections = 0;       ///< of those, the Manhattan motion collides
   double final_rho = 0.0;
   double seconds = 0.0;
   /// Time to find a solution (thesis Table 7.2's first row): until the roadmap (or tree) first
-  /// joined x_i and x_f by the path that is returned, before smoothing and the re-check.
+  /// joined x_i and x_f by the path that is returned (its lazy edges checked in full), before
+  /// smoothing and the re-check.
   double solution_seconds = 0.0;
   double smoothing_seconds = 0.0;
   int path_nodes = 0;        ///< roadmap nodes on the A* path

@@ -62,12 +62,16 @@ class HandArmSpace {
 
   bool valid(const Eigen::VectorXd& u) const;
   bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links and the palm (CollisionModel::arm_collision)
-  bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  /// With max_points >= 0, only the first max_points interior points of the bisection order
+  /// (a coarse test: true means "not found in collision yet", not "valid").
+  bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points = -1) const;
   /// Intermediate configuration of the Manhattan motion (equal to a for kStraight).
   Eigen::VectorXd manhattan_middle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order) const;
   /// The first valid order, or false. kStraight when the thumb base or the other hand joints
   /// do not move.
-  bool manhattan_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder* order = nullptr) const;
+  /// max_points as in segment_valid, for each of its segments.
+  bool manhattan_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder* order = nullptr,
+                       int max_points = -1) const;
   /// Appends the waypoints after a of the motion a -> b (the middle if any, then b).
   void append_manhattan(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order,
                         std::vector<Eigen::VectorXd>& out) const;
