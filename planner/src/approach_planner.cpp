@@ -105,7 +105,8 @@ class Planner {
     unite(a, b);
   }
 
-  /// Extends node n's thumb range one step up (dir > 0) or down; false when blocked.
+  /// Extends node n's thumb range one step up (dir > 0) or down; false when blocked. The node
+  /// is valid, so its arm is free: the hand pairs decide (hand_valid).
   bool extend_thumb(int id, int dir) {
     Node& n = nodes_[id];
     const int t = space_.thumb_index();
@@ -120,7 +121,7 @@ class Planner {
     }
     Eigen::VectorXd u = n.u;
     u(t) = next;
-    if (!space_.valid(u)) {
+    if (!space_.hand_valid(u)) {
       blocked = true;
       return false;
     }
@@ -195,6 +196,7 @@ class Planner {
   // ---- Algorithm 7.2 ----
   /// `centre`: the full configuration whose hand posture centres B_h (the segment's point, or a
   /// node's configuration in an expansion).
+  /// `arm` must have passed arm_valid: the candidates are checked with hand_valid only.
   std::optional<Eigen::VectorXd> sample_hand(const Eigen::VectorXd& arm, const Eigen::VectorXd& centre, PlanStats& st, int* pmds_used) {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     std::uniform_real_distribution<double> box(0.0, 1.0);
@@ -205,7 +207,7 @@ class Planner {
       for (int i = 0; i < p_.n_h; ++i) {
         for (int k = 0; k < nh; ++k) u(HandArmSpace::kArm + k) = box(rng_);
         st.samples++;
-        if (space_.valid(u)) {
+        if (space_.hand_valid(u)) {
           *pmds_used = nh;
           return u;
         }
@@ -219,7 +221,7 @@ class Planner {
       Eigen::VectorXd cand = centre;
       cand.head(HandArmSpace::kArm) = arm;
       st.samples++;
-      if (space_.valid(cand)) {
+      if (space_.hand_valid(cand)) {
         *pmds_used = 0;
         return cand;
       }
@@ -241,7 +243,7 @@ class Planner {
         Eigen::VectorXd cand = space_.from_rad(q);
         cand.head(HandArmSpace::kArm) = arm;
         st.samples++;
-        if (space_.valid(cand)) {
+        if (space_.hand_valid(cand)) {
           *pmds_used = e;
           return cand;
         }

@@ -145,7 +145,9 @@ struct CollisionModel::Impl {
   std::vector<std::string> names;
   std::vector<Pair> self, arm_self, environment;
   std::vector<Pair> flange_self, flange_environment;  ///< pairs of bodies rigid_with_flange()
+  std::vector<Pair> finger_self, finger_environment;  ///< the others: a body the hand angles move
   PairHint self_hint, arm_self_hint, environment_hint, flange_self_hint, flange_environment_hint;
+  PairHint finger_self_hint, finger_environment_hint;
   std::vector<BodyPair> self_names, environment_names;
 
   std::vector<Eigen::Isometry3d> poses(const Configuration& x) const {
@@ -339,6 +341,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
       m.self_names.push_back({m.bodies[i].name, m.bodies[j].name});
       if (m.bodies[i].kind == Kind::kArm && m.bodies[j].kind == Kind::kArm) m.arm_self.push_back({i, j});
       if (m.rigid_with_flange(m.bodies[i]) && m.rigid_with_flange(m.bodies[j])) m.flange_self.push_back({i, j});
+      else m.finger_self.push_back({i, j});
     }
   }
   for (std::size_t i = 0; i < robot_count; ++i) {
@@ -347,6 +350,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     for (std::size_t j = robot_count; j < m.bodies.size(); ++j) {
       m.environment.push_back({i, j});
       if (m.rigid_with_flange(r)) m.flange_environment.push_back({i, j});
+      else m.finger_environment.push_back({i, j});
       m.environment_names.push_back({r.name, m.bodies[j].name});
     }
   }
@@ -376,6 +380,12 @@ bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
   const auto t = impl_->arm_placed_poses(q_rad);
   return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
+}
+
+bool CollisionModel::finger_collision(const Configuration& x) const {
+  const auto t = impl_->poses(x);
+  return impl_->any(impl_->finger_self, impl_->finger_self_hint, t) ||
+         impl_->any(impl_->finger_environment, impl_->finger_environment_hint, t);
 }
 
 bool CollisionModel::environment_collision(const Configuration& x) const {

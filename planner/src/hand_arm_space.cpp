@@ -118,6 +118,11 @@ bool HandArmSpace::valid(const Eigen::VectorXd& u) const {
   return !model_->in_collision(from_unit(u));
 }
 
+bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
+  ++checks_;
+  return !model_->finger_collision(from_unit(u));
+}
+
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {
   ++checks_;
   const Eigen::VectorXd q = to_rad(u);

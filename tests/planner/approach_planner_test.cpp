@@ -80,6 +80,25 @@ TEST(ArmCollision, AgreesWithTheArmPairsOfTheFullModel) {
   EXPECT_FALSE(s->model->arm_collision(s->problem.goal.arm_rad));
 }
 
+TEST(FingerCollision, WithArmCollisionMakesTheFullModel) {
+  // in_collision(x) == arm_collision(x) || finger_collision(x), on random hand-arm
+  // configurations near the goal (where the fingers meet the object and the table).
+  const auto s = setup("cans_on_desk");
+  std::mt19937_64 rng(5);
+  int finger_only = 0;
+  const Eigen::VectorXd goal = s->space->to_unit(s->problem.goal);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd u = goal;
+    for (int k = 0; k < u.size(); ++k)
+      u(k) = std::clamp(u(k) + (k < HandArmSpace::kArm ? 0.05 : 1.0) * std::uniform_real_distribution<double>(-1, 1)(rng), 0.0, 1.0);
+    const Configuration x = s->space->from_unit(u);
+    const bool arm = s->model->arm_collision(x.arm_rad), fingers = s->model->finger_collision(x);
+    EXPECT_EQ(s->model->in_collision(x), arm || fingers) << "sample " << i;
+    finger_only += fingers && !arm;
+  }
+  EXPECT_GT(finger_only, 10);
+}
+
 TEST(WristConstraint, FramePointsAtTheTargetAndAlphaRoundTrips) {
   const Eigen::Matrix3d ref = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d p(700, -100, 600);

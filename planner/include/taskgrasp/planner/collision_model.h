@@ -73,6 +73,10 @@ class CollisionModel {
   /// their self pairs and their obstacle/object pairs. No hand configuration can make such an
   /// arm configuration free.
   bool arm_collision(const ArmAngles& q_rad) const;
+  /// The other pairs: those with a body the hand angles move (a finger link). in_collision(x)
+  /// is arm_collision(x.arm_rad) || finger_collision(x); SAMPLEHAND, whose arm is already
+  /// known free, needs only this part for each hand posture it tries.
+  bool finger_collision(const Configuration& x) const;
   /// COLLISION(x): the environment pairs only.
   bool environment_collision(const Configuration& x) const;
   /// Every checked pair in collision, self pairs first, in pair order.

@@ -62,6 +62,9 @@ class HandArmSpace {
 
   bool valid(const Eigen::VectorXd& u) const;
   bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links and the palm (CollisionModel::arm_collision)
+  /// valid(u) for a u whose arm part is known free (arm_valid): the finger pairs only
+  /// (CollisionModel::finger_collision). Counted as a check.
+  bool hand_valid(const Eigen::VectorXd& u) const;
   /// With max_points >= 0, only the first max_points interior points of the bisection order
   /// (a coarse test: true means "not found in collision yet", not "valid").
   bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points = -1) const;
