@@ -6,7 +6,8 @@
 // hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space, baselines.h).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
+// PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps); PLAN_BENCH_VERBOSE=1 prints each run.
 // Not part of ctest: 100 seeds x 6 tasks x 3 planners takes a long time.
 #include "taskgrasp/compiler/urdf_import.h"
 #include "taskgrasp/grammar/loader.h"
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -45,10 +47,35 @@ double quantile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
+/// PLAN_BENCH_SET="name=value,...": overrides of the pmd planner's parameters, for sweeps.
+void set_parameters(PlannerParameters& p, const std::string& list) {
+  for (const auto& item : split(list)) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("PLAN_BENCH_SET: expected name=value, got '" + item + "'");
+    const std::string k = item.substr(0, eq);
+    const double v = std::stod(item.substr(eq + 1));
+    if (k == "n_a") p.n_a = static_cast<int>(v);
+    else if (k == "n_h") p.n_h = static_cast<int>(v);
+    else if (k == "pmds") p.pmds = static_cast<int>(v);
+    else if (k == "max_pmds") p.max_pmds = static_cast<int>(v);
+    else if (k == "neighbours") p.neighbours = static_cast<int>(v);
+    else if (k == "end_neighbours") p.end_neighbours = static_cast<int>(v);
+    else if (k == "lazy_edge_points") p.lazy_edge_points = static_cast<int>(v);
+    else if (k == "max_cubes_log2") p.max_cubes_log2 = static_cast<int>(v);
+    else if (k == "rho_a") p.rho_a = v;
+    else if (k == "growth") p.growth = v;
+    else if (k == "expand_rho") p.expand_rho = v;
+    else if (k == "rho_x_mm") p.rho_x_mm = v;
+    else if (k == "rho_alpha_rad") p.rho_alpha_rad = v;
+    else throw std::runtime_error("PLAN_BENCH_SET: unknown parameter '" + k + "'");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int seeds = 10;
+  int seeds = 10, first_seed = 1;
   double max_time = 10.0;
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
@@ -62,11 +89,12 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--seeds") seeds = std::stoi(next());
+    else if (a == "--first-seed") first_seed = std::stoi(next());
     else if (a == "--max-time") max_time = std::stod(next());
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc] [--tasks a,b]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc] [--tasks a,b]\n";
       return 2;
     }
   }
@@ -89,7 +117,7 @@ int main(int argc, char** argv) {
     for (const auto& pl : planners) {
       std::vector<double> times, solution_times, samples, nodes, checks, points;
       int ok = 0;
-      for (int s = 1; s <= seeds; ++s) {
+      for (int s = first_seed; s < first_seed + seeds; ++s) {
         PlanResult r;
         if (pl == "pmd" || pl == "nopmd" || pl == "pmd-eager") {
           PlannerParameters p = setup->parameters;
@@ -97,7 +125,7 @@ int main(int argc, char** argv) {
           p.max_seconds = max_time;
           p.use_pmds = pl != "nopmd";
           if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
-          if (const char* v = std::getenv("PLAN_BENCH_LAZY"); v && pl == "pmd") p.lazy_edge_points = std::atoi(v);
+          if (const char* v = std::getenv("PLAN_BENCH_SET"); v && pl == "pmd") set_parameters(p, v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs

@@ -417,6 +417,7 @@ class Planner {
         g.append(s);
         si_->freeState(s);
       }
+      memo_.valid.clear();
       SeededSimplifier simplifier(si_, p_.seed, 1u);
       simplifier.reduceVertices(g);
       simplifier.shortcutPath(g);
@@ -428,8 +429,10 @@ class Planner {
       std::vector<Eigen::VectorXd> smooth{vs.front()};
       bool ok = true;
       for (std::size_t i = 0; i + 1 < vs.size() && ok; ++i) {
+        // The simplifier checked each of its segments; their orders were recorded then.
         ManhattanOrder order;
-        ok = space_.manhattan_valid(vs[i], vs[i + 1], &order);
+        if (const ManhattanOrder* known = memo_.find(vs[i], vs[i + 1])) order = *known;
+        else ok = space_.manhattan_valid(vs[i], vs[i + 1], &order);
         if (ok) space_.append_manhattan(vs[i], vs[i + 1], order, smooth);
       }
       st.smoothing_seconds += std::chrono::duration<double>(Clock::now() - ts).count();
@@ -455,7 +458,7 @@ class Planner {
     PlanResult res;
     PlanStats& st = res.stats;
     stats_ = &st;
-    si_ = space_.space_information(true);
+    si_ = space_.space_information(true, &memo_);
     xi_ = space_.to_unit(problem_.start);
     xf_ = space_.to_unit(problem_.goal);
     for (const auto* u : {&xi_, &xf_})
@@ -627,6 +630,7 @@ class Planner {
   PlannerParameters p_;
   std::mt19937_64 rng_;
   ArmIk ik_;
+  MotionMemo memo_;  ///< the smoother's valid motions (declared before si_, which refers to it)
   ob::SpaceInformationPtr si_;
   Eigen::VectorXd xi_, xf_;
   double rho_b_ = 0.0;

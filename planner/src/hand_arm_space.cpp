@@ -32,11 +32,13 @@ class Checker final : public ob::StateValidityChecker {
 
 class Motion final : public ob::MotionValidator {
  public:
-  Motion(const ob::SpaceInformationPtr& si, const HandArmSpace* space, bool manhattan)
-      : ob::MotionValidator(si), space_(space), manhattan_(manhattan) {}
+  Motion(const ob::SpaceInformationPtr& si, const HandArmSpace* space, bool manhattan, MotionMemo* memo)
+      : ob::MotionValidator(si), space_(space), manhattan_(manhattan), memo_(memo) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const Eigen::VectorXd a = state_vector(s1, space_->dims()), b = state_vector(s2, space_->dims());
-    const bool ok = manhattan_ ? (space_->valid(b) && space_->manhattan_valid(a, b)) : (space_->valid(b) && space_->segment_valid(a, b));
+    ManhattanOrder order = ManhattanOrder::kStraight;
+    const bool ok = manhattan_ ? (space_->valid(b) && space_->manhattan_valid(a, b, &order)) : (space_->valid(b) && space_->segment_valid(a, b));
+    if (ok && manhattan_ && memo_) memo_->valid.push_back({a, b, order});
     if (ok) ++valid_;
     else ++invalid_;
     return ok;
@@ -54,6 +56,7 @@ class Motion final : public ob::MotionValidator {
  private:
   const HandArmSpace* space_;
   bool manhattan_;
+  MotionMemo* memo_;
 };
 
 }  // namespace
@@ -187,12 +190,12 @@ void HandArmSpace::append_manhattan(const Eigen::VectorXd& a, const Eigen::Vecto
   out.push_back(b);
 }
 
-std::shared_ptr<ob::SpaceInformation> HandArmSpace::space_information(bool manhattan) const {
+std::shared_ptr<ob::SpaceInformation> HandArmSpace::space_information(bool manhattan, MotionMemo* memo) const {
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dims()));
   space->setBounds(0.0, 1.0);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<Checker>(si, this));
-  si->setMotionValidator(std::make_shared<Motion>(si, this, manhattan));
+  si->setMotionValidator(std::make_shared<Motion>(si, this, manhattan, memo));
   si->setup();
   return si;
 }

@@ -40,6 +40,22 @@ struct StepOptions {
 
 enum class ManhattanOrder { kStraight, kFingersFirst, kThumbFirst };
 
+/// The Manhattan motions a motion validator found valid, with their orders, so that a path
+/// made of them (PathSimplifier's output) needs no second check to know its corners.
+struct MotionMemo {
+  struct Motion {
+    Eigen::VectorXd a, b;
+    ManhattanOrder order;
+  };
+  std::vector<Motion> valid;
+  /// The order of a valid motion from exactly a to exactly b, if one was recorded.
+  const ManhattanOrder* find(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    for (auto it = valid.rbegin(); it != valid.rend(); ++it)
+      if (it->a == a && it->b == b) return &it->order;
+    return nullptr;
+  }
+};
+
 class HandArmSpace {
  public:
   HandArmSpace(const ArmModel& arm, const grammar::HandSpec& hand, const CollisionModel& model, StepOptions steps = {});
@@ -84,7 +100,8 @@ class HandArmSpace {
 
   /// SpaceInformation over [0, 1]^dims with this space's validity checker and the Manhattan
   /// (true) or straight (false) motion validator; set up and ready.
-  std::shared_ptr<ompl::base::SpaceInformation> space_information(bool manhattan) const;
+  /// With a memo (Manhattan only), every valid motion is recorded in it.
+  std::shared_ptr<ompl::base::SpaceInformation> space_information(bool manhattan, MotionMemo* memo = nullptr) const;
 
   const ArmModel& arm() const { return *arm_; }
   const grammar::HandSpec& hand() const { return *hand_; }
