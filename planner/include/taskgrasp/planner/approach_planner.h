@@ -62,22 +62,30 @@ namespace taskgrasp::planner {
 
 enum class ArmStrategy { kLinear, kSphere };
 
+/// Defaults: Table 7.1 where it gives a value (K, N, n_a, n_h; rho_a in other units), the rest
+/// from two sweeps of one parameter at a time and then of combinations, on seeds 201-230 and
+/// 301-340 of the six shipped tasks (`PLAN_BENCH_SET=... taskgrasp_plan_bench --first-seed 201`;
+/// the benchmark reports seeds 1-100), by median collision checks and time. Against the
+/// previous defaults (rho_a 0.02, growth 1.2, max_cubes_log2 5, max_pmds 5, expand_rho 0.05)
+/// the median checks fell from 10395 to ~5700 on the shelf and from 13770 to ~10400 on the
+/// sphere; the easy scenes changed little.
 struct PlannerParameters {
   /// Initial rho_b, normalised (each joint's range is 1). Table 7.1 gives 0.001 in the thesis's
-  /// units; here 0.02 was best of {0.001, 0.003, 0.01, 0.02} over the six shipped scenes
-  /// (10 seeds each; 0.001 wastes ~20 iterations on boxes too small to leave the segment).
-  double rho_a = 0.02;
+  /// units, where boxes that small waste ~20 iterations before they leave the segment.
+  double rho_a = 0.04;
   double rho_x_mm = 30.0;        ///< SPHERE: initial position half-size (30 mm beat 10 mm on sphere)
   double rho_x_max_mm = 250.0;   ///< SPHERE: its cap (rho_b is capped at 0.5, rho_alpha at pi)
   double rho_alpha_rad = 0.15;   ///< SPHERE: initial half-size of alpha
-  double growth = 1.2;           ///< ADJUSTSIZE factor per iteration
-  int max_cubes_log2 = 5;        ///< at most 2^this + 1 hypercubes per iteration
+  double growth = 1.4;           ///< ADJUSTSIZE factor per iteration
+  int max_cubes_log2 = 4;        ///< at most 2^this + 1 hypercubes per iteration
   int neighbours = 10;           ///< K
   long samples = 1000;           ///< N
   int n_a = 10;
   int n_h = 10;
   int pmds = 2;                  ///< PMDs in the first hand box (besides the thumb base)
-  int max_pmds = 5;              ///< h: PMDs in the last one (Table 7.2 went up to thumb base + 5)
+  /// h: PMDs in the last one. Table 7.2 went up to thumb base + 5; here over 90% of the nodes come
+  /// from the segment's own posture or 2 PMDs, and 3 was better than 4 or 5.
+  int max_pmds = 3;
   bool use_pmds = true;
   /// Centre B_h on the hand posture of the segment's point d (x_h^i + d (x_h^f - x_h^i): the
   /// "task motion direction" of the thesis's ref. [114], which §6.1 allows adding to E) instead
@@ -100,7 +108,7 @@ struct PlannerParameters {
   /// then collides. -1: every edge at full resolution when it is made, as in Alg. 7.3.
   /// 3 was best of {0, 1, 2, 3, 5, 7, 15} on shelf and sphere (20 seeds): 1.7x faster than -1.
   int lazy_edge_points = 3;
-  double expand_rho = 0.05;      ///< an expansion's arm half-size (normalised; LINEAR sampling, both strategies)
+  double expand_rho = 0.1;       ///< an expansion's arm half-size (normalised; LINEAR sampling, both strategies)
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
   double max_seconds = 10.0;
