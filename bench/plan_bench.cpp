@@ -102,8 +102,9 @@ int main(int argc, char** argv) {
   options.urdf_importer = compiler::import_urdf_hand;
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
   // the time limit for failures. t_med/p25/p75: the whole plan, smoothing and re-check included.
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "t_sol_med", "samples", "nodes", "checks", "path_pts");
+  // x_pmd: this planner's t_med over the pmd planner's, in the same run.
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "t_sol_med", "samples", "nodes", "checks", "path_pts", "x_pmd");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -114,10 +115,17 @@ int main(int argc, char** argv) {
                                   setup->problem.start, setup->problem.goal);
       std::fprintf(stderr, "%s: straight start-goal motion: %s\n", task_name.c_str(), chk.ok ? "free" : chk.problem.c_str());
     }
-    for (const auto& pl : planners) {
+    // Seeds outer, planners inner: each seed's runs are side by side in time, so the machine's
+    // load drifts affect every planner alike.
+    struct Series {
       std::vector<double> times, solution_times, samples, nodes, checks, points;
       int ok = 0;
-      for (int s = first_seed; s < first_seed + seeds; ++s) {
+    };
+    std::vector<Series> series(planners.size());
+    for (int s = first_seed; s < first_seed + seeds; ++s) {
+      for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+        const std::string& pl = planners[pi];
+        auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
         PlanResult r;
         if (pl == "pmd" || pl == "nopmd" || pl == "pmd-eager") {
           PlannerParameters p = setup->parameters;
@@ -156,7 +164,16 @@ int main(int argc, char** argv) {
         checks.push_back(static_cast<double>(r.stats.collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
       }
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f\n", task_name.c_str(),
+    }
+    const double pmd_median = [&] {
+      for (std::size_t pi = 0; pi < planners.size(); ++pi)
+        if (planners[pi] == "pmd") return quantile(series[pi].times, 0.5);
+      return 0.0;
+    }();
+    for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+      const std::string& pl = planners[pi];
+      const auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8.2f\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
@@ -164,7 +181,8 @@ int main(int argc, char** argv) {
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5));
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5),
+                  pmd_median > 0 ? quantile(times, 0.5) / pmd_median : 0.0);
       std::fflush(stdout);
     }
   }
