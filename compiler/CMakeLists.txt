@@ -4,6 +4,7 @@ add_library(taskgrasp_compiler
   src/configuration.cpp
   src/ir_diff.cpp
   src/ir_text.cpp
+  src/kinematic_tree.cpp
   src/kinematics.cpp
   src/planner_config.cpp
   src/polynomial.cpp

@@ -8,6 +8,7 @@ target_compile_definitions(taskgrasp_test_support PUBLIC TASKGRASP_SOURCE_DIR="$
 
 add_executable(compiler_tests
   compiler/compile_test.cpp
+  compiler/kinematic_tree_test.cpp
   compiler/golden_test.cpp
   compiler/ir_diff_test.cpp
 )

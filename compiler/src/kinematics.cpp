@@ -1,5 +1,7 @@
 #include "taskgrasp/compiler/kinematics.h"
 
+#include "taskgrasp/compiler/kinematic_tree.h"
+
 #include <Eigen/Geometry>
 
 #include <numbers>
@@ -20,43 +22,17 @@ std::vector<std::string> angle_names(const grammar::HandSpec& hand) {
 
 std::map<std::string, LinkPose> forward_kinematics(const grammar::HandSpec& hand,
                                                    const std::map<std::string, double>& angles) {
-  using grammar::JointType;
-  auto angle = [&](const std::string& n) {
-    auto it = angles.find(n);
-    return it == angles.end() ? 0.0 : it->second;
-  };
-  std::map<std::string, LinkPose> poses;
-  poses[hand.root] = LinkPose{};
-  // Joints may be listed in any order: sweep until every reachable child is placed.
-  bool progress = true;
-  while (progress) {
-    progress = false;
-    for (const auto& j : hand.joints) {
-      if (poses.count(j.child) || !poses.count(j.parent)) continue;
-      const LinkPose& p = poses[j.parent];
-      LinkPose c;
-      c.position_mm = p.position_mm + p.rotation * j.point_mm;
-      switch (j.type) {
-        case JointType::kRevolute:
-          c.rotation = p.rotation * axis_rotation(j.axis_parent, angle(j.angles[0].name)) * j.reference;
-          break;
-        case JointType::kUniversal:
-          c.rotation = p.rotation * axis_rotation(j.axis_parent, angle(j.angles[0].name)) * j.reference *
-                       axis_rotation(j.axis_child, angle(j.angles[1].name));
-          break;
-        case JointType::kPrismatic:
-          c.rotation = p.rotation * j.reference;
-          c.position_mm += p.rotation * (angle(j.angles[0].name) * j.axis_parent);
-          break;
-        case JointType::kFixed:
-          c.rotation = p.rotation * j.reference;
-          break;
-      }
-      poses[j.child] = c;
-      progress = true;
-    }
+  const KinematicTree tree(hand);
+  std::vector<double> values(tree.angles().size(), 0.0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const auto it = angles.find(tree.angles()[i]);
+    if (it != angles.end()) values[i] = it->second;
   }
-  return poses;
+  std::vector<LinkPose> poses;
+  tree.link_poses(values, poses);
+  std::map<std::string, LinkPose> out;
+  for (std::size_t i = 0; i < poses.size(); ++i) out[tree.links()[i]] = poses[i];
+  return out;
 }
 
 std::map<std::string, double> random_angles(const grammar::HandSpec& hand, unsigned seed) {

@@ -1,5 +1,6 @@
 #include "taskgrasp/planner/collision_model.h"
 
+#include "taskgrasp/compiler/kinematic_tree.h"
 #include "taskgrasp/compiler/kinematics.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -47,7 +49,7 @@ Solid solid_of(const GeometrySpec& g) {
 struct Body {
   std::string name;
   Kind kind = Kind::kArm;
-  std::size_t index = 0;  ///< arm: into ArmModel::links(); hand: into hand links; obstacle: into scene
+  std::size_t index = 0;  ///< arm: into ArmModel::links(); hand: into KinematicTree::links(); obstacle: into scene
   std::string link;
   std::shared_ptr<Bvh> bvh;
   Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();  ///< bounding sphere, body frame
@@ -139,6 +141,7 @@ struct PairHint {
 struct CollisionModel::Impl {
   ArmModel arm;
   grammar::HandSpec hand;
+  std::optional<compiler::KinematicTree> tree;  ///< the hand's, for poses()
   Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_object = Eigen::Isometry3d::Identity();
   std::vector<Body> bodies;
@@ -153,21 +156,22 @@ struct CollisionModel::Impl {
   std::vector<Eigen::Isometry3d> poses(const Configuration& x) const {
     std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
     const auto arm_links = arm.link_poses(x.arm_rad);
-    std::map<std::string, double> angles = x.hand_rad;
-    compiler::apply_couplings(hand, angles);
+    // The hand's angles by index (missing ones 0, followers from their leaders).
+    std::vector<double> angles(tree->angles().size(), 0.0);
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const auto it = x.hand_rad.find(tree->angles()[k]);
+      if (it != x.hand_rad.end()) angles[k] = it->second;
+    }
+    tree->apply_couplings(angles);
     const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(x.arm_rad);
-    std::map<std::string, compiler::LinkPose> hand_links;
-    bool hand_done = false;
+    std::vector<compiler::LinkPose> hand_links;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const Body& b = bodies[i];
       switch (b.kind) {
         case Kind::kArm: out[i] = world_base * arm_links[b.index]; break;
         case Kind::kHand: {
-          if (!hand_done) {
-            hand_links = compiler::forward_kinematics(hand, angles);
-            hand_done = true;
-          }
-          const compiler::LinkPose& lp = hand_links.at(b.link);
+          if (hand_links.empty()) tree->link_poses(angles, hand_links);
+          const compiler::LinkPose& lp = hand_links[b.index];
           Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
           t.linear() = lp.rotation;
           t.translation() = lp.position_mm;
@@ -238,6 +242,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
   Impl& m = *impl_;
   m.arm = arm;
   m.hand = hand;
+  m.tree.emplace(hand);
   m.world_base = to_isometry(scene.arm_base);
   m.world_object = to_isometry(scene.object_pose);
 
@@ -277,10 +282,12 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
   for (std::size_t i = 0; i < hand.links.size(); ++i) {
     const auto it = hand_meshes.find(hand.links[i].name);
     if (it == hand_meshes.end()) continue;
+    const int placed = m.tree->link_index(it->first);
+    if (placed < 0) throw SpecError(hand.where, "hand link '" + it->first + "' has collision geometry but no joint chain to the root");
     Body b;
     b.name = "hand:" + it->first;
     b.kind = Kind::kHand;
-    b.index = i;
+    b.index = static_cast<std::size_t>(placed);
     b.link = it->first;
     b.solids = hand_solids[it->first];
     add(std::move(b), it->second);

@@ -33,7 +33,7 @@
 //    hypercube) and x_f for those inside B_a(x_f^a); a neighbour is tried if its
 //    thumb range (the thumb-base values free with every other joint fixed, explored lazily in
 //    thumb_step_rad steps) meets the sample's, and not already in the sample's component; the
-//    edge is the Manhattan motion (HandArmSpace::manhattan_valid).
+//    edge is the Manhattan motion (HandArmSpace::manhattan_valid), tested lazily (below).
 //  - Beyond the thesis (both on by default, PlannerParameters::connect_to_ends, expand_ends):
 //    each sample also tries the nearest node of x_i's and of x_f's component among its
 //    end_neighbours nearest; and once the two components reach past each other along the
@@ -41,6 +41,13 @@
 //    one (Kavraki et al.'s PRM expansion; LINEAR, half-size min(rho_b, expand_rho)). Without
 //    them the sphere task failed 7 seeds of 10: x_f's component stayed at ~40 nodes among
 //    the posts while x_i's grew past it.
+//  - Beyond the thesis (PlannerParameters::lazy_edge_points, on by default): a new edge is
+//    tested at its first few bisection points only; FINDPATH tests the A* path's untested
+//    edges in full first, removing any that collides and searching again. Every candidate is
+//    still tested when the sample is connected (coarsely), so the components are those of
+//    Alg. 7.4 but for the few edges the full test removes later (lazy_edges_rejected).
+//    Hand postures tried by SAMPLEHAND and thumb-range steps check only the finger pairs
+//    (HandArmSpace::hand_valid): their arm is already known free.
 //  - FINDPATH: A* over the roadmap, then smoothing; the result is re-checked by check_path
 //    (path_check.h) at a finer resolution; a smoothed path that fails falls back to the
 //    roadmap path, a roadmap edge that fails is removed and the search goes on.
