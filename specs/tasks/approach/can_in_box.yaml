@@ -20,7 +20,7 @@ stages:
     strategy: linear
     seed: 1
     max_time: 10
-    samples: 10000           # N of Algorithm 7.4 (Table 7.1 starts at 1000; the time limit is what binds)
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
     start: {arm: [-8.11647, 21.6063, 26.5844, -45.4212, 76.5349, 56.7887], hand: {thumb.base: 20, index.mcp.flexion: 20, middle.mcp.flexion: 20, ring.mcp.flexion: 20, index.pip: 20, middle.pip: 20, ring.pip: 20, thumb.mcp.flexion: 10, thumb.pip: 10}}
     goal:
       hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}

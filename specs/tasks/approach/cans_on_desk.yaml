@@ -21,7 +21,7 @@ stages:
     strategy: linear
     seed: 1
     max_time: 10
-    samples: 10000           # N of Algorithm 7.4 (Table 7.1 starts at 1000; the time limit is what binds)
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
     start: {arm: [13.722, 10.361, 94.097, 74.917, 49.925, -113.974], hand: {thumb.base: 60, index.mcp.flexion: 50, middle.mcp.flexion: 50, ring.mcp.flexion: 50, index.pip: 50, middle.pip: 50, ring.pip: 50, thumb.mcp.flexion: 30, thumb.pip: 30}}
     goal:
       hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}

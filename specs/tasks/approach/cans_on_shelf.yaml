@@ -20,7 +20,7 @@ stages:
     strategy: linear
     seed: 1
     max_time: 10
-    samples: 10000           # N of Algorithm 7.4 (Table 7.1 starts at 1000; the time limit is what binds)
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
     start: {arm: [-3.56902, -6.71721, 80.2703, 75.9702, 50.6066, -98.5087], hand: {thumb.base: 20, index.pip: 10, middle.pip: 10, ring.pip: 10, thumb.pip: 10}}
     goal:
       hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}

@@ -20,7 +20,7 @@ stages:
     strategy: sphere
     seed: 1
     max_time: 10
-    samples: 10000           # N of Algorithm 7.4 (Table 7.1 starts at 1000; the time limit is what binds)
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
     start: {arm: [-41.4755, 7.5747, 40.4005, 97.7393, 98.4989, -77.3993], hand: {thumb.base: 20, index.mcp.flexion: 20, middle.mcp.flexion: 20, ring.mcp.flexion: 20, index.pip: 20, middle.pip: 20, ring.pip: 20, thumb.mcp.flexion: 10, thumb.pip: 10}}
     goal:
       hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}
