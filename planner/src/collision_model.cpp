@@ -185,12 +185,25 @@ struct CollisionModel::Impl {
     return out;
   }
 
-  bool collide(const Pair& p, const std::vector<Eigen::Isometry3d>& t) const {
+  /// Body frames and bounding-sphere centres in the world, for one configuration.
+  struct Placement {
+    std::vector<Eigen::Isometry3d> t;
+    std::vector<Eigen::Vector3d> centre;
+  };
+  Placement place(std::vector<Eigen::Isometry3d> t) const {
+    Placement out{std::move(t), std::vector<Eigen::Vector3d>(bodies.size())};
+    for (std::size_t i = 0; i < bodies.size(); ++i) out.centre[i] = out.t[i] * bodies[i].centre_local;
+    return out;
+  }
+
+  bool collide(const Pair& p, const Placement& placed) const {
     const Body& a = bodies[p.a];
     const Body& b = bodies[p.b];
+    const auto& t = placed.t;
     // Cheap rejections before FCL: bounding spheres, then each sphere against the other's
     // bounding box (what rejects the pairs with large flat obstacles, whose spheres are huge).
-    const Eigen::Vector3d ca = t[p.a] * a.centre_local, cb = t[p.b] * b.centre_local;
+    const Eigen::Vector3d& ca = placed.centre[p.a];
+    const Eigen::Vector3d& cb = placed.centre[p.b];
     if ((ca - cb).norm() > a.radius + b.radius) return false;
     if (sphere_clear_of_box(ca, a.radius, b, t[p.b]) || sphere_clear_of_box(cb, b.radius, a, t[p.a])) return false;
     fcl::CollisionRequestd request;
@@ -221,7 +234,7 @@ struct CollisionModel::Impl {
   /// Arm links and the hand's root link (the palm): placed by the arm angles alone.
   bool rigid_with_flange(const Body& b) const { return b.kind == Kind::kArm || (b.kind == Kind::kHand && b.link == hand.root); }
 
-  bool any(const std::vector<Pair>& pairs, const PairHint& hint, const std::vector<Eigen::Isometry3d>& t) const {
+  bool any(const std::vector<Pair>& pairs, const PairHint& hint, const Placement& t) const {
     const std::size_t n = pairs.size();
     if (n == 0) return false;
     const std::size_t first = hint.index.load(std::memory_order_relaxed) % n;
@@ -373,34 +386,34 @@ CollisionModel::CollisionModel(CollisionModel&&) noexcept = default;
 CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
 
 bool CollisionModel::in_collision(const Configuration& x) const {
-  const auto t = impl_->poses(x);
+  const auto t = impl_->place(impl_->poses(x));
   return impl_->any(impl_->self, impl_->self_hint, t) || impl_->any(impl_->environment, impl_->environment_hint, t);
 }
 
-bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->poses(x)); }
+bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->place(impl_->poses(x))); }
 
 bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
-  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->arm_placed_poses(q_rad));
+  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->place(impl_->arm_placed_poses(q_rad)));
 }
 
 bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
-  const auto t = impl_->arm_placed_poses(q_rad);
+  const auto t = impl_->place(impl_->arm_placed_poses(q_rad));
   return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }
 
 bool CollisionModel::finger_collision(const Configuration& x) const {
-  const auto t = impl_->poses(x);
+  const auto t = impl_->place(impl_->poses(x));
   return impl_->any(impl_->finger_self, impl_->finger_self_hint, t) ||
          impl_->any(impl_->finger_environment, impl_->finger_environment_hint, t);
 }
 
 bool CollisionModel::environment_collision(const Configuration& x) const {
-  return impl_->any(impl_->environment, impl_->environment_hint, impl_->poses(x));
+  return impl_->any(impl_->environment, impl_->environment_hint, impl_->place(impl_->poses(x)));
 }
 
 std::vector<BodyPair> CollisionModel::colliding_pairs(const Configuration& x) const {
-  const auto t = impl_->poses(x);
+  const auto t = impl_->place(impl_->poses(x));
   std::vector<BodyPair> out;
   for (std::size_t k = 0; k < impl_->self.size(); ++k)
     if (impl_->collide(impl_->self[k], t)) out.push_back(impl_->self_names[k]);
@@ -417,7 +430,8 @@ DistanceResult CollisionModel::self_distance(const Configuration& x) const { ret
 
 DistanceResult CollisionModel::Impl::distance(const Configuration& x, bool with_self, bool with_environment) const {
   const Impl& m = *this;
-  const auto t = m.poses(x);
+  const Placement placed = m.place(m.poses(x));
+  const auto& t = placed.t;
   DistanceResult best;
   best.distance_mm = std::numeric_limits<double>::infinity();
   const auto visit = [&](const std::vector<Pair>& pairs, const std::vector<BodyPair>& pair_names) {
@@ -425,9 +439,9 @@ DistanceResult CollisionModel::Impl::distance(const Configuration& x, bool with_
       const Pair& p = pairs[k];
       const Body& a = m.bodies[p.a];
       const Body& b = m.bodies[p.b];
-      const double lower = (t[p.a] * a.centre_local - t[p.b] * b.centre_local).norm() - a.radius - b.radius;
+      const double lower = (placed.centre[p.a] - placed.centre[p.b]).norm() - a.radius - b.radius;
       if (lower >= best.distance_mm) continue;
-      if (m.collide(p, t)) {
+      if (m.collide(p, placed)) {
         best.distance_mm = 0.0;
         best.pair = pair_names[k];
         best.point_first_mm = best.point_second_mm = t[p.a] * a.first_vertex_local;
