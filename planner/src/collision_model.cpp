@@ -90,7 +90,7 @@ void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
 
 /// Is the sphere (centre in the world frame) clear of the body's bounding box (body at pose t)?
 bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Body& b, const Eigen::Isometry3d& t) {
-  const Eigen::Vector3d p = t.inverse(Eigen::Isometry) * centre_world - b.box_centre_local;
+  const Eigen::Vector3d p = t.linear().transpose() * (centre_world - t.translation()) - b.box_centre_local;
   const Eigen::Vector3d outside = (p.cwiseAbs() - b.box_half_local).cwiseMax(0.0);
   return outside.squaredNorm() > radius * radius;
 }
