@@ -173,7 +173,9 @@ int main(int argc, char** argv) {
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
       const auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8.2f\n", task_name.c_str(),
+      char ratio[32] = "-";  // no pmd run to compare with
+      if (pmd_median > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_median);
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
@@ -181,8 +183,7 @@ int main(int argc, char** argv) {
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5),
-                  pmd_median > 0 ? quantile(times, 0.5) / pmd_median : 0.0);
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), ratio);
       std::fflush(stdout);
     }
   }
