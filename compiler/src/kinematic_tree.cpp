@@ -1,11 +1,12 @@
 #include "taskgrasp/compiler/kinematic_tree.h"
 
-#include <algorithm>
 
 namespace taskgrasp::compiler {
 
 KinematicTree::KinematicTree(const grammar::HandSpec& hand) : angles_(angle_names(hand)) {
+  for (std::size_t i = 0; i < angles_.size(); ++i) angle_of_.emplace(angles_[i], static_cast<int>(i));
   links_.push_back(hand.root);
+  link_of_.emplace(hand.root, 0);
   // Joints may be listed in any order: sweep until every reachable child is placed (the
   // placement order forward_kinematics has always used).
   for (bool progress = true; progress;) {
@@ -15,6 +16,7 @@ KinematicTree::KinematicTree(const grammar::HandSpec& hand) : angles_(angle_name
       const int parent = link_index(j.parent);
       if (parent < 0) continue;
       links_.push_back(j.child);
+      link_of_.emplace(j.child, static_cast<int>(links_.size()) - 1);
       Step s{j.type, j.point_mm, j.axis_parent, j.axis_child, j.reference, parent, static_cast<int>(links_.size()) - 1, -1, -1};
       if (!j.angles.empty()) s.angle0 = angle_index(j.angles[0].name);
       if (j.angles.size() > 1) s.angle1 = angle_index(j.angles[1].name);
@@ -29,18 +31,27 @@ KinematicTree::KinematicTree(const grammar::HandSpec& hand) : angles_(angle_name
 }
 
 int KinematicTree::link_index(std::string_view link) const {
-  const auto it = std::find(links_.begin(), links_.end(), link);
-  return it == links_.end() ? -1 : static_cast<int>(it - links_.begin());
+  const auto it = link_of_.find(link);
+  return it == link_of_.end() ? -1 : it->second;
 }
 
 int KinematicTree::angle_index(std::string_view angle) const {
-  const auto it = std::find(angles_.begin(), angles_.end(), angle);
-  return it == angles_.end() ? -1 : static_cast<int>(it - angles_.begin());
+  const auto it = angle_of_.find(angle);
+  return it == angle_of_.end() ? -1 : it->second;
 }
 
 void KinematicTree::apply_couplings(std::vector<double>& angles) const {
   for (const Coupling& c : couplings_)
     angles[static_cast<std::size_t>(c.follower)] = c.ratio * (c.leader < 0 ? 0.0 : angles[static_cast<std::size_t>(c.leader)]) + c.offset;
+}
+
+void KinematicTree::link_poses(const std::map<std::string, double>& angles, std::vector<LinkPose>& out) const {
+  std::vector<double> values(angles_.size(), 0.0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const auto it = angles.find(angles_[i]);
+    if (it != angles.end()) values[i] = it->second;
+  }
+  link_poses(values, out);
 }
 
 void KinematicTree::link_poses(const std::vector<double>& angles, std::vector<LinkPose>& out) const {

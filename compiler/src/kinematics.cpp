@@ -23,13 +23,8 @@ std::vector<std::string> angle_names(const grammar::HandSpec& hand) {
 std::map<std::string, LinkPose> forward_kinematics(const grammar::HandSpec& hand,
                                                    const std::map<std::string, double>& angles) {
   const KinematicTree tree(hand);
-  std::vector<double> values(tree.angles().size(), 0.0);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const auto it = angles.find(tree.angles()[i]);
-    if (it != angles.end()) values[i] = it->second;
-  }
   std::vector<LinkPose> poses;
-  tree.link_poses(values, poses);
+  tree.link_poses(angles, poses);
   std::map<std::string, LinkPose> out;
   for (std::size_t i = 0; i < poses.size(); ++i) out[tree.links()[i]] = poses[i];
   return out;

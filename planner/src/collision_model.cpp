@@ -195,6 +195,9 @@ struct CollisionModel::Impl {
     for (std::size_t i = 0; i < bodies.size(); ++i) out.centre[i] = out.t[i] * bodies[i].centre_local;
     return out;
   }
+  Placement place(const Configuration& x) const { return place(poses(x)); }
+  /// The bodies the arm angles alone place (arm_placed_poses).
+  Placement place(const ArmAngles& q_rad) const { return place(arm_placed_poses(q_rad)); }
 
   bool collide(const Pair& p, const Placement& placed) const {
     const Body& a = bodies[p.a];
@@ -386,34 +389,34 @@ CollisionModel::CollisionModel(CollisionModel&&) noexcept = default;
 CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
 
 bool CollisionModel::in_collision(const Configuration& x) const {
-  const auto t = impl_->place(impl_->poses(x));
+  const auto t = impl_->place(x);
   return impl_->any(impl_->self, impl_->self_hint, t) || impl_->any(impl_->environment, impl_->environment_hint, t);
 }
 
-bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->place(impl_->poses(x))); }
+bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->place(x)); }
 
 bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
-  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->place(impl_->arm_placed_poses(q_rad)));
+  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->place(q_rad));
 }
 
 bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
-  const auto t = impl_->place(impl_->arm_placed_poses(q_rad));
+  const auto t = impl_->place(q_rad);
   return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }
 
 bool CollisionModel::finger_collision(const Configuration& x) const {
-  const auto t = impl_->place(impl_->poses(x));
+  const auto t = impl_->place(x);
   return impl_->any(impl_->finger_self, impl_->finger_self_hint, t) ||
          impl_->any(impl_->finger_environment, impl_->finger_environment_hint, t);
 }
 
 bool CollisionModel::environment_collision(const Configuration& x) const {
-  return impl_->any(impl_->environment, impl_->environment_hint, impl_->place(impl_->poses(x)));
+  return impl_->any(impl_->environment, impl_->environment_hint, impl_->place(x));
 }
 
 std::vector<BodyPair> CollisionModel::colliding_pairs(const Configuration& x) const {
-  const auto t = impl_->place(impl_->poses(x));
+  const auto t = impl_->place(x);
   std::vector<BodyPair> out;
   for (std::size_t k = 0; k < impl_->self.size(); ++k)
     if (impl_->collide(impl_->self[k], t)) out.push_back(impl_->self_names[k]);
@@ -430,7 +433,7 @@ DistanceResult CollisionModel::self_distance(const Configuration& x) const { ret
 
 DistanceResult CollisionModel::Impl::distance(const Configuration& x, bool with_self, bool with_environment) const {
   const Impl& m = *this;
-  const Placement placed = m.place(m.poses(x));
+  const Placement placed = m.place(x);
   const auto& t = placed.t;
   DistanceResult best;
   best.distance_mm = std::numeric_limits<double>::infinity();

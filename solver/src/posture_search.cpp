@@ -40,7 +40,7 @@ Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
 
 // Unknowns: [free angles | object rotation increment w (3) | object position (3) | (u,v,s,t) per contact].
 PostureSearch::PostureSearch(const grammar::TaskSpec& task, PostureSearchOptions options)
-    : task_(&task), options_(options) {
+    : task_(&task), tree_(task.hand), options_(options) {
   const std::set<std::string> followers = compiler::coupled_followers(task.hand);
   std::set<std::string> contacted;
   for (const auto& c : task.contacts) {
@@ -50,6 +50,9 @@ PostureSearch::PostureSearch(const grammar::TaskSpec& task, PostureSearchOptions
     ref.object = op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi);
     ref.name = c.name();
     ref.aligned = ref.hand->patch.is_surface() && ref.object.is_surface();
+    const int link = tree_.link_index(ref.hand->link);
+    if (link < 0) throw std::out_of_range("patch '" + c.hand_patch + "' is on link '" + ref.hand->link + "', not placed by the hand's joints");
+    ref.link = static_cast<std::size_t>(link);
     contacts_.push_back(std::move(ref));
     contacted.insert(contacts_.back().hand->link);
   }
@@ -93,12 +96,13 @@ compiler::Configuration PostureSearch::configuration(const std::vector<double>& 
 
 void PostureSearch::residual(const std::vector<double>& x, const compiler::Configuration& base, std::vector<double>& r) const {
   const compiler::Configuration cfg = configuration(x, base);
-  const auto poses = compiler::forward_kinematics(task_->hand, cfg.angles);
+  std::vector<compiler::LinkPose> poses;
+  tree_.link_poses(cfg.angles, poses);
   r.assign(6 * contacts_.size(), 0.0);
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const ContactRef& ref = contacts_[c];
     const auto& p = cfg.contact_params.at(ref.name);
-    const auto& lk = poses.at(ref.hand->link);
+    const auto& lk = poses[ref.link];
     const Eigen::Vector3d h = lk.position_mm + lk.rotation * ref.hand->patch.evaluate(p[0], p[1]);
     const Eigen::Vector3d o = cfg.object_position_mm + cfg.object_rotation * ref.object.evaluate(p[2], p[3]);
     for (int k = 0; k < 3; ++k) r[6 * c + static_cast<std::size_t>(k)] = h[k] - o[k];
@@ -131,8 +135,9 @@ PostureResult PostureSearch::solve(const PostureBounds& bounds, std::uint64_t se
   // Place the object so that one (random) contact holds: its point on the hand point, its
   // normal opposite the hand normal, at a random spin about that normal.
   const ContactRef& ref = contacts_[static_cast<std::size_t>(rng() % contacts_.size())];
-  const auto poses = compiler::forward_kinematics(task_->hand, start.angles);
-  const auto& lk = poses.at(ref.hand->link);
+  std::vector<compiler::LinkPose> poses;
+  tree_.link_poses(start.angles, poses);
+  const auto& lk = poses[ref.link];
   const auto& p = start.contact_params.at(ref.name);
   const Eigen::Vector3d h = lk.position_mm + lk.rotation * ref.hand->patch.evaluate(p[0], p[1]);
   Eigen::Matrix3d rot = random_rotation(rng);

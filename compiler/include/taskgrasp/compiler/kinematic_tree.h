@@ -10,6 +10,8 @@
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/spec.h"
 
+#include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +34,8 @@ class KinematicTree {
   /// Link poses in the palm (root) frame, in links() order; `angles` in angles() order (rad,
   /// or mm for prismatic joints), couplings already applied.
   void link_poses(const std::vector<double>& angles, std::vector<LinkPose>& out) const;
+  /// The same from angles by name (missing ones 0; followers as given, not re-derived).
+  void link_poses(const std::map<std::string, double>& angles, std::vector<LinkPose>& out) const;
 
  private:
   struct Step {  ///< one joint: the child's pose from the parent's
@@ -46,6 +50,7 @@ class KinematicTree {
     double ratio, offset;
   };
   std::vector<std::string> links_, angles_;
+  std::map<std::string, int, std::less<>> link_of_, angle_of_;  ///< name -> index
   std::vector<Step> steps_;
   std::vector<Coupling> couplings_;
 };

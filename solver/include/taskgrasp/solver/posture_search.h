@@ -18,6 +18,7 @@
 #pragma once
 
 #include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/compiler/kinematic_tree.h"
 #include "taskgrasp/grammar/spec.h"
 
 #include <array>
@@ -68,6 +69,7 @@ class PostureSearch {
   compiler::Configuration configuration(const std::vector<double>& x, const compiler::Configuration& base) const;
 
   const grammar::TaskSpec* task_;
+  compiler::KinematicTree tree_;  ///< the hand's, for residual()'s link poses
   PostureSearchOptions options_;
   std::vector<std::string> free_angles_;
   std::vector<std::array<double, 2>> angle_limits_;
@@ -76,6 +78,7 @@ class PostureSearch {
     grammar::BezierPatch object;  ///< restricted to the contact's region
     std::string name;
     bool aligned = false;  ///< both surfaces: normals must be opposite
+    std::size_t link = 0;  ///< the hand patch's link in tree_.links()
   };
   std::vector<ContactRef> contacts_;
 };
