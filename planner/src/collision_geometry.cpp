@@ -1,6 +1,10 @@
 #include "taskgrasp/planner/collision_geometry.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -105,6 +109,95 @@ TriangleMesh patches(const grammar::ObjectSpec& object, int grid) {
 }
 
 }  // namespace
+
+std::vector<TriangleMesh> components(const TriangleMesh& mesh) {
+  const std::size_t n = mesh.vertices_mm.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto find = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) parent[find(static_cast<std::size_t>(t[k]))] = find(static_cast<std::size_t>(t[0]));
+  std::map<std::size_t, std::size_t> index_of_root;  // root -> component, in order of first triangle
+  std::vector<TriangleMesh> out;
+  std::vector<std::map<int, int>> remap;
+  for (const auto& t : mesh.triangles) {
+    const std::size_t root = find(static_cast<std::size_t>(t[0]));
+    auto [it, added] = index_of_root.emplace(root, out.size());
+    if (added) {
+      out.emplace_back();
+      remap.emplace_back();
+    }
+    TriangleMesh& c = out[it->second];
+    std::map<int, int>& r = remap[it->second];
+    std::array<int, 3> local{};
+    for (int k = 0; k < 3; ++k) {
+      auto [v, fresh] = r.emplace(t[static_cast<std::size_t>(k)], static_cast<int>(c.vertices_mm.size()));
+      if (fresh) c.vertices_mm.push_back(mesh.vertices_mm[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])]);
+      local[static_cast<std::size_t>(k)] = v->second;
+    }
+    c.triangles.push_back(local);
+  }
+  return out;
+}
+
+bool is_closed_convex(const TriangleMesh& mesh, double tolerance) {
+  if (mesh.triangles.size() < 4) return false;
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  if (std::any_of(edges.begin(), edges.end(), [](const auto& e) { return e.second != 2; })) return false;
+  Eigen::Vector3d lo = mesh.vertices_mm.front(), hi = lo;
+  for (const auto& v : mesh.vertices_mm) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double eps = tolerance * (hi - lo).norm();
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices_mm[static_cast<std::size_t>(t[0])];
+    Eigen::Vector3d n = (mesh.vertices_mm[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices_mm[static_cast<std::size_t>(t[2])] - a);
+    if (n.norm() <= 0.0) continue;  // degenerate facet: no plane
+    n.normalize();
+    bool above = false, below = false;
+    for (const auto& v : mesh.vertices_mm) {
+      const double d = n.dot(v - a);
+      above = above || d > eps;
+      below = below || d < -eps;
+    }
+    if (above && below) return false;
+  }
+  return true;
+}
+
+std::optional<std::vector<ConvexSolid>> convex_solids(const GeometrySpec& g) {
+  ConvexSolid s;
+  s.size_mm = g.size_mm;
+  s.pose.linear() = g.pose.rotation;
+  s.pose.translation() = g.pose.position_mm;
+  switch (g.shape) {
+    case GeometrySpec::Shape::kBox: s.kind = ConvexSolid::Kind::kBox; return std::vector{s};
+    case GeometrySpec::Shape::kCylinder: s.kind = ConvexSolid::Kind::kCylinder; return std::vector{s};
+    case GeometrySpec::Shape::kCapsule: s.kind = ConvexSolid::Kind::kCapsule; return std::vector{s};
+    case GeometrySpec::Shape::kSphere: s.kind = ConvexSolid::Kind::kSphere; return std::vector{s};
+    case GeometrySpec::Shape::kPatches: return std::nullopt;
+    case GeometrySpec::Shape::kMesh: break;
+  }
+  std::vector<ConvexSolid> out;
+  for (auto& c : components(tessellate(g))) {
+    if (!is_closed_convex(c)) return std::nullopt;
+    ConvexSolid p;
+    p.kind = ConvexSolid::Kind::kPolytope;
+    p.polytope = std::move(c);
+    out.push_back(std::move(p));
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
+}
 
 void append(TriangleMesh& into, const TriangleMesh& part) {
   const int base = static_cast<int>(into.vertices_mm.size());

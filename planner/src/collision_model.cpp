@@ -4,6 +4,11 @@
 #include "taskgrasp/compiler/kinematics.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -15,6 +20,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 namespace taskgrasp::planner {
@@ -46,6 +52,56 @@ Solid solid_of(const GeometrySpec& g) {
   return s;
 }
 
+/// A convex solid of a body as an FCL shape (ConvexSolid), with its bounding sphere.
+struct Part {
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the body frame
+  Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();   ///< bounding sphere, body frame
+  double radius = 0.0;
+};
+
+Part make_part(const ConvexSolid& s) {
+  Part p;
+  p.pose = s.pose;
+  const Eigen::Vector3d& z = s.size_mm;
+  switch (s.kind) {
+    case ConvexSolid::Kind::kBox:
+      p.shape = std::make_shared<fcl::Boxd>(z[0], z[1], z[2]);
+      p.radius = 0.5 * z.norm();
+      break;
+    case ConvexSolid::Kind::kCylinder:
+      p.shape = std::make_shared<fcl::Cylinderd>(z[0], z[1]);
+      p.radius = std::hypot(z[0], 0.5 * z[1]);
+      break;
+    case ConvexSolid::Kind::kCapsule:
+      p.shape = std::make_shared<fcl::Capsuled>(z[0], z[1]);
+      p.radius = z[0] + 0.5 * z[1];
+      break;
+    case ConvexSolid::Kind::kSphere:
+      p.shape = std::make_shared<fcl::Sphered>(z[0]);
+      p.radius = z[0];
+      break;
+    case ConvexSolid::Kind::kPolytope: {
+      const auto& m = s.polytope;
+      auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(m.vertices_mm.begin(), m.vertices_mm.end());
+      auto faces = std::make_shared<std::vector<int>>();
+      for (const auto& t : m.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+      p.shape = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(m.triangles.size()), faces);
+      Eigen::Vector3d lo = m.vertices_mm.front(), hi = lo;
+      for (const auto& v : m.vertices_mm) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      const Eigen::Vector3d c = 0.5 * (lo + hi);
+      for (const auto& v : m.vertices_mm) p.radius = std::max(p.radius, (v - c).norm());
+      p.centre_local = c;  // the polytope is in the body frame; pose is the identity
+      return p;
+    }
+  }
+  p.centre_local = p.pose.translation();
+  return p;
+}
+
 struct Body {
   std::string name;
   Kind kind = Kind::kArm;
@@ -58,7 +114,18 @@ struct Body {
   Eigen::Vector3d box_half_local = Eigen::Vector3d::Zero();
   Eigen::Vector3d first_vertex_local = Eigen::Vector3d::Zero();
   std::vector<Solid> solids;  ///< the primitives among its geometry, body frame
+  /// Its geometry as convex solids, when it is a union of them (convex_solids); empty when not.
+  std::vector<Part> parts;
 };
+
+/// Appends the geometry's convex solids to the body's parts; false (parts cleared) when the
+/// geometry is not a union of convex solids, so that the body keeps to its mesh.
+bool add_parts(std::vector<Part>& parts, const GeometrySpec& g) {
+  const auto solids = convex_solids(g);
+  if (!solids) return false;
+  for (const auto& s : *solids) parts.push_back(make_part(s));
+  return true;
+}
 
 std::shared_ptr<Bvh> make_bvh(const compiler::TriangleMesh& mesh) {
   std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
@@ -120,6 +187,7 @@ bool inside_body(const Body& b, const Eigen::Isometry3d& t, const Eigen::Vector3
 struct Pair {
   std::size_t a = 0;
   std::size_t b = 0;
+  double reach2 = 0.0;  ///< (radius a + radius b)^2: farther bounding-sphere centres cannot touch
 };
 
 /// The pair of a list that collided last: checked first next time. Samples drawn near each
@@ -153,16 +221,26 @@ struct CollisionModel::Impl {
   PairHint finger_self_hint, finger_environment_hint;
   std::vector<BodyPair> self_names, environment_names;
 
-  std::vector<Eigen::Isometry3d> poses(const Configuration& x) const {
+  JointVector joint_vector(const Configuration& x) const {
+    JointVector v;
+    v.arm_rad = x.arm_rad;
+    v.hand_rad.assign(tree->angles().size(), 0.0);
+    for (std::size_t k = 0; k < v.hand_rad.size(); ++k) {
+      const auto it = x.hand_rad.find(tree->angles()[k]);
+      if (it != x.hand_rad.end()) v.hand_rad[k] = it->second;
+    }
+    return v;
+  }
+
+  std::vector<Eigen::Isometry3d> poses(const Configuration& x) const { return poses(joint_vector(x)); }
+  std::vector<Eigen::Isometry3d> poses(JointVector x) const {
+    if (x.hand_rad.size() != tree->angles().size())
+      throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
+                                  " hand angles, got " + std::to_string(x.hand_rad.size()));
     std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
     const auto arm_links = arm.link_poses(x.arm_rad);
-    // The hand's angles by index (missing ones 0, followers from their leaders).
-    std::vector<double> angles(tree->angles().size(), 0.0);
-    for (std::size_t k = 0; k < angles.size(); ++k) {
-      const auto it = x.hand_rad.find(tree->angles()[k]);
-      if (it != x.hand_rad.end()) angles[k] = it->second;
-    }
-    tree->apply_couplings(angles);
+    std::vector<double>& angles = x.hand_rad;
+    tree->apply_couplings(angles);  // followers from their leaders
     const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(x.arm_rad);
     std::vector<compiler::LinkPose> hand_links;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -196,19 +274,29 @@ struct CollisionModel::Impl {
     return out;
   }
   Placement place(const Configuration& x) const { return place(poses(x)); }
+  Placement place(const JointVector& x) const { return place(poses(x)); }
   /// The bodies the arm angles alone place (arm_placed_poses).
   Placement place(const ArmAngles& q_rad) const { return place(arm_placed_poses(q_rad)); }
 
-  bool collide(const Pair& p, const Placement& placed) const {
+  /// Are the pair's bounding spheres apart? (The first, cheapest rejection; inline, as it
+  /// rejects ~90% of the pairs of a free configuration.)
+  static bool spheres_apart(const Pair& p, const Placement& placed) {
+    return (placed.centre[p.a] - placed.centre[p.b]).squaredNorm() > p.reach2;
+  }
+
+  bool collide(const Pair& p, const Placement& placed) const { return !spheres_apart(p, placed) && collide_close(p, placed); }
+
+  /// collide() for a pair whose bounding spheres overlap.
+  bool collide_close(const Pair& p, const Placement& placed) const {
     const Body& a = bodies[p.a];
     const Body& b = bodies[p.b];
     const auto& t = placed.t;
-    // Cheap rejections before FCL: bounding spheres, then each sphere against the other's
-    // bounding box (what rejects the pairs with large flat obstacles, whose spheres are huge).
+    // Cheap rejections before FCL: each bounding sphere against the other's bounding box (what
+    // rejects the pairs with large flat obstacles, whose spheres are huge).
     const Eigen::Vector3d& ca = placed.centre[p.a];
     const Eigen::Vector3d& cb = placed.centre[p.b];
-    if ((ca - cb).norm() > a.radius + b.radius) return false;
     if (sphere_clear_of_box(ca, a.radius, b, t[p.b]) || sphere_clear_of_box(cb, b.radius, a, t[p.a])) return false;
+    if (!a.parts.empty() && !b.parts.empty()) return collide_parts(a, t[p.a], b, t[p.b]);
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
@@ -216,6 +304,23 @@ struct CollisionModel::Impl {
     // No crossing triangles: one body may still lie wholly inside the other. Then all its
     // vertices are inside, so testing one against the other's convex primitives decides it.
     return inside_body(b, t[p.b], t[p.a] * a.first_vertex_local) || inside_body(a, t[p.a], t[p.b] * b.first_vertex_local);
+  }
+
+  /// Two bodies made of convex solids (at poses ta, tb): does a solid of one overlap one of
+  /// the other? Part bounding spheres first, then FCL's convex test (GJK, libccd).
+  static bool collide_parts(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eigen::Isometry3d& tb) {
+    for (const Part& pa : a.parts) {
+      const Eigen::Vector3d ca = ta * pa.centre_local;
+      for (const Part& pb : b.parts) {
+        const double reach = pa.radius + pb.radius;
+        if ((ca - tb * pb.centre_local).squaredNorm() > reach * reach) continue;
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(pa.shape.get(), ta * pa.pose, pb.shape.get(), tb * pb.pose, request, result);
+        if (result.isCollision()) return true;
+      }
+    }
+    return false;
   }
 
   DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
@@ -241,9 +346,9 @@ struct CollisionModel::Impl {
     const std::size_t n = pairs.size();
     if (n == 0) return false;
     const std::size_t first = hint.index.load(std::memory_order_relaxed) % n;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = (first + k) % n;
-      if (collide(pairs[i], t)) {
+    for (std::size_t k = 0, i = first; k < n; ++k, i = i + 1 == n ? 0 : i + 1) {
+      if (spheres_apart(pairs[i], t)) continue;
+      if (collide_close(pairs[i], t)) {
         hint.index.store(i, std::memory_order_relaxed);
         return true;
       }
@@ -265,10 +370,13 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
   // Robot bodies: merged geometry per link.
   std::map<std::string, compiler::TriangleMesh> arm_meshes, hand_meshes;
   std::map<std::string, std::vector<Solid>> arm_solids, hand_solids;
+  std::map<std::string, std::vector<Part>> arm_parts, hand_parts;
+  std::set<std::string> not_convex;  // "arm:<link>" / "hand:<link>" with geometry that is not a union of convex solids
   for (const auto& g : arm.collision()) {
     if (!arm.link(g.link)) throw SpecError(g.where, "arm collision geometry on unknown link '" + g.link + "'");
     append(arm_meshes[g.link], tessellate(g, nullptr, options.tessellation));
     if (is_primitive(g)) arm_solids[g.link].push_back(solid_of(g));
+    if (!add_parts(arm_parts[g.link], g)) not_convex.insert("arm:" + g.link);
   }
   std::set<std::string> hand_link_names;
   for (const auto& l : hand.links) hand_link_names.insert(l.name);
@@ -276,6 +384,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     if (!hand_link_names.count(g.link)) throw SpecError(g.where, "hand collision geometry on unknown link '" + g.link + "'");
     append(hand_meshes[g.link], tessellate(g, nullptr, options.tessellation));
     if (is_primitive(g)) hand_solids[g.link].push_back(solid_of(g));
+    if (!add_parts(hand_parts[g.link], g)) not_convex.insert("hand:" + g.link);
   }
   const auto add = [&](Body b, const compiler::TriangleMesh& mesh) {
     if (mesh.triangles.empty()) return;
@@ -293,6 +402,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     b.index = i;
     b.link = it->first;
     b.solids = arm_solids[it->first];
+    if (!not_convex.count(b.name)) b.parts = arm_parts[it->first];
     add(std::move(b), it->second);
   }
   for (std::size_t i = 0; i < hand.links.size(); ++i) {
@@ -306,6 +416,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     b.index = static_cast<std::size_t>(placed);
     b.link = it->first;
     b.solids = hand_solids[it->first];
+    if (!not_convex.count(b.name)) b.parts = hand_parts[it->first];
     add(std::move(b), it->second);
   }
   const std::size_t robot_count = m.bodies.size();
@@ -316,15 +427,19 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     b.kind = Kind::kObstacle;
     b.index = i;
     if (is_primitive(g)) b.solids.push_back(solid_of(g));
+    if (!add_parts(b.parts, g)) b.parts.clear();
     add(std::move(b), tessellate(g, nullptr, options.tessellation));
   }
   if (object && options.object_is_obstacle) {
     compiler::TriangleMesh mesh;
     Body b;
+    bool convex = true;
     for (const auto& g : object->collision) {
       append(mesh, tessellate(g, object, options.tessellation));
       if (is_primitive(g)) b.solids.push_back(solid_of(g));
+      convex = convex && add_parts(b.parts, g);
     }
+    if (!convex) b.parts.clear();
     b.name = "object";
     b.kind = Kind::kObject;
     add(std::move(b), mesh);
@@ -357,23 +472,29 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     const Body& hand_body = a.kind == Kind::kArm ? b : a;
     return (kArmJoints - arm_segment(arm_body)) + hand_ancestors(hand_body.link).back().second;
   };
+  const auto make_pair = [&](std::size_t i, std::size_t j) {
+    const double reach = m.bodies[i].radius + m.bodies[j].radius;
+    return Pair{i, j, reach * reach};
+  };
   for (std::size_t i = 0; i < robot_count; ++i) {
     for (std::size_t j = i + 1; j < robot_count; ++j) {
       if (joints_between(m.bodies[i], m.bodies[j]) < 2) continue;
-      m.self.push_back({i, j});
+      const Pair pair = make_pair(i, j);
+      m.self.push_back(pair);
       m.self_names.push_back({m.bodies[i].name, m.bodies[j].name});
-      if (m.bodies[i].kind == Kind::kArm && m.bodies[j].kind == Kind::kArm) m.arm_self.push_back({i, j});
-      if (m.rigid_with_flange(m.bodies[i]) && m.rigid_with_flange(m.bodies[j])) m.flange_self.push_back({i, j});
-      else m.finger_self.push_back({i, j});
+      if (m.bodies[i].kind == Kind::kArm && m.bodies[j].kind == Kind::kArm) m.arm_self.push_back(pair);
+      if (m.rigid_with_flange(m.bodies[i]) && m.rigid_with_flange(m.bodies[j])) m.flange_self.push_back(pair);
+      else m.finger_self.push_back(pair);
     }
   }
   for (std::size_t i = 0; i < robot_count; ++i) {
     const Body& r = m.bodies[i];
     if (r.kind == Kind::kArm && arm.links()[r.index].segment == 0) continue;  // static
     for (std::size_t j = robot_count; j < m.bodies.size(); ++j) {
-      m.environment.push_back({i, j});
-      if (m.rigid_with_flange(r)) m.flange_environment.push_back({i, j});
-      else m.finger_environment.push_back({i, j});
+      const Pair pair = make_pair(i, j);
+      m.environment.push_back(pair);
+      if (m.rigid_with_flange(r)) m.flange_environment.push_back(pair);
+      else m.finger_environment.push_back(pair);
       m.environment_names.push_back({r.name, m.bodies[j].name});
     }
   }
@@ -388,10 +509,15 @@ CollisionModel& CollisionModel::operator=(const CollisionModel& other) {
 CollisionModel::CollisionModel(CollisionModel&&) noexcept = default;
 CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
 
-bool CollisionModel::in_collision(const Configuration& x) const {
+bool CollisionModel::in_collision(const Configuration& x) const { return in_collision(impl_->joint_vector(x)); }
+
+bool CollisionModel::in_collision(const JointVector& x) const {
   const auto t = impl_->place(x);
   return impl_->any(impl_->self, impl_->self_hint, t) || impl_->any(impl_->environment, impl_->environment_hint, t);
 }
+
+const std::vector<std::string>& CollisionModel::hand_angle_names() const { return impl_->tree->angles(); }
+JointVector CollisionModel::joint_vector(const Configuration& x) const { return impl_->joint_vector(x); }
 
 bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->place(x)); }
 
@@ -405,7 +531,9 @@ bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }
 
-bool CollisionModel::finger_collision(const Configuration& x) const {
+bool CollisionModel::finger_collision(const Configuration& x) const { return finger_collision(impl_->joint_vector(x)); }
+
+bool CollisionModel::finger_collision(const JointVector& x) const {
   const auto t = impl_->place(x);
   return impl_->any(impl_->finger_self, impl_->finger_self_hint, t) ||
          impl_->any(impl_->finger_environment, impl_->finger_environment_hint, t);

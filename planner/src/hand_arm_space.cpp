@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace taskgrasp::planner {
 namespace {
@@ -76,6 +77,10 @@ HandArmSpace::HandArmSpace(const ArmModel& arm, const grammar::HandSpec& hand, c
           hi_.push_back(a.limited ? a.limits.hi : std::numbers::pi);
         }
     if (name == "thumb.base") thumb_ = static_cast<int>(lo_.size()) - 1;
+    const auto& names = model.hand_angle_names();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw std::invalid_argument("HandArmSpace: hand angle '" + name + "' is not in the collision model");
+    model_slot_.push_back(static_cast<int>(it - names.begin()));
   }
 }
 
@@ -116,14 +121,23 @@ Configuration HandArmSpace::from_unit(const Eigen::VectorXd& u) const {
   return x;
 }
 
+JointVector HandArmSpace::joint_vector(const Eigen::VectorXd& u) const {
+  const Eigen::VectorXd q = to_rad(u);
+  JointVector x;
+  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = q(i);
+  x.hand_rad.assign(model_->hand_angle_names().size(), 0.0);
+  for (std::size_t k = 0; k < model_slot_.size(); ++k) x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = q(kArm + static_cast<int>(k));
+  return x;
+}
+
 bool HandArmSpace::valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  return !model_->in_collision(from_unit(u));
+  return !model_->in_collision(joint_vector(u));
 }
 
 bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  return !model_->finger_collision(from_unit(u));
+  return !model_->finger_collision(joint_vector(u));
 }
 
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {

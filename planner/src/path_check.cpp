@@ -74,14 +74,20 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     for (std::size_t k = 0; k < kArmJoints; ++k) steps = std::max(steps, std::abs(b.arm_rad[k] - a.arm_rad[k]) / options.arm_step_rad);
     for (const auto& n : names) steps = std::max(steps, std::abs(angle(b, n) - angle(a, n)) / options.hand_step_rad);
     const int count = std::max(1, static_cast<int>(std::ceil(steps)));
+    // Interpolated in the model's order (JointVector), the same values as by name: a hand angle
+    // missing from a waypoint is 0, and followers are recomputed from their leaders.
+    const JointVector va = model.joint_vector(a), vb = model.joint_vector(b);
+    JointVector x = va;
     for (int s = (i == 0 ? 0 : 1); s <= count; ++s) {
       const double t = static_cast<double>(s) / count;
-      Configuration x;
-      for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = a.arm_rad[k] + t * (b.arm_rad[k] - a.arm_rad[k]);
-      for (const auto& n : names) x.hand_rad[n] = angle(a, n) + t * (angle(b, n) - angle(a, n));
+      for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = va.arm_rad[k] + t * (vb.arm_rad[k] - va.arm_rad[k]);
+      for (std::size_t k = 0; k < x.hand_rad.size(); ++k) x.hand_rad[k] = va.hand_rad[k] + t * (vb.hand_rad[k] - va.hand_rad[k]);
       ++out.configurations;
       if (model.in_collision(x)) {
-        const auto pairs = model.colliding_pairs(x);
+        Configuration named;
+        named.arm_rad = x.arm_rad;
+        for (std::size_t k = 0; k < x.hand_rad.size(); ++k) named.hand_rad[model.hand_angle_names()[k]] = x.hand_rad[k];
+        const auto pairs = model.colliding_pairs(named);
         std::ostringstream m;
         m << "segment " << i << " collides at t = " << t;
         if (!pairs.empty()) m << " (" << pairs.front().first << " / " << pairs.front().second << ")";

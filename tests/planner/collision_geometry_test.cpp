@@ -14,6 +14,7 @@ namespace {
 
 using namespace taskgrasp::planner;
 using taskgrasp::grammar::GeometrySpec;
+namespace compiler = taskgrasp::compiler;
 
 GeometrySpec shape(GeometrySpec::Shape s, const Eigen::Vector3d& size) {
   GeometrySpec g;
@@ -92,6 +93,56 @@ TEST(Tessellation, MeshFilesAreScaled) {
   double r = 0;
   for (const auto& v : mesh.vertices_mm) r = std::max(r, std::hypot(v.x(), v.y()));
   EXPECT_NEAR(r, 40 / std::cos(3.14159265358979323846 / 24), 1e-6);
+}
+
+TEST(ConvexSolids, PrimitivesAreThemselvesWithTheirPose) {
+  GeometrySpec g = shape(GeometrySpec::Shape::kCapsule, {10, 30, 0});
+  g.pose.position_mm = {1, 2, 3};
+  const auto solids = convex_solids(g);
+  ASSERT_TRUE(solids.has_value());
+  ASSERT_EQ(solids->size(), 1u);
+  EXPECT_EQ(solids->front().kind, ConvexSolid::Kind::kCapsule);
+  EXPECT_EQ(solids->front().size_mm, Eigen::Vector3d(10, 30, 0));
+  EXPECT_EQ(solids->front().pose.translation(), Eigen::Vector3d(1, 2, 3));
+  EXPECT_FALSE(convex_solids(shape(GeometrySpec::Shape::kPatches, {0, 0, 0})).has_value());
+}
+
+TEST(ConvexSolids, ArmEnvelopesSplitIntoConvexComponents) {
+  // link_1 of the TX90 is a turret cylinder and a motor capsule in one OFF file.
+  GeometrySpec g = shape(GeometrySpec::Shape::kMesh, {0, 0, 0});
+  g.mesh_path = taskgrasp::planner::testing::source_path("specs/arms/meshes/tx90/link_1.off");
+  g.mesh_scale = 1000;
+  const auto solids = convex_solids(g);
+  ASSERT_TRUE(solids.has_value());
+  ASSERT_EQ(solids->size(), 2u);
+  std::size_t vertices = 0;
+  for (const auto& s : *solids) {
+    EXPECT_EQ(s.kind, ConvexSolid::Kind::kPolytope);
+    EXPECT_TRUE(is_closed_convex(s.polytope));
+    vertices += s.polytope.vertices_mm.size();
+  }
+  EXPECT_EQ(vertices, tessellate(g).vertices_mm.size());
+}
+
+TEST(ConvexSolids, OpenOrConcaveMeshesAreNotConvex) {
+  const auto cube = tessellate(shape(GeometrySpec::Shape::kBox, {10, 10, 10}));
+  EXPECT_TRUE(is_closed_convex(cube));
+  auto open = cube;
+  open.triangles.pop_back();
+  EXPECT_FALSE(is_closed_convex(open));
+  auto dented = cube;  // one corner pushed inside: closed, not convex
+  dented.vertices_mm[0] *= 0.2;
+  EXPECT_FALSE(is_closed_convex(dented));
+  // Two cubes apart are two components, each convex.
+  compiler::TriangleMesh two = cube;
+  auto moved = cube;
+  for (auto& v : moved.vertices_mm) v.x() += 50;
+  append(two, moved);
+  const auto parts = components(two);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_TRUE(is_closed_convex(parts[0]));
+  EXPECT_TRUE(is_closed_convex(parts[1]));
+  EXPECT_FALSE(is_closed_convex(two));
 }
 
 }  // namespace

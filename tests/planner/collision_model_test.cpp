@@ -1,6 +1,7 @@
 // CollisionModel (planner/collision_model.h): which pairs are checked, hand-constructed colliding
-// and free configurations (self and environment), the point-in-solid guard, the distance query
-// against a hand-computed clearance, and the time per check.
+// and free configurations (self and environment), solids wholly inside others (primitives and
+// convex meshes), the distance query against a hand-computed clearance, and the JointVector form.
+// The time per check is in bench/collision_bench.cpp.
 
 #include "planner_test_support.h"
 
@@ -9,9 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <iostream>
 #include <numbers>
 #include <random>
 
@@ -152,6 +151,48 @@ TEST(CollisionModel, RobotBodyInsideASolidObstacle) {
   EXPECT_FALSE(has_pair(pairs, "hand:middle.distal", "obstacle:0"));
 }
 
+TEST(CollisionModel, RobotBodyInsideAConvexMeshObstacle) {
+  // The same region as a closed convex mesh: the box above as an OFF polytope. Its faces cross
+  // only the proximal phalanx; the distal and middle ones lie wholly inside, and the convex
+  // test (not crossing triangles) sees them.
+  GeometrySpec mesh;
+  mesh.shape = GeometrySpec::Shape::kMesh;
+  mesh.mesh_path = source_path("tests/planner/data/box_60x40x120.off");
+  mesh.pose.position_mm = {45.7, 90.16, 1716};
+  const CollisionModel model(tx90(), sah(), scene_with({mesh}), nullptr);
+  const auto pairs = model.colliding_pairs(Configuration{});
+  EXPECT_TRUE(has_pair(pairs, "hand:index.proximal", "obstacle:0"));
+  EXPECT_TRUE(has_pair(pairs, "hand:index.middle", "obstacle:0"));
+  EXPECT_TRUE(has_pair(pairs, "hand:index.distal", "obstacle:0"));
+  EXPECT_FALSE(has_pair(pairs, "hand:middle.distal", "obstacle:0"));
+}
+
+TEST(CollisionModel, JointVectorChecksAsTheConfiguration) {
+  // Random configurations, by name and in the model's order, give the same answers.
+  const auto scene = load<SceneSpec>("specs/scenes/cans_on_desk.yaml");
+  const ObjectSpec can = load<ObjectSpec>("specs/objects/can.yaml");
+  const CollisionModel model(tx90(), sah(), scene, &can);
+  std::mt19937_64 rng(3);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    Configuration x;
+    for (std::size_t k = 0; k < kArmJoints; ++k)
+      x.arm_rad[k] = std::uniform_real_distribution<double>(tx90().joints()[k].limits.lo, tx90().joints()[k].limits.hi)(rng);
+    for (const auto& j : sah().joints)
+      for (const auto& a : j.angles) x.hand_rad[a.name] = std::uniform_real_distribution<double>(a.limits.lo, a.limits.hi)(rng);
+    const JointVector v = model.joint_vector(x);
+    ASSERT_EQ(v.hand_rad.size(), model.hand_angle_names().size());
+    const bool c = model.in_collision(x);
+    EXPECT_EQ(model.in_collision(v), c);
+    EXPECT_EQ(model.finger_collision(v), model.finger_collision(x));
+    EXPECT_EQ(c, model.arm_collision(x.arm_rad) || model.finger_collision(v));
+    hits += c;
+  }
+  EXPECT_GT(hits, 0);
+  EXPECT_LT(hits, 300);
+  EXPECT_THROW(model.in_collision(JointVector{}), std::invalid_argument);
+}
+
 TEST(CollisionModel, DistanceToABoxBehindTheWrist) {
   // A box whose +x face is the plane x = 0, for z 1440..1600, behind the home pose: the nearest
   // robot body is link_6's cylinder (axis at x = 50, circumscribed radius 40 / cos(7.5 deg)),
@@ -220,54 +261,6 @@ TEST(CollisionModel, CopiesAreIndependent) {
   b = CollisionModel(tx90(), sah(), scene_with({}), nullptr);
   EXPECT_FALSE(b.in_collision(Configuration{}));
   EXPECT_TRUE(a.in_collision(Configuration{}));
-}
-
-TEST(CollisionModel, TimePerCheck) {
-  const auto scene = load<SceneSpec>("specs/scenes/cans_on_desk.yaml");
-  const ObjectSpec can = load<ObjectSpec>("specs/objects/can.yaml");
-  const CollisionModel model(tx90(), sah(), scene, &can);
-  const ArmModel& arm = tx90();
-  std::mt19937_64 rng(3);
-  std::vector<Configuration> xs(2000);
-  for (auto& x : xs) {
-    for (std::size_t k = 0; k < kArmJoints; ++k)
-      x.arm_rad[k] = std::uniform_real_distribution<double>(arm.joints()[k].limits.lo, arm.joints()[k].limits.hi)(rng);
-    for (const auto& j : sah().joints)
-      for (const auto& a : j.angles) x.hand_rad[a.name] = std::uniform_real_distribution<double>(a.limits.lo, a.limits.hi)(rng);
-  }
-  int hits = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (const auto& x : xs) hits += model.in_collision(x) ? 1 : 0;
-  auto t1 = std::chrono::steady_clock::now();
-  const double us_check = std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(xs.size());
-  // Free configurations are the worst case: every pair is visited.
-  std::vector<Configuration> free;
-  for (const auto& x : xs)
-    if (!model.in_collision(x)) free.push_back(x);
-  ASSERT_FALSE(free.empty());
-  t0 = std::chrono::steady_clock::now();
-  for (const auto& x : free) hits += model.in_collision(x) ? 1 : 0;
-  t1 = std::chrono::steady_clock::now();
-  const double us_free = std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(free.size());
-  std::size_t pairs = 0;
-  t0 = std::chrono::steady_clock::now();
-  for (const auto& x : xs) pairs += model.colliding_pairs(x).size();
-  t1 = std::chrono::steady_clock::now();
-  const double us_all = std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(xs.size());
-  t0 = std::chrono::steady_clock::now();
-  double total = 0;
-  for (std::size_t i = 0; i < 200; ++i) total += model.distance(xs[i]).distance_mm;
-  t1 = std::chrono::steady_clock::now();
-  const double us_distance = std::chrono::duration<double, std::micro>(t1 - t0).count() / 200.0;
-  std::cout << "[ collision ] " << model.self_pairs().size() << " self + " << model.environment_pairs().size()
-            << " environment pairs; in_collision " << us_check << " us (" << hits << "/" << xs.size()
-            << " random configurations collide), " << us_free << " us on the " << free.size()
-            << " free ones; all pairs " << us_all << " us, distance " << us_distance << " us\n";
-  RecordProperty("in_collision_us", std::to_string(us_check));
-  RecordProperty("in_collision_free_us", std::to_string(us_free));
-  RecordProperty("distance_us", std::to_string(us_distance));
-  EXPECT_GT(hits, 0);
-  EXPECT_GE(total, 0.0);
 }
 
 }  // namespace

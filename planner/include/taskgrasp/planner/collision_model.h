@@ -3,9 +3,12 @@
 //
 // Bodies: one per arm link with geometry (the URDF's <collision>), one per hand link with
 // geometry (HandSpec::collision), each scene obstacle, and the object (its ObjectSpec::collision,
-// at SceneSpec::object_pose). Every body is a triangle mesh (collision_geometry.h) in an FCL
-// OBBRSS hierarchy, in millimetres. World frame: the scene's; the arm base is at
+// at SceneSpec::object_pose), in millimetres. World frame: the scene's; the arm base is at
 // SceneSpec::arm_base, the palm at the flange times ArmSpec::hand_mount.
+// Every body is a triangle mesh (collision_geometry.h) in an FCL OBBRSS hierarchy, for
+// distances; and, when its geometry is a union of convex solids (primitives, closed convex
+// mesh components: every shipped body), also those solids as FCL shapes. A pair of such bodies
+// is tested solid against solid (GJK); any other pair, mesh against mesh.
 //
 // Which pairs are checked:
 //  - self: robot bodies (arm and hand links) at least two moving joints apart along the
@@ -14,10 +17,10 @@
 //  - environment: every robot body that moves (not rigid with the arm base) against every
 //    obstacle, and against the object unless CollisionOptions::object_is_obstacle is false. The
 //    arm base stands on the floor or a pedestal: static against static is not checked.
-// Meshes are surfaces: FCL reports crossing triangles. A body wholly inside another is caught by
-// an extra point-in-solid test when the outer one's geometry is a box, cylinder, capsule or
-// sphere (scene obstacles, SA hand links); wholly inside a mesh (the arm's envelopes, mesh
-// obstacles and objects) it is not.
+// Convex solids overlap when one is wholly inside the other. Meshes are surfaces: FCL reports
+// crossing triangles; for a mesh pair, a body wholly inside another is caught by an extra
+// point-in-solid test when the outer one's geometry is a box, cylinder, capsule or sphere, and
+// not when it is a non-convex mesh or patches.
 #pragma once
 
 #include "taskgrasp/planner/arm_model.h"
@@ -51,6 +54,14 @@ struct DistanceResult {
   Eigen::Vector3d point_second_mm = Eigen::Vector3d::Zero();
 };
 
+/// A configuration in the model's own order, for loops that check thousands of them: the arm's
+/// angles and every hand angle in CollisionModel::hand_angle_names() order (rad; followers are
+/// recomputed from their leaders, whatever they hold). No names, no maps.
+struct JointVector {
+  ArmAngles arm_rad{};
+  std::vector<double> hand_rad;
+};
+
 class CollisionModel {
  public:
   /// `object` may be null (no object body). Throws grammar::SpecError for unreadable meshes and
@@ -65,6 +76,11 @@ class CollisionModel {
 
   /// Self or environment collision.
   bool in_collision(const Configuration& x) const;
+  bool in_collision(const JointVector& x) const;
+  /// The hand angles of a JointVector, in order (the hand's kinematic tree's angles).
+  const std::vector<std::string>& hand_angle_names() const;
+  /// x in the model's order (missing hand angles 0).
+  JointVector joint_vector(const Configuration& x) const;
   /// SELFCOLLISION(x): the self pairs only.
   bool self_collision(const Configuration& x) const;
   /// SELFCOLLISION(x_a) of Algorithm 7.1: the arm-arm self pairs only (no hand needed).
@@ -77,6 +93,7 @@ class CollisionModel {
   /// is arm_collision(x.arm_rad) || finger_collision(x); SAMPLEHAND, whose arm is already
   /// known free, needs only this part for each hand posture it tries.
   bool finger_collision(const Configuration& x) const;
+  bool finger_collision(const JointVector& x) const;
   /// COLLISION(x): the environment pairs only.
   bool environment_collision(const Configuration& x) const;
   /// Every checked pair in collision, self pairs first, in pair order.

@@ -72,6 +72,8 @@ class HandArmSpace {
 
   Eigen::VectorXd to_unit(const Configuration& x) const;
   Configuration from_unit(const Eigen::VectorXd& u) const;
+  /// u as the collision model's JointVector (what valid() checks).
+  JointVector joint_vector(const Eigen::VectorXd& u) const;
   /// Joint values (rad) in coordinate order.
   Eigen::VectorXd to_rad(const Eigen::VectorXd& u) const;
   Eigen::VectorXd from_rad(const Eigen::VectorXd& q) const;
@@ -116,6 +118,7 @@ class HandArmSpace {
   std::vector<std::string> hand_joints_;
   std::vector<double> lo_, hi_;
   int thumb_ = -1;
+  std::vector<int> model_slot_;  ///< per hand coordinate, its index in the model's hand angles
   mutable long checks_ = 0;
 };
 
