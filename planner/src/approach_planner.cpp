@@ -41,6 +41,7 @@ struct Edge {
   double cost = 0.0;
   bool alive = true;
   bool verified = true;  ///< checked at the planner's full resolution (false: coarse only, lazy_edge_points)
+  int checked = 0;       ///< when not verified: the bisection points checked so far, per segment
 };
 
 /// Radical inverse in base 2 (the Van der Corput sequence).
@@ -98,7 +99,7 @@ class Planner {
   }
 
   void add_edge(int a, int b, ManhattanOrder order, bool verified) {
-    Edge e{a, b, order, (nodes_[a].u - nodes_[b].u).norm(), true, verified};
+    Edge e{a, b, order, (nodes_[a].u - nodes_[b].u).norm(), true, verified, verified ? 0 : p_.lazy_edge_points};
     adjacency_[a].push_back(static_cast<int>(edges_.size()));
     adjacency_[b].push_back(static_cast<int>(edges_.size()));
     edges_.push_back(e);
@@ -362,22 +363,44 @@ class Planner {
     return check_path(space_.arm(), space_.hand(), space_.model(), path, problem_.start, problem_.goal, o);
   }
 
-  /// Lazy edges: checks the A* path's coarse-only edges at full resolution (both Manhattan
-  /// orders, from e.a to e.b as connect() did). False when one collides; it is then removed.
+  /// Lazy edges: checks the A* path's coarse-only edges at full resolution, from e.a to e.b as
+  /// connect() did. All of them are refined together, in rounds that double the points checked
+  /// per segment (in each segment's bisection order), so that a colliding edge is found before
+  /// the others are checked in full. An edge whose order collides gets the other Manhattan
+  /// order, checked in full; if that collides too, the edge is removed and the result is false.
   bool verify_path_edges(const std::vector<int>& nodes, PlanStats& st) {
+    std::vector<int> open;
     for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
-      Edge& e = edges_[edge_between(nodes[i], nodes[i + 1])];
-      if (e.verified) continue;
-      ManhattanOrder order;
-      if (space_.manhattan_valid(nodes_[e.a].u, nodes_[e.b].u, &order)) {
-        e.order = order;
-        e.verified = true;
-        continue;
+      const int ei = edge_between(nodes[i], nodes[i + 1]);
+      if (!edges_[ei].verified) open.push_back(ei);
+    }
+    while (!open.empty()) {
+      std::vector<int> still;
+      for (const int ei : open) {
+        Edge& e = edges_[ei];
+        const Eigen::VectorXd& a = nodes_[e.a].u;
+        const Eigen::VectorXd& b = nodes_[e.b].u;
+        const int next = std::max(1, 2 * e.checked);
+        bool complete = false;
+        if (space_.manhattan_points_valid(a, b, e.order, e.checked, next, &complete)) {
+          e.checked = next;
+          if (complete) e.verified = true;
+          else still.push_back(ei);
+          continue;
+        }
+        const ManhattanOrder other = e.order == ManhattanOrder::kFingersFirst ? ManhattanOrder::kThumbFirst : ManhattanOrder::kFingersFirst;
+        if (e.order != ManhattanOrder::kStraight && space_.valid(space_.manhattan_middle(a, b, other)) &&
+            space_.manhattan_points_valid(a, b, other, 0, -1)) {
+          e.order = other;
+          e.verified = true;
+          continue;
+        }
+        e.alive = false;
+        st.lazy_edges_rejected++;
+        rebuild_components();
+        return false;
       }
-      e.alive = false;
-      st.lazy_edges_rejected++;
-      rebuild_components();
-      return false;
+      open = std::move(still);
     }
     return true;
   }

@@ -149,26 +149,46 @@ bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {
 }
 
 bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points) const {
+  return segment_points_valid(a, b, 0, max_points);
+}
+
+bool HandArmSpace::segment_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int first, int last, int* count) const {
   double steps = 0.0;
   for (int i = 0; i < dims(); ++i) {
     const double step = i < kArm ? steps_.arm_step_rad : steps_.hand_step_rad;
     steps = std::max(steps, std::abs(b(i) - a(i)) * (hi(i) - lo(i)) / step);
   }
   const int n = static_cast<int>(std::ceil(steps));
+  if (count) *count = std::max(0, n - 1);
   if (n <= 1) return true;  // endpoints are checked by the caller
-  // Interior points i/n, i = 1..n-1, in bisection order.
+  // Interior points i/n, i = 1..n-1, in bisection order; the index-th point of that order is
+  // checked when first <= index < last.
   std::vector<std::pair<int, int>> queue{{0, n}};
-  int checked = 0;
+  int index = 0;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const auto [l, r] = queue[q];
     if (r - l < 2) continue;
-    if (max_points >= 0 && checked++ >= max_points) return true;
+    if (last >= 0 && index >= last) return true;
     const int m = (l + r) / 2;
-    if (!valid(a + (b - a) * (static_cast<double>(m) / n))) return false;
+    if (index++ >= first && !valid(a + (b - a) * (static_cast<double>(m) / n))) return false;
     queue.emplace_back(l, m);
     queue.emplace_back(m, r);
   }
   return true;
+}
+
+bool HandArmSpace::manhattan_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order, int first,
+                                          int last, bool* complete) const {
+  int n1 = 0, n2 = 0;
+  bool ok = false;
+  if (order == ManhattanOrder::kStraight) {
+    ok = segment_points_valid(a, b, first, last, &n1);
+  } else {
+    const Eigen::VectorXd m = manhattan_middle(a, b, order);
+    ok = segment_points_valid(a, m, first, last, &n1) && segment_points_valid(m, b, first, last, &n2);
+  }
+  if (complete) *complete = ok && (last < 0 || last >= std::max(n1, n2));
+  return ok;
 }
 
 Eigen::VectorXd HandArmSpace::manhattan_middle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order) const {

@@ -266,6 +266,31 @@ TEST(HandArmSpace, CoarseSegmentTestChecksOnlyItsFirstPoints) {
   EXPECT_LE(s->space->checks(), 3);
 }
 
+TEST(HandArmSpace, ResumedSegmentTestsAddUpToTheFullOne) {
+  // [0, 3) then [3, end) checks each interior point once, as the full test does; and the
+  // colliding start-goal motion of can_in_box collides in one of the two parts.
+  const auto s = setup("can_in_box");
+  const Eigen::VectorXd a = s->space->to_unit(s->problem.start), b = s->space->to_unit(s->problem.goal);
+  Eigen::VectorXd near = a;
+  near.head(HandArmSpace::kArm) += 0.1 * (b - a).head(HandArmSpace::kArm);  // a short free arm motion
+  int count = 0;
+  s->space->reset_checks();
+  ASSERT_TRUE(s->space->segment_points_valid(a, near, 0, -1, &count));
+  ASSERT_GT(count, 3);
+  EXPECT_EQ(s->space->checks(), count);
+  s->space->reset_checks();
+  EXPECT_TRUE(s->space->segment_points_valid(a, near, 0, 3));
+  EXPECT_EQ(s->space->checks(), 3);
+  EXPECT_TRUE(s->space->segment_points_valid(a, near, 3, -1));
+  EXPECT_EQ(s->space->checks(), count);
+  bool complete = true;
+  EXPECT_TRUE(s->space->manhattan_points_valid(a, near, ManhattanOrder::kStraight, 0, 3, &complete));
+  EXPECT_FALSE(complete);
+  EXPECT_TRUE(s->space->manhattan_points_valid(a, near, ManhattanOrder::kStraight, 3, count, &complete));
+  EXPECT_TRUE(complete);
+  EXPECT_FALSE(s->space->segment_points_valid(a, b, 0, 3) && s->space->segment_points_valid(a, b, 3, -1));
+}
+
 TEST(ApproachPlanner, LazyEdgesAreCheckedInFullBeforeAPathUsesThem) {
   // With the coarsest edge test (no interior point at connection time), colliding edges enter
   // the roadmap; the full-resolution check of the A* path's edges must catch them, and the

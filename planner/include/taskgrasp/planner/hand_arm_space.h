@@ -86,6 +86,14 @@ class HandArmSpace {
   /// With max_points >= 0, only the first max_points interior points of the bisection order
   /// (a coarse test: true means "not found in collision yet", not "valid").
   bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points = -1) const;
+  /// The interior points of segment_valid's bisection order with index in [first, last) only
+  /// (last < 0: to the end), so that a coarse test can be resumed; false at the first in
+  /// collision. `count` receives the segment's number of interior points.
+  bool segment_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int first, int last, int* count = nullptr) const;
+  /// The same for each segment of the Manhattan motion a -> b in `order` (its middle is not
+  /// checked); `complete` is set when [first, last) reached every point of both segments.
+  bool manhattan_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order, int first, int last,
+                              bool* complete = nullptr) const;
   /// Intermediate configuration of the Manhattan motion (equal to a for kStraight).
   Eigen::VectorXd manhattan_middle(const Eigen::VectorXd& a, const Eigen::VectorXd& b, ManhattanOrder order) const;
   /// The first valid order, or false. kStraight when the thumb base or the other hand joints
