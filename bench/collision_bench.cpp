@@ -64,11 +64,12 @@ void BM_Valid(benchmark::State& state, std::string task) {
   state.counters["free"] = static_cast<double>(free) / static_cast<double>(n);
 }
 
-/// The straight start-goal path's re-check, up to its first collision, per configuration checked.
+/// The re-check (check_path, default resolution) of a short arm motion from the start, on
+/// range(0) threads.
 void BM_CheckPathFree(benchmark::State& state, std::string task) {
   const ApproachSetup& s = setup_of(task);
-  // A free path: the start, then the start with the arm moved 0.02 (normalised) on every joint
-  // towards the goal, hand unchanged.
+  // The start, then the start with the arm moved 0.02 (normalised) on every joint towards the
+  // goal, hand unchanged (free on some scenes, colliding part way on others: see `ok`).
   Eigen::VectorXd a = s.space->to_unit(s.problem.start);
   const Eigen::VectorXd b = s.space->to_unit(s.problem.goal);
   Eigen::VectorXd m = a;
@@ -76,8 +77,10 @@ void BM_CheckPathFree(benchmark::State& state, std::string task) {
   const std::vector<Configuration> path{s.problem.start, s.space->from_unit(m)};
   long configurations = 0;
   bool ok = false;
+  PathCheckOptions o;
+  o.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    const PathCheck c = check_path(s.arm, s.hand, *s.model, path, path.front(), path.back());
+    const PathCheck c = check_path(s.arm, s.hand, *s.model, path, path.front(), path.back(), o);
     configurations = c.configurations;
     ok = c.ok;
   }
@@ -91,7 +94,12 @@ const char* kTasks[] = {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_s
 int reg = [] {
   for (const char* t : kTasks) {
     benchmark::RegisterBenchmark((std::string("valid/") + t).c_str(), BM_Valid, std::string(t))->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark((std::string("check_path/") + t).c_str(), BM_CheckPathFree, std::string(t))->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("check_path/") + t).c_str(), BM_CheckPathFree, std::string(t))
+        ->Arg(1)
+        ->Arg(2)
+        ->ArgName("threads")
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   return 0;
 }();

@@ -3,6 +3,7 @@
 # motion directions (PCA of posture CSVs), the planner of Algorithm 7.4 and the OMPL PRM /
 # RRTConnect baselines (OMPL), approach tasks (yaml-cpp for the plan block's start and goal).
 find_package(fcl 0.7 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(ompl REQUIRED)  # Debian's libompl-dev: /usr/share/ompl/cmake/omplConfig.cmake
 
 add_library(taskgrasp_planner
@@ -21,6 +22,6 @@ add_library(taskgrasp::planner ALIAS taskgrasp_planner)
 target_include_directories(taskgrasp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(taskgrasp_planner
   PUBLIC taskgrasp::compiler taskgrasp::grammar
-  PRIVATE taskgrasp::urdf taskgrasp::mesh fcl ${OMPL_LIBRARIES} yaml-cpp taskgrasp_warnings)
+  PRIVATE taskgrasp::urdf taskgrasp::mesh fcl ${OMPL_LIBRARIES} yaml-cpp Threads::Threads taskgrasp_warnings)
 target_include_directories(taskgrasp_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_definitions(taskgrasp_planner PRIVATE TASKGRASP_POSTURES_DIR="${PROJECT_SOURCE_DIR}/specs/postures")

@@ -3,10 +3,12 @@
 #include "taskgrasp/compiler/kinematics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace taskgrasp::planner {
 namespace {
@@ -67,6 +69,16 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
       }
     }
   }
+  // Every configuration to check, in path order: (segment, t). Interpolated in the model's
+  // order (JointVector), the same values as by name: a hand angle missing from a waypoint is 0,
+  // and followers are recomputed from their leaders.
+  struct Sample {
+    int segment;
+    double t;
+  };
+  std::vector<Sample> samples;
+  std::vector<JointVector> ends;
+  for (const auto& x : path) ends.push_back(model.joint_vector(x));
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const Configuration& a = path[i];
     const Configuration& b = path[i + 1];
@@ -74,28 +86,55 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     for (std::size_t k = 0; k < kArmJoints; ++k) steps = std::max(steps, std::abs(b.arm_rad[k] - a.arm_rad[k]) / options.arm_step_rad);
     for (const auto& n : names) steps = std::max(steps, std::abs(angle(b, n) - angle(a, n)) / options.hand_step_rad);
     const int count = std::max(1, static_cast<int>(std::ceil(steps)));
-    // Interpolated in the model's order (JointVector), the same values as by name: a hand angle
-    // missing from a waypoint is 0, and followers are recomputed from their leaders.
-    const JointVector va = model.joint_vector(a), vb = model.joint_vector(b);
+    for (int s = (i == 0 ? 0 : 1); s <= count; ++s) samples.push_back({static_cast<int>(i), static_cast<double>(s) / count});
+  }
+  const auto at = [&](const Sample& s) {
+    const JointVector& va = ends[static_cast<std::size_t>(s.segment)];
+    const JointVector& vb = ends[static_cast<std::size_t>(s.segment) + 1];
     JointVector x = va;
-    for (int s = (i == 0 ? 0 : 1); s <= count; ++s) {
-      const double t = static_cast<double>(s) / count;
-      for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = va.arm_rad[k] + t * (vb.arm_rad[k] - va.arm_rad[k]);
-      for (std::size_t k = 0; k < x.hand_rad.size(); ++k) x.hand_rad[k] = va.hand_rad[k] + t * (vb.hand_rad[k] - va.hand_rad[k]);
-      ++out.configurations;
-      if (model.in_collision(x)) {
-        Configuration named;
-        named.arm_rad = x.arm_rad;
-        for (std::size_t k = 0; k < x.hand_rad.size(); ++k) named.hand_rad[model.hand_angle_names()[k]] = x.hand_rad[k];
-        const auto pairs = model.colliding_pairs(named);
-        std::ostringstream m;
-        m << "segment " << i << " collides at t = " << t;
-        if (!pairs.empty()) m << " (" << pairs.front().first << " / " << pairs.front().second << ")";
-        out.problem = m.str();
-        out.failing_segment = static_cast<int>(i);
-        return out;
-      }
+    for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = va.arm_rad[k] + s.t * (vb.arm_rad[k] - va.arm_rad[k]);
+    for (std::size_t k = 0; k < x.hand_rad.size(); ++k) x.hand_rad[k] = va.hand_rad[k] + s.t * (vb.hand_rad[k] - va.hand_rad[k]);
+    return x;
+  };
+  // Blocks in path order, handed out one at a time; a thread stops once a collision is known
+  // before its next block. The first collision in path order is the answer.
+  constexpr std::size_t kBlock = 16;
+  const std::size_t n = samples.size();
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::atomic<std::size_t> next_block{0};
+  std::atomic<std::size_t> first_hit{n};
+  const auto work = [&] {
+    for (std::size_t blk; (blk = next_block.fetch_add(1)) < blocks;) {
+      const std::size_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
+      if (lo >= first_hit.load()) return;
+      for (std::size_t k = lo; k < hi && k < first_hit.load(); ++k)
+        if (model.in_collision(at(samples[k]))) {
+          for (std::size_t seen = first_hit.load(); k < seen && !first_hit.compare_exchange_weak(seen, k);) {
+          }
+          break;
+        }
     }
+  };
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, blocks)));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  const std::size_t hit = first_hit.load();
+  out.configurations = static_cast<long>(std::min(n, hit + 1));
+  if (hit < n) {
+    const JointVector x = at(samples[hit]);
+    Configuration named;
+    named.arm_rad = x.arm_rad;
+    for (std::size_t k = 0; k < x.hand_rad.size(); ++k) named.hand_rad[model.hand_angle_names()[k]] = x.hand_rad[k];
+    const auto pairs = model.colliding_pairs(named);
+    std::ostringstream m;
+    m << "segment " << samples[hit].segment << " collides at t = " << samples[hit].t;
+    if (!pairs.empty()) m << " (" << pairs.front().first << " / " << pairs.front().second << ")";
+    out.problem = m.str();
+    out.failing_segment = samples[hit].segment;
+    return out;
   }
   out.ok = true;
   return out;

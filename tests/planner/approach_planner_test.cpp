@@ -203,6 +203,40 @@ TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
   }
 }
 
+TEST(PathCheck, AnswerDoesNotDependOnTheThreads) {
+  // The straight start-goal motions of the scenes collide somewhere along them; one, two and
+  // eight threads report the same first collision, and agree on a free path too.
+  for (const char* task : {"can_in_box", "cans_on_shelf", "sphere"}) {
+    SCOPED_TRACE(task);
+    const auto s = setup(task);
+    const std::vector<Configuration> straight{s->problem.start, s->problem.goal};
+    PathCheckOptions o;
+    o.threads = 1;
+    const PathCheck one = check_path(s->arm, s->hand, *s->model, straight, s->problem.start, s->problem.goal, o);
+    ASSERT_FALSE(one.ok);
+    for (int threads : {2, 8}) {
+      o.threads = threads;
+      const PathCheck many = check_path(s->arm, s->hand, *s->model, straight, s->problem.start, s->problem.goal, o);
+      EXPECT_EQ(many.ok, one.ok);
+      EXPECT_EQ(many.problem, one.problem);
+      EXPECT_EQ(many.failing_segment, one.failing_segment);
+      EXPECT_EQ(many.configurations, one.configurations);
+    }
+  }
+  const auto s = setup("can_on_table");
+  PlannerParameters p = s->parameters;
+  const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  ASSERT_TRUE(r.solved);
+  PathCheckOptions o;
+  o.threads = 1;
+  const PathCheck one = check_path(s->arm, s->hand, *s->model, r.waypoints, s->problem.start, s->problem.goal, o);
+  o.threads = 2;
+  const PathCheck two = check_path(s->arm, s->hand, *s->model, r.waypoints, s->problem.start, s->problem.goal, o);
+  EXPECT_TRUE(one.ok);
+  EXPECT_TRUE(two.ok);
+  EXPECT_EQ(one.configurations, two.configurations);
+}
+
 TEST(ApproachPlanner, CanInBoxNeedsARoadmap) {
   // The straight motion collides here (the thumb passes the box's near wall), so the path
   // comes from sampled hypercubes: several seeds, each re-checked.

@@ -2,6 +2,10 @@
 // waypoints in joint space, finer than any planner's), the FCL model's in_collision at every
 // interpolated configuration, the joint limits of every waypoint, and the endpoints against
 // the requested start and goal. Shares no code with the planners' motion validators.
+//
+// The interpolated configurations are checked by up to `threads` threads, in blocks taken in
+// path order; the answer is the first configuration in collision in path order, whatever the
+// threads' timing, so it is the same for any thread count.
 #pragma once
 
 #include "taskgrasp/planner/arm_model.h"
@@ -18,12 +22,13 @@ struct PathCheckOptions {
   double hand_step_rad = 0.005;
   double endpoint_tolerance_rad = 1e-9;
   double limit_tolerance_rad = 1e-9;
+  int threads = 2;  ///< 1: this thread only; 0: std::thread::hardware_concurrency()
 };
 
 struct PathCheck {
   bool ok = false;
   std::string problem;      ///< first problem found
-  long configurations = 0;  ///< configurations checked for collision
+  long configurations = 0;  ///< configurations checked for collision (up to the first that collides)
   int failing_segment = -1; ///< index of the first segment in collision (from waypoint i to i+1)
 };
 
