@@ -3,7 +3,9 @@
 // PRM nodes, and the median collision checks. Planners: `pmd` (Algorithm 7.4 with the PMDs),
 // `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
 // edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
-// hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space, baselines.h).
+// hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
+// motions, baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan
+// motions: the thumb base moves alone, as the SA hand needs).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 //
 // Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc] [--tasks a,b]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m] [--tasks a,b]\n";
       return 2;
     }
   }
@@ -139,8 +141,9 @@ int main(int argc, char** argv) {
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
-          r = plan_baseline(*setup->space, setup->problem, pl == "prm" ? Baseline::kPrm : Baseline::kRrtConnect,
-                            static_cast<unsigned>(s), max_time);
+          const bool manhattan = pl == "prm-m" || pl == "rrtc-m";
+          r = plan_baseline(*setup->space, setup->problem, pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect,
+                            static_cast<unsigned>(s), max_time, true, 4.0, manhattan);
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
                                                    setup->problem.goal)
@@ -180,6 +183,8 @@ int main(int argc, char** argv) {
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
                   : pl == "prm"       ? "ompl-prm"
+                  : pl == "prm-m"     ? "ompl-prm-manh"
+                  : pl == "rrtc-m"    ? "ompl-rrtc-manh"
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),

@@ -33,12 +33,12 @@ class SeededSampler : public ob::RealVectorStateSampler {
 const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "ompl-rrtconnect"; }
 
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth, double check_factor) {
+                         double max_seconds, bool smooth, double check_factor, bool manhattan) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
   space.reset_checks();
-  auto si = space.space_information(false);
+  auto si = space.space_information(manhattan);
   std::uint_fast32_t counter = static_cast<std::uint_fast32_t>(seed) * 2654435761u;
   si->getStateSpace()->setStateSamplerAllocator([&counter](const ob::StateSpace* s) {
     return std::make_shared<SeededSampler>(s, ++counter);
@@ -79,8 +79,26 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     o.arm_step_rad = space.steps().arm_step_rad / check_factor;
     o.hand_step_rad = space.steps().hand_step_rad / check_factor;
     for (const og::PathGeometric* p : {&simplified, path}) {
+      std::vector<Eigen::VectorXd> us;
+      for (std::size_t i = 0; i < p->getStateCount(); ++i) us.push_back(state_vector(p->getState(static_cast<unsigned>(i)), space.dims()));
+      if (manhattan) {
+        // Each motion's corner: the order the validator found valid, found again (RRTConnect's
+        // goal tree checked its motions the other way round).
+        std::vector<Eigen::VectorXd> corners{us.front()};
+        bool ok = true;
+        for (std::size_t i = 0; i + 1 < us.size() && ok; ++i) {
+          ManhattanOrder order;
+          ok = space.manhattan_valid(us[i], us[i + 1], &order);
+          if (ok) space.append_manhattan(us[i], us[i + 1], order, corners);
+        }
+        if (!ok) {
+          res.reason = std::string(to_string(which)) + ": a motion of the path has no valid Manhattan order";
+          continue;
+        }
+        us = std::move(corners);
+      }
       std::vector<Configuration> w;
-      for (std::size_t i = 0; i < p->getStateCount(); ++i) w.push_back(space.from_unit(state_vector(p->getState(static_cast<unsigned>(i)), space.dims())));
+      for (const auto& u : us) w.push_back(space.from_unit(u));
       w.front() = problem.start;
       w.back() = problem.goal;
       const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, o);

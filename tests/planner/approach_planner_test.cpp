@@ -364,6 +364,11 @@ TEST(Baselines, RrtConnectAndPrmPathsAreValid) {
   expect_valid_path(*s, rrt, false);  // its straight segments move the thumb base with the fingers
   const PlanResult rrt2 = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);
   EXPECT_EQ(rrt.stats.samples, rrt2.stats.samples);  // RRTConnect is repeatable for a seed
+  // Under the Manhattan motions the thumb base moves alone on the returned path, corners
+  // included, and the path passes the re-check.
+  const PlanResult manhattan = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0, true, 4.0, true);
+  expect_valid_path(*s, manhattan);
+  EXPECT_GT(manhattan.waypoints.size(), rrt.waypoints.size());
   const PlanResult prm = plan_baseline(*s->space, s->problem, Baseline::kPrm, 1, 5.0);
   if (prm.solved) {
     PathCheckOptions o;

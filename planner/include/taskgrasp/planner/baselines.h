@@ -1,7 +1,14 @@
 // The "classical" baselines of thesis Table 7.2: OMPL's PRM and RRTConnect in the full
 // hand-arm space (6 + 13 dimensions, normalised as in hand_arm_space.h), with the same FCL
-// checker, the same straight-motion resolution as the PMD planner's edges (but no Manhattan
-// constraint on the thumb base), the same re-check, and seeded state samplers and simplifier.
+// checker, the same motion resolution as the PMD planner's edges, the same re-check, and
+// seeded state samplers and simplifier. Two kinds of motion:
+//  - straight (manhattan false): every joint at once. A relaxed problem: the SA hand's thumb
+//    base has no velocity control, so such a path, moving it with the other fingers, is not
+//    one the hand can follow.
+//  - Manhattan (manhattan true): the PMD planner's local planner (HandArmSpace::manhattan_valid,
+//    Alg. 7.3's M-LOCALPLAN) as OMPL's motion validator, so the thumb base moves alone, as on
+//    the PMD planner's paths and the thesis's classical planner's; the returned waypoints
+//    include each motion's corner.
 // RRTConnect is repeatable for a seed; PRM is not (OMPL 1.5.2 grows its roadmap in a
 // background thread, so its sample counts vary from run to run).
 #pragma once
@@ -16,6 +23,6 @@ const char* to_string(Baseline);
 /// Samples: state-validity checks by the planner; PRM nodes: roadmap vertices (RRTConnect: tree
 /// vertices of both trees).
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth = true, double check_factor = 4.0);
+                         double max_seconds, bool smooth = true, double check_factor = 4.0, bool manhattan = false);
 
 }  // namespace taskgrasp::planner
