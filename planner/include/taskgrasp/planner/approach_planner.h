@@ -43,7 +43,9 @@
 //    the posts while x_i's grew past it.
 //  - Beyond the thesis (PlannerParameters::lazy_edge_points, on by default): a new edge is
 //    tested at its first few bisection points only; FINDPATH tests the A* path's untested
-//    edges in full first, removing any that collides and searching again. Every candidate is
+//    edges in full first (all of them together, in rounds that double the points checked per
+//    segment, so that a colliding one is found early), removing any that collides and
+//    searching again. Every candidate is
 //    still tested when the sample is connected (coarsely), so the components are those of
 //    Alg. 7.4 but for the few edges the full test removes later (lazy_edges_rejected).
 //    Hand postures tried by SAMPLEHAND and thumb-range steps check only the finger pairs
