@@ -118,7 +118,7 @@ struct Body {
   std::vector<Part> parts;
 };
 
-/// Appends the geometry's convex solids to the body's parts; false (parts cleared) when the
+/// Appends the geometry's convex solids to the body's parts; false (nothing appended) when the
 /// geometry is not a union of convex solids, so that the body keeps to its mesh.
 bool add_parts(std::vector<Part>& parts, const GeometrySpec& g) {
   const auto solids = convex_solids(g);
