@@ -138,17 +138,23 @@ TEST(CollisionModel, ObstacleAtThePalm) {
   EXPECT_EQ(pairs[0], (BodyPair{"hand:palm", "obstacle:0"}));
 }
 
-TEST(CollisionModel, RobotBodyInsideASolidObstacle) {
-  // A box around the whole index distal and middle phalanges (home: index finger along world z
-  // at x 35.7..55.7, y 80.2..100.2): their surfaces never cross the box's, only the proximal
-  // phalanx crosses its bottom face. The point-in-solid test reports all three.
-  const GeometrySpec around = box_at({45.7, 90.16, 1716}, {60, 40, 120});
-  const CollisionModel model(tx90(), sah(), scene_with({around}), nullptr);
+/// At home, with `obstacle` around the index finger's distal and middle phalanges (crossing
+/// only the proximal one's surface): all three collide with it, the middle finger does not.
+void expect_index_tip_phalanges_inside(const GeometrySpec& obstacle) {
+  const CollisionModel model(tx90(), sah(), scene_with({obstacle}), nullptr);
   const auto pairs = model.colliding_pairs(Configuration{});
   EXPECT_TRUE(has_pair(pairs, "hand:index.proximal", "obstacle:0"));
   EXPECT_TRUE(has_pair(pairs, "hand:index.middle", "obstacle:0"));
   EXPECT_TRUE(has_pair(pairs, "hand:index.distal", "obstacle:0"));
   EXPECT_FALSE(has_pair(pairs, "hand:middle.distal", "obstacle:0"));
+}
+
+TEST(CollisionModel, RobotBodyInsideASolidObstacle) {
+  // A box around the whole index distal and middle phalanges (home: index finger along world z
+  // at x 35.7..55.7, y 80.2..100.2): their surfaces never cross the box's, only the proximal
+  // phalanx crosses its bottom face. The point-in-solid test reports all three.
+  const GeometrySpec around = box_at({45.7, 90.16, 1716}, {60, 40, 120});
+  expect_index_tip_phalanges_inside(around);
 }
 
 TEST(CollisionModel, RobotBodyInsideAConvexMeshObstacle) {
@@ -159,12 +165,7 @@ TEST(CollisionModel, RobotBodyInsideAConvexMeshObstacle) {
   mesh.shape = GeometrySpec::Shape::kMesh;
   mesh.mesh_path = source_path("tests/planner/data/box_60x40x120.off");
   mesh.pose.position_mm = {45.7, 90.16, 1716};
-  const CollisionModel model(tx90(), sah(), scene_with({mesh}), nullptr);
-  const auto pairs = model.colliding_pairs(Configuration{});
-  EXPECT_TRUE(has_pair(pairs, "hand:index.proximal", "obstacle:0"));
-  EXPECT_TRUE(has_pair(pairs, "hand:index.middle", "obstacle:0"));
-  EXPECT_TRUE(has_pair(pairs, "hand:index.distal", "obstacle:0"));
-  EXPECT_FALSE(has_pair(pairs, "hand:middle.distal", "obstacle:0"));
+  expect_index_tip_phalanges_inside(mesh);
 }
 
 TEST(CollisionModel, JointVectorChecksAsTheConfiguration) {
