@@ -9,7 +9,7 @@
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 //
 // Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
-// PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps); PLAN_BENCH_VERBOSE=1 prints each run.
+// PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
 // Not part of ctest: 100 seeds x 6 tasks x 3 planners takes a long time.
 #include "taskgrasp/compiler/urdf_import.h"
 #include "taskgrasp/grammar/loader.h"
@@ -64,6 +64,7 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     else if (k == "neighbours") p.neighbours = static_cast<int>(v);
     else if (k == "end_neighbours") p.end_neighbours = static_cast<int>(v);
     else if (k == "lazy_edge_points") p.lazy_edge_points = static_cast<int>(v);
+    else if (k == "smoothing_points") p.smoothing_points = static_cast<int>(v);
     else if (k == "max_cubes_log2") p.max_cubes_log2 = static_cast<int>(v);
     else if (k == "rho_a") p.rho_a = v;
     else if (k == "growth") p.growth = v;
@@ -142,8 +143,11 @@ int main(int argc, char** argv) {
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
           const bool manhattan = pl == "prm-m" || pl == "rrtc-m";
+          // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
+          PlannerParameters p = setup->parameters;
+          if (const char* v = std::getenv("PLAN_BENCH_SET")) set_parameters(p, v);
           r = plan_baseline(*setup->space, setup->problem, pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect,
-                            static_cast<unsigned>(s), max_time, true, 4.0, manhattan);
+                            static_cast<unsigned>(s), max_time, p.smooth, p.check_factor, manhattan, p.smoothing_points);
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
                                                    setup->problem.goal)
@@ -156,8 +160,9 @@ int main(int argc, char** argv) {
                        r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds,
                        r.stats.solution_seconds, r.stats.smoothing_seconds);
           for (const auto& [k, v] : r.stats.pmds_used) std::fprintf(stderr, " %d:%ld", k, v);
-          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld", r.stats.connection_attempts,
-                       r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected);
+          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld", r.stats.connection_attempts,
+                       r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected,
+                       r.stats.lazy_smoothing_rejected);
           std::fprintf(stderr, "\n");
         }
         times.push_back(r.stats.seconds);

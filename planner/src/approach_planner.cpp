@@ -405,6 +405,45 @@ class Planner {
     return true;
   }
 
+  /// The A* path `nodes` smoothed by OMPL's simplifier whose motions are checked at
+  /// `max_points` (as MotionMemo::max_points), with its Manhattan corners; empty when a motion
+  /// has no valid order or the result fails the re-check.
+  std::optional<std::vector<Configuration>> smoothed(const std::vector<int>& nodes, int max_points, PlanStats& st) {
+    const auto ts = Clock::now();
+    og::PathGeometric g(si_);
+    for (int v : nodes) {
+      ob::State* s = si_->allocState();
+      set_state(s, nodes_[v].u);
+      g.append(s);
+      si_->freeState(s);
+    }
+    memo_.valid.clear();
+    memo_.max_points = max_points;
+    SeededSimplifier simplifier(si_, p_.seed, 1u);
+    simplifier.reduceVertices(g);
+    simplifier.shortcutPath(g);
+    simplifier.reduceVertices(g);
+    memo_.max_points = -1;
+    std::vector<Eigen::VectorXd> vs;
+    for (std::size_t i = 0; i < g.getStateCount(); ++i) vs.push_back(state_vector(g.getState(static_cast<unsigned>(i)), space_.dims()));
+    vs.front() = nodes_[0].u;
+    vs.back() = nodes_[1].u;
+    std::vector<Eigen::VectorXd> smooth{vs.front()};
+    bool ok = true;
+    for (std::size_t i = 0; i + 1 < vs.size() && ok; ++i) {
+      // The simplifier checked each of its segments; their orders were recorded then.
+      ManhattanOrder order;
+      if (const ManhattanOrder* known = memo_.find(vs[i], vs[i + 1])) order = *known;
+      else ok = space_.manhattan_valid(vs[i], vs[i + 1], &order, max_points);
+      if (ok) space_.append_manhattan(vs[i], vs[i + 1], order, smooth);
+    }
+    st.smoothing_seconds += std::chrono::duration<double>(Clock::now() - ts).count();
+    if (!ok) return std::nullopt;
+    std::vector<Configuration> sp = to_configurations(smooth);
+    if (!recheck(sp).ok) return std::nullopt;
+    return sp;
+  }
+
   /// FINDPATH: A*, smoothing, re-check. Empty when a roadmap edge failed the full-resolution
   /// check or the re-check (it is then removed).
   std::optional<std::vector<Configuration>> find_path(PlanStats& st, Clock::time_point t0) {
@@ -432,36 +471,10 @@ class Planner {
     }
     std::vector<Configuration> path = to_configurations(raw);
     if (p_.smooth && nodes.size() > 2) {
-      const auto ts = Clock::now();
-      og::PathGeometric g(si_);
-      for (int v : nodes) {
-        ob::State* s = si_->allocState();
-        set_state(s, nodes_[v].u);
-        g.append(s);
-        si_->freeState(s);
-      }
-      memo_.valid.clear();
-      SeededSimplifier simplifier(si_, p_.seed, 1u);
-      simplifier.reduceVertices(g);
-      simplifier.shortcutPath(g);
-      simplifier.reduceVertices(g);
-      std::vector<Eigen::VectorXd> vs;
-      for (std::size_t i = 0; i < g.getStateCount(); ++i) vs.push_back(state_vector(g.getState(static_cast<unsigned>(i)), space_.dims()));
-      vs.front() = nodes_[0].u;
-      vs.back() = nodes_[1].u;
-      std::vector<Eigen::VectorXd> smooth{vs.front()};
-      bool ok = true;
-      for (std::size_t i = 0; i + 1 < vs.size() && ok; ++i) {
-        // The simplifier checked each of its segments; their orders were recorded then.
-        ManhattanOrder order;
-        if (const ManhattanOrder* known = memo_.find(vs[i], vs[i + 1])) order = *known;
-        else ok = space_.manhattan_valid(vs[i], vs[i + 1], &order);
-        if (ok) space_.append_manhattan(vs[i], vs[i + 1], order, smooth);
-      }
-      st.smoothing_seconds += std::chrono::duration<double>(Clock::now() - ts).count();
-      if (ok) {
-        std::vector<Configuration> sp = to_configurations(smooth);
-        if (recheck(sp).ok) return sp;
+      if (auto sp = smoothed(nodes, p_.smoothing_points, st)) return sp;
+      if (p_.smoothing_points >= 0) {
+        ++st.lazy_smoothing_rejected;
+        if (auto sp = smoothed(nodes, -1, st)) return sp;
       }
     }
     const PathCheck chk = recheck(path);

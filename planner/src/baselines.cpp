@@ -33,12 +33,14 @@ class SeededSampler : public ob::RealVectorStateSampler {
 const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "ompl-rrtconnect"; }
 
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth, double check_factor, bool manhattan) {
+                         double max_seconds, bool smooth, double check_factor, bool manhattan, int smoothing_points) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
   space.reset_checks();
-  auto si = space.space_information(manhattan);
+  MotionMemo memo;
+  memo.record = false;  // RRTConnect makes ~100k motions; the corners are found again below
+  auto si = space.space_information(manhattan, &memo);
   std::uint_fast32_t counter = static_cast<std::uint_fast32_t>(seed) * 2654435761u;
   si->getStateSpace()->setStateSamplerAllocator([&counter](const ob::StateSpace* s) {
     return std::make_shared<SeededSampler>(s, ++counter);
@@ -66,34 +68,25 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   } else {
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     res.stats.path_nodes = static_cast<int>(path->getStateCount());
-    const auto ts = std::chrono::steady_clock::now();
-    og::PathGeometric simplified(*path);
-    if (smooth) {
-      SeededSimplifier simplifier(si, seed, 7u);
-      simplifier.reduceVertices(simplified);
-      simplifier.shortcutPath(simplified);
-      simplifier.reduceVertices(simplified);
-    }
-    res.stats.smoothing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     PathCheckOptions o;
     o.arm_step_rad = space.steps().arm_step_rad / check_factor;
     o.hand_step_rad = space.steps().hand_step_rad / check_factor;
-    for (const og::PathGeometric* p : {&simplified, path}) {
+    // The path smoothed with motions checked at `points` (MotionMemo::max_points), with its
+    // corners, if it passes the re-check.
+    const auto attempt = [&](const og::PathGeometric& p, int points) {
       std::vector<Eigen::VectorXd> us;
-      for (std::size_t i = 0; i < p->getStateCount(); ++i) us.push_back(state_vector(p->getState(static_cast<unsigned>(i)), space.dims()));
+      for (std::size_t i = 0; i < p.getStateCount(); ++i) us.push_back(state_vector(p.getState(static_cast<unsigned>(i)), space.dims()));
       if (manhattan) {
         // Each motion's corner: the order the validator found valid, found again (RRTConnect's
         // goal tree checked its motions the other way round).
         std::vector<Eigen::VectorXd> corners{us.front()};
-        bool ok = true;
-        for (std::size_t i = 0; i + 1 < us.size() && ok; ++i) {
+        for (std::size_t i = 0; i + 1 < us.size(); ++i) {
           ManhattanOrder order;
-          ok = space.manhattan_valid(us[i], us[i + 1], &order);
-          if (ok) space.append_manhattan(us[i], us[i + 1], order, corners);
-        }
-        if (!ok) {
-          res.reason = std::string(to_string(which)) + ": a motion of the path has no valid Manhattan order";
-          continue;
+          if (!space.manhattan_valid(us[i], us[i + 1], &order, points)) {
+            res.reason = std::string(to_string(which)) + ": a motion of the path has no valid Manhattan order";
+            return false;
+          }
+          space.append_manhattan(us[i], us[i + 1], order, corners);
         }
         us = std::move(corners);
       }
@@ -102,13 +95,33 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
       w.front() = problem.start;
       w.back() = problem.goal;
       const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, o);
-      if (chk.ok) {
-        res.solved = true;
-        res.waypoints = std::move(w);
-        break;
+      if (!chk.ok) {
+        res.reason = std::string(to_string(which)) + ": the path fails the re-check: " + chk.problem;
+        return false;
       }
-      res.reason = std::string(to_string(which)) + ": the path fails the re-check: " + chk.problem;
+      res.solved = true;
+      res.waypoints = std::move(w);
+      return true;
+    };
+    const auto smoothed = [&](int points) {
+      const auto ts = std::chrono::steady_clock::now();
+      og::PathGeometric simplified(*path);
+      memo.max_points = points;
+      SeededSimplifier simplifier(si, seed, 7u);
+      simplifier.reduceVertices(simplified);
+      simplifier.shortcutPath(simplified);
+      simplifier.reduceVertices(simplified);
+      memo.max_points = -1;
+      res.stats.smoothing_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+      return simplified;
+    };
+    // Lazy smoothing as in the PMD planner (PlannerParameters::smoothing_points), then full
+    // smoothing, then the path as found.
+    if (smooth && !attempt(smoothed(smoothing_points), smoothing_points) && smoothing_points >= 0) {
+      ++res.stats.lazy_smoothing_rejected;
+      attempt(smoothed(-1), -1);
     }
+    if (!res.solved) attempt(*path, -1);
     if (res.solved) res.reason.clear();
   }
   res.stats.collision_checks = space.checks();

@@ -38,8 +38,10 @@ class Motion final : public ob::MotionValidator {
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const Eigen::VectorXd a = state_vector(s1, space_->dims()), b = state_vector(s2, space_->dims());
     ManhattanOrder order = ManhattanOrder::kStraight;
-    const bool ok = manhattan_ ? (space_->valid(b) && space_->manhattan_valid(a, b, &order)) : (space_->valid(b) && space_->segment_valid(a, b));
-    if (ok && manhattan_ && memo_) memo_->valid.push_back({a, b, order});
+    const int points = memo_ ? memo_->max_points : -1;
+    const bool ok = manhattan_ ? (space_->valid(b) && space_->manhattan_valid(a, b, &order, points))
+                               : (space_->valid(b) && space_->segment_valid(a, b, points));
+    if (ok && manhattan_ && memo_ && memo_->record) memo_->valid.push_back({a, b, order});
     if (ok) ++valid_;
     else ++invalid_;
     return ok;

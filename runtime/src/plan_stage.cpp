@@ -147,6 +147,7 @@ class PlanStage final : public Stage {
     st["path_nodes"] = r.stats.path_nodes;
     st["edges_rejected_on_recheck"] = r.stats.edges_rejected_on_recheck;
     st["lazy_edges_rejected"] = r.stats.lazy_edges_rejected;
+    st["lazy_smoothing_rejected"] = r.stats.lazy_smoothing_rejected;
     j["statistics"] = st;
     if (r.solved)
       j["check"] = {{"ok", check.ok},

@@ -348,6 +348,33 @@ TEST(ApproachPlanner, LazyEdgesAreCheckedInFullBeforeAPathUsesThem) {
   EXPECT_GT(rejected, 0);
 }
 
+TEST(ApproachPlanner, LazySmoothingFallsBackToFullSmoothingWhenItsPathCollides) {
+  // With the coarsest smoothing (no interior point of a shortcut checked), some smoothed paths
+  // collide; the re-check must catch them, the path is smoothed again in full, and every
+  // returned path passes the independent re-check. The baselines smooth the same way.
+  const auto s = setup("cans_on_shelf");
+  long rejected = 0, baseline_rejected = 0;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    PlannerParameters p = s->parameters;
+    p.seed = seed;
+    p.max_seconds = 120;
+    p.smoothing_points = 0;
+    const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, r);
+    rejected += r.stats.lazy_smoothing_rejected;
+    p.smoothing_points = -1;
+    const PlanResult full = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, full);
+    EXPECT_EQ(full.stats.lazy_smoothing_rejected, 0);
+    const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, seed, 120.0, true, 4.0, true, 0);
+    expect_valid_path(*s, rrt);
+    baseline_rejected += rrt.stats.lazy_smoothing_rejected;
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(baseline_rejected, 0);
+}
+
 TEST(ApproachPlanner, RejectsCollidingEndpoints) {
   const auto s = setup("can_on_table");
   ApproachProblem bad = s->problem;

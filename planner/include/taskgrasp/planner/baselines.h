@@ -21,8 +21,11 @@ enum class Baseline { kPrm, kRrtConnect };
 const char* to_string(Baseline);
 
 /// Samples: state-validity checks by the planner; PRM nodes: roadmap vertices (RRTConnect: tree
-/// vertices of both trees).
+/// vertices of both trees). The path is smoothed as the PMD planner's is: lazily first, at
+/// `smoothing_points` (PlannerParameters::smoothing_points), then in full if that fails the
+/// re-check, then not at all.
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth = true, double check_factor = 4.0, bool manhattan = false);
+                         double max_seconds, bool smooth = true, double check_factor = 4.0, bool manhattan = false,
+                         int smoothing_points = PlannerParameters{}.smoothing_points);
 
 }  // namespace taskgrasp::planner

@@ -41,13 +41,19 @@ struct StepOptions {
 enum class ManhattanOrder { kStraight, kFingersFirst, kThumbFirst };
 
 /// The Manhattan motions a motion validator found valid, with their orders, so that a path
-/// made of them (PathSimplifier's output) needs no second check to know its corners.
+/// made of them (PathSimplifier's output) needs no second check to know its corners; and the
+/// resolution the validator checks at.
 struct MotionMemo {
   struct Motion {
     Eigen::VectorXd a, b;
     ManhattanOrder order;
   };
   std::vector<Motion> valid;
+  /// Record valid motions in `valid` (off while a baseline plans: it makes ~100k motions).
+  bool record = true;
+  /// -1: every motion at full resolution. n >= 0: only the first n interior configurations of
+  /// each leg in bisection order (lazy smoothing, whose result the caller must re-check).
+  int max_points = -1;
   /// The order of a valid motion from exactly a to exactly b, if one was recorded.
   const ManhattanOrder* find(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
     for (auto it = valid.rbegin(); it != valid.rend(); ++it)
