@@ -65,6 +65,7 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     else if (k == "end_neighbours") p.end_neighbours = static_cast<int>(v);
     else if (k == "lazy_edge_points") p.lazy_edge_points = static_cast<int>(v);
     else if (k == "smoothing_points") p.smoothing_points = static_cast<int>(v);
+    else if (k == "segment_posture_first") p.segment_posture_first = v != 0.0;
     else if (k == "max_cubes_log2") p.max_cubes_log2 = static_cast<int>(v);
     else if (k == "rho_a") p.rho_a = v;
     else if (k == "growth") p.growth = v;
