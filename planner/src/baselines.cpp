@@ -71,8 +71,8 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     PathCheckOptions o;
     o.arm_step_rad = space.steps().arm_step_rad / check_factor;
     o.hand_step_rad = space.steps().hand_step_rad / check_factor;
-    // The path smoothed with motions checked at `points` (MotionMemo::max_points), with its
-    // corners, if it passes the re-check.
+    // Takes path p if it passes the re-check, with its corners (Manhattan motions) found by
+    // checking each motion at `points` (MotionMemo::max_points).
     const auto attempt = [&](const og::PathGeometric& p, int points) {
       std::vector<Eigen::VectorXd> us;
       for (std::size_t i = 0; i < p.getStateCount(); ++i) us.push_back(state_vector(p.getState(static_cast<unsigned>(i)), space.dims()));
