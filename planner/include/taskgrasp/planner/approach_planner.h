@@ -86,7 +86,9 @@ struct PlannerParameters {
   /// Initial rho_b, normalised (each joint's range is 1). Table 7.1 gives 0.001 in the thesis's
   /// units, where boxes that small waste ~20 iterations before they leave the segment.
   double rho_a = 0.04;
-  double rho_x_mm = 30.0;        ///< SPHERE: initial position half-size (30 mm beat 10 mm on sphere)
+  /// SPHERE: initial position half-size. 30 mm beat 10 mm on sphere; 60 mm beats 30 mm (seeds
+  /// 301-400, median checks 7418 -> 6245, 90 mm 6298; seeds 201-240: 6552 -> 5800).
+  double rho_x_mm = 60.0;
   double rho_x_max_mm = 250.0;   ///< SPHERE: its cap (rho_b is capped at 0.5, rho_alpha at pi)
   double rho_alpha_rad = 0.15;   ///< SPHERE: initial half-size of alpha
   double growth = 1.4;           ///< ADJUSTSIZE factor per iteration
