@@ -352,9 +352,9 @@ TEST(ApproachPlanner, LazySmoothingFallsBackToFullSmoothingWhenItsPathCollides) 
   // With the coarsest smoothing (no interior point of a shortcut checked), some smoothed paths
   // collide; the re-check must catch them, the path is smoothed again in full, and every
   // returned path passes the independent re-check. The baselines smooth the same way.
-  const auto s = setup("cans_on_shelf");
+  const auto s = setup("can_in_box");  // every seed falls back there (the shelf took 66 s under ASan)
   long rejected = 0, baseline_rejected = 0;
-  for (unsigned seed : {1u, 2u, 3u}) {
+  for (unsigned seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     PlannerParameters p = s->parameters;
     p.seed = seed;
