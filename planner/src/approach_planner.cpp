@@ -418,12 +418,7 @@ class Planner {
       si_->freeState(s);
     }
     memo_.valid.clear();
-    memo_.max_points = max_points;
-    SeededSimplifier simplifier(si_, p_.seed, 1u);
-    simplifier.reduceVertices(g);
-    simplifier.shortcutPath(g);
-    simplifier.reduceVertices(g);
-    memo_.max_points = -1;
+    SeededSimplifier(si_, p_.seed, 1u).smooth(g, memo_, max_points);
     std::vector<Eigen::VectorXd> vs;
     for (std::size_t i = 0; i < g.getStateCount(); ++i) vs.push_back(state_vector(g.getState(static_cast<unsigned>(i)), space_.dims()));
     vs.front() = nodes_[0].u;

@@ -106,12 +106,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     const auto smoothed = [&](int points) {
       const auto ts = std::chrono::steady_clock::now();
       og::PathGeometric simplified(*path);
-      memo.max_points = points;
-      SeededSimplifier simplifier(si, seed, 7u);
-      simplifier.reduceVertices(simplified);
-      simplifier.shortcutPath(simplified);
-      simplifier.reduceVertices(simplified);
-      memo.max_points = -1;
+      SeededSimplifier(si, seed, 7u).smooth(simplified, memo, points);
       res.stats.smoothing_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
       return simplified;
     };

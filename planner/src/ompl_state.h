@@ -4,6 +4,8 @@
 // OMPL baselines and HandArmSpace's validity checker and motion validator.
 #pragma once
 
+#include "taskgrasp/planner/hand_arm_space.h"
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -35,6 +37,16 @@ class SeededSimplifier : public ompl::geometric::PathSimplifier {
   SeededSimplifier(const ompl::base::SpaceInformationPtr& si, unsigned seed, std::uint_fast32_t salt)
       : ompl::geometric::PathSimplifier(si) {
     rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed) * 2654435761u + salt);
+  }
+  /// The smoothing every planner uses: reduceVertices, shortcutPath, reduceVertices, with the
+  /// space's motion validator checking each motion at `max_points` meanwhile (as
+  /// MotionMemo::max_points; `memo` is the validator's).
+  void smooth(ompl::geometric::PathGeometric& path, MotionMemo& memo, int max_points) {
+    memo.max_points = max_points;
+    reduceVertices(path);
+    shortcutPath(path);
+    reduceVertices(path);
+    memo.max_points = -1;
   }
 };
 

@@ -325,6 +325,23 @@ TEST(HandArmSpace, ResumedSegmentTestsAddUpToTheFullOne) {
   EXPECT_FALSE(s->space->segment_points_valid(a, b, 0, 3) && s->space->segment_points_valid(a, b, 3, -1));
 }
 
+/// A lazy check and its fallback, for one seed: plans with `knob` at 0 (the coarsest) and at
+/// -1 (full resolution); both paths must pass the independent re-check, and the full run must
+/// never fall back. Returns the coarse run's fallback count `counter`.
+long coarse_then_full(const ApproachSetup& s, unsigned seed, int PlannerParameters::*knob, long PlanStats::*counter) {
+  PlannerParameters p = s.parameters;
+  p.seed = seed;
+  p.max_seconds = 120;
+  p.*knob = 0;
+  const PlanResult coarse = plan_approach(*s.space, &*s.pmds, s.problem, p);
+  expect_valid_path(s, coarse);
+  p.*knob = -1;
+  const PlanResult full = plan_approach(*s.space, &*s.pmds, s.problem, p);
+  expect_valid_path(s, full);
+  EXPECT_EQ(full.stats.*counter, 0);
+  return coarse.stats.*counter;
+}
+
 TEST(ApproachPlanner, LazyEdgesAreCheckedInFullBeforeAPathUsesThem) {
   // With the coarsest edge test (no interior point at connection time), colliding edges enter
   // the roadmap; the full-resolution check of the A* path's edges must catch them, and the
@@ -333,17 +350,7 @@ TEST(ApproachPlanner, LazyEdgesAreCheckedInFullBeforeAPathUsesThem) {
   long rejected = 0;
   for (unsigned seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    PlannerParameters p = s->parameters;
-    p.seed = seed;
-    p.max_seconds = 120;
-    p.lazy_edge_points = 0;
-    const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
-    expect_valid_path(*s, r);
-    rejected += r.stats.lazy_edges_rejected;
-    p.lazy_edge_points = -1;
-    const PlanResult eager = plan_approach(*s->space, &*s->pmds, s->problem, p);
-    expect_valid_path(*s, eager);
-    EXPECT_EQ(eager.stats.lazy_edges_rejected, 0);
+    rejected += coarse_then_full(*s, seed, &PlannerParameters::lazy_edge_points, &PlanStats::lazy_edges_rejected);
   }
   EXPECT_GT(rejected, 0);
 }
@@ -356,17 +363,7 @@ TEST(ApproachPlanner, LazySmoothingFallsBackToFullSmoothingWhenItsPathCollides) 
   long rejected = 0, baseline_rejected = 0;
   for (unsigned seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    PlannerParameters p = s->parameters;
-    p.seed = seed;
-    p.max_seconds = 120;
-    p.smoothing_points = 0;
-    const PlanResult r = plan_approach(*s->space, &*s->pmds, s->problem, p);
-    expect_valid_path(*s, r);
-    rejected += r.stats.lazy_smoothing_rejected;
-    p.smoothing_points = -1;
-    const PlanResult full = plan_approach(*s->space, &*s->pmds, s->problem, p);
-    expect_valid_path(*s, full);
-    EXPECT_EQ(full.stats.lazy_smoothing_rejected, 0);
+    rejected += coarse_then_full(*s, seed, &PlannerParameters::smoothing_points, &PlanStats::lazy_smoothing_rejected);
     const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, seed, 120.0, true, 4.0, true, 0);
     expect_valid_path(*s, rrt);
     baseline_rejected += rrt.stats.lazy_smoothing_rejected;
