@@ -106,9 +106,10 @@ int main(int argc, char** argv) {
   options.urdf_importer = compiler::import_urdf_hand;
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
   // the time limit for failures. t_med/p25/p75: the whole plan, smoothing and re-check included.
-  // x_pmd: this planner's t_med over the pmd planner's, in the same run.
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "t_sol_med", "samples", "nodes", "checks", "path_pts", "x_pmd");
+  // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
+  // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "t_sol_med", "samples", "nodes", "checks", "path_pts", "x_pmd", "x_sol");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -174,17 +175,20 @@ int main(int argc, char** argv) {
         points.push_back(static_cast<double>(r.waypoints.size()));
       }
     }
-    const double pmd_median = [&] {
+    // The pmd planner's medians of t and t_sol, the denominators of x_pmd and x_sol.
+    const auto pmd_median = [&](auto member) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi)
-        if (planners[pi] == "pmd") return quantile(series[pi].times, 0.5);
+        if (planners[pi] == "pmd") return quantile(series[pi].*member, 0.5);
       return 0.0;
-    }();
+    };
+    const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
       const auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
-      char ratio[32] = "-";  // no pmd run to compare with
-      if (pmd_median > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_median);
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8s\n", task_name.c_str(),
+      char ratio[32] = "-", ratio_sol[32] = "-";  // no pmd run to compare with
+      if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
+      if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8s %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
@@ -194,7 +198,7 @@ int main(int argc, char** argv) {
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), ratio);
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), ratio, ratio_sol);
       std::fflush(stdout);
     }
   }
