@@ -78,6 +78,24 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
 
 }  // namespace
 
+/// Configurations a path's motions pass at the planner's resolution (each segment's number of
+/// steps: its largest joint motion over that joint's step). Steps are a norm of the motion,
+/// so the straight start-goal motion has the fewest of any path: a floor on the checks any
+/// planner spends to verify its path once at this resolution.
+double path_steps(const HandArmSpace& space, const std::vector<Configuration>& path) {
+  double total = 0.0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Eigen::VectorXd a = space.to_unit(path[k]), b = space.to_unit(path[k + 1]);
+    double steps = 0.0;
+    for (int i = 0; i < space.dims(); ++i) {
+      const double step = i < HandArmSpace::kArm ? space.steps().arm_step_rad : space.steps().hand_step_rad;
+      steps = std::max(steps, std::abs(b(i) - a(i)) * (space.hi(i) - space.lo(i)) / step);
+    }
+    total += std::ceil(steps);
+  }
+  return total;
+}
+
 int main(int argc, char** argv) {
   int seeds = 10, first_seed = 1;
   double max_time = 10.0;
@@ -108,8 +126,9 @@ int main(int argc, char** argv) {
   // the time limit for failures. t_med/p25/p75: the whole plan, smoothing and re-check included.
   // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "t_sol_med", "samples", "nodes", "checks", "path_pts", "x_pmd", "x_sol");
+  // steps: path_steps() of the returned path; the straight motion's is printed after each task.
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "t_sol_med", "samples", "nodes", "checks", "path_pts", "steps", "x_pmd", "x_sol");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -123,14 +142,14 @@ int main(int argc, char** argv) {
     // Seeds outer, planners inner: each seed's runs are side by side in time, so the machine's
     // load drifts affect every planner alike.
     struct Series {
-      std::vector<double> times, solution_times, samples, nodes, checks, points;
+      std::vector<double> times, solution_times, samples, nodes, checks, points, steps;
       int ok = 0;
     };
     std::vector<Series> series(planners.size());
     for (int s = first_seed; s < first_seed + seeds; ++s) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
-        auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
+        auto& [times, solution_times, samples, nodes, checks, points, steps, ok] = series[pi];
         PlanResult r;
         if (pl == "pmd" || pl == "nopmd" || pl == "pmd-eager") {
           PlannerParameters p = setup->parameters;
@@ -173,6 +192,7 @@ int main(int argc, char** argv) {
         nodes.push_back(static_cast<double>(r.stats.prm_nodes));
         checks.push_back(static_cast<double>(r.stats.collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
+        if (solved) steps.push_back(path_steps(*setup->space, r.waypoints));
       }
     }
     // The pmd planner's medians of t and t_sol, the denominators of x_pmd and x_sol.
@@ -184,11 +204,11 @@ int main(int argc, char** argv) {
     const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
-      const auto& [times, solution_times, samples, nodes, checks, points, ok] = series[pi];
+      const auto& [times, solution_times, samples, nodes, checks, points, steps, ok] = series[pi];
       char ratio[32] = "-", ratio_sol[32] = "-";  // no pmd run to compare with
       if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
       if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %8s %8s\n", task_name.c_str(),
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
@@ -198,9 +218,11 @@ int main(int argc, char** argv) {
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), ratio, ratio_sol);
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol);
       std::fflush(stdout);
     }
+    std::printf("# %s: the straight start-goal motion passes %.0f configurations at the planner's resolution\n", task_name.c_str(),
+                path_steps(*setup->space, {setup->problem.start, setup->problem.goal}));
   }
   return 0;
 }
