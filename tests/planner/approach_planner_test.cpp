@@ -121,7 +121,8 @@ TEST(WristConstraint, FramePointsAtTheTargetAndAlphaRoundTrips) {
 }
 
 TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
-  for (const char* t : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
+  for (const char* t : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere", "t_shape_cell_1",
+                        "t_shape_cell_2", "t_shape_cell_3"}) {
     const auto s = setup(t);
     EXPECT_EQ(s->goal_source, "palm pose") << t;
     EXPECT_FALSE(s->model->in_collision(s->problem.start)) << t;
@@ -272,10 +273,12 @@ TEST(ApproachPlanner, SphereStrategyFindsValidPaths) {
 }
 
 TEST(ApproachPlanner, EveryShippedTaskIsSolvedOnSeveralSeeds) {
-  // The six approach tasks with their own parameters (the benchmark runs 100 seeds each); the
-  // cluttered ones (shelf, sphere) need the component connection and expansion of
-  // approach_planner.h. A generous time limit: sanitizer builds run ~10x slower.
-  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
+  // The six approach tasks and the narrow-passage variants, with their own parameters (the
+  // benchmark runs 100 seeds each); the cluttered ones (shelf, sphere) need the component
+  // connection and expansion of approach_planner.h. A generous time limit: sanitizer builds
+  // run ~10x slower.
+  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere", "t_shape_cell_1",
+                           "t_shape_cell_2", "t_shape_cell_3"}) {
     const auto s = setup(task);
     for (unsigned seed : {1u, 2u}) {
       SCOPED_TRACE(std::string(task) + " seed " + std::to_string(seed));

@@ -33,6 +33,7 @@ const SceneCase kScenes[] = {
     {"specs/scenes/cans_on_shelf.yaml", "specs/objects/can.yaml"},
     {"specs/scenes/t_shape.yaml", "specs/objects/t_shape.yaml"},
     {"specs/scenes/sphere.yaml", "specs/objects/can.yaml"},
+    {"specs/scenes/t_shape_cell.yaml", "specs/objects/t_shape.yaml"},
 };
 
 struct Box {

@@ -1,0 +1,36 @@
+# Approach task (thesis ch.7, issue 4): the narrow-passage variant of problem 4 (specs/scenes/
+# t_shape_cell.yaml), pre-grasp 2 of 3. Not one of the six benchmark tasks; run it with
+# `./tg plan-bench --tasks t_shape_cell_1,t_shape_cell_2,t_shape_cell_3`.
+#
+# The three tasks are every pre-grasp of one sweep that passes three tests. The sweep poses the
+# palm as tests/planner/scene_test.cpp does: grasping face (+x) towards a point of the object
+# ((0, 0, 100) and (0, 0, 180) of its frame), from elevations 0-60 deg by 15, azimuths +-40 deg
+# by 10 about the base's line of sight, the palm point (s, 0, 100) on that line for s = 80-160
+# mm, roll by 45 deg; hand open (fingers at their PIP lower limit, thumb base 0). The tests:
+#  - the goal is collision-free on the arm's IK branch 0 (shoulder, elbow and wrist not flipped);
+#  - the start, made as cans_on_shelf.yaml's (the same palm pose 400 mm back along the palm's
+#    -x, on the same branch, hand nearly open), is collision-free;
+#  - the straight start-goal motion collides.
+# Of the 6 poses with a free goal and start on branch 0, these 3 pass the last test, in sweep
+# order. This one moves the palm 45 deg downwards, turned 10 deg right of the base's line of sight, towards
+# the crossbar's point (0, 0, 180).
+# The contact below only makes this a valid task for the compiler; the plan stage ignores it.
+kind: task
+name: approach.t_shape_cell_2
+description: "Reach a pre-grasp of the T-shaped object at the mouth of a narrow cell (variant of thesis Fig. 7.6, problem 4), pre-grasp 2 of 3"
+hand: hands/sah.yaml
+object: objects/t_shape.yaml
+contacts:
+  - {hand: thumb.tip, object: stem.front}
+stages:
+  plan:
+    strategy: linear
+    seed: 1
+    max_time: 10
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
+    start: {arm: [37.218, -16.725, 96.293, -121.746, 94.926, 110.216], hand: {thumb.base: 20, index.pip: 10, middle.pip: 10, ring.pip: 10, thumb.pip: 10}}
+    goal:
+      hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}
+      palm: {position: [-148.38, 97.9649, 243.137], rpy: [-135, 135, 170]}
+arm: arms/tx90.yaml
+scene: scenes/t_shape_cell.yaml
