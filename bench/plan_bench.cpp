@@ -76,25 +76,16 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
   }
 }
 
-}  // namespace
-
-/// Configurations a path's motions pass at the planner's resolution (each segment's number of
-/// steps: its largest joint motion over that joint's step). Steps are a norm of the motion,
-/// so the straight start-goal motion has the fewest of any path: a floor on the checks any
-/// planner spends to verify its path once at this resolution.
+/// Configurations a path's motions pass at the planner's resolution (HandArmSpace::
+/// steps_between, rounded up per segment). No path has fewer than the straight start-goal
+/// motion: a floor on the checks any planner spends to verify its path once.
 double path_steps(const HandArmSpace& space, const std::vector<Configuration>& path) {
   double total = 0.0;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    const Eigen::VectorXd a = space.to_unit(path[k]), b = space.to_unit(path[k + 1]);
-    double steps = 0.0;
-    for (int i = 0; i < space.dims(); ++i) {
-      const double step = i < HandArmSpace::kArm ? space.steps().arm_step_rad : space.steps().hand_step_rad;
-      steps = std::max(steps, std::abs(b(i) - a(i)) * (space.hi(i) - space.lo(i)) / step);
-    }
-    total += std::ceil(steps);
-  }
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) total += std::ceil(space.steps_between(space.to_unit(path[k]), space.to_unit(path[k + 1])));
   return total;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 10, first_seed = 1;

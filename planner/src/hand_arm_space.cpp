@@ -154,13 +154,17 @@ bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd
   return segment_points_valid(a, b, 0, max_points);
 }
 
-bool HandArmSpace::segment_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int first, int last, int* count) const {
+double HandArmSpace::steps_between(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
   double steps = 0.0;
   for (int i = 0; i < dims(); ++i) {
     const double step = i < kArm ? steps_.arm_step_rad : steps_.hand_step_rad;
     steps = std::max(steps, std::abs(b(i) - a(i)) * (hi(i) - lo(i)) / step);
   }
-  const int n = static_cast<int>(std::ceil(steps));
+  return steps;
+}
+
+bool HandArmSpace::segment_points_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int first, int last, int* count) const {
+  const int n = static_cast<int>(std::ceil(steps_between(a, b)));
   if (count) *count = std::max(0, n - 1);
   if (n <= 1) return true;  // endpoints are checked by the caller
   // Interior points i/n, i = 1..n-1, in bisection order; the index-th point of that order is

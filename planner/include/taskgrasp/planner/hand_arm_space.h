@@ -89,6 +89,10 @@ class HandArmSpace {
   /// valid(u) for a u whose arm part is known free (arm_valid): the finger pairs only
   /// (CollisionModel::finger_collision). Counted as a check.
   bool hand_valid(const Eigen::VectorXd& u) const;
+  /// Steps of the straight motion a -> b at this space's resolution: its largest joint motion
+  /// over that joint's step (StepOptions). A norm of b - a, so no path from a to b has fewer in
+  /// all; segment_valid checks the ceiling of this minus one interior configurations.
+  double steps_between(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   /// With max_points >= 0, only the first max_points interior points of the bisection order
   /// (a coarse test: true means "not found in collision yet", not "valid").
   bool segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points = -1) const;
