@@ -9,6 +9,19 @@
 # z = 500); the object specs/objects/t_shape.yaml at (720, 0), at the mouth of a cell open
 # towards the arm: 10 mm walls, 320 mm wide inside (y -160..160), 300 mm tall (z 501..801),
 # x 660..900, with a roof and a back wall. World frame as in can_on_table.yaml.
+#
+# The three tasks are every pre-grasp of one sweep that passes three tests. The sweep poses the
+# palm as tests/planner/scene_test.cpp does: grasping face (+x) towards a point of the object
+# ((0, 0, 100) and (0, 0, 180) of its frame), from elevations 0-60 deg by 15, azimuths +-40 deg
+# by 10 about the base's line of sight, the palm point (s, 0, 100) on that line for s = 80 to
+# 160 mm by 20, roll by 45 deg; hand open (fingers at their PIP lower limit, thumb base 0). The
+# tests:
+#  - the goal is collision-free on the arm's IK branch 0 (shoulder, elbow and wrist not flipped);
+#  - the start, made as cans_on_shelf.yaml's (the same palm pose 400 mm back along the palm's
+#    -x, on the same branch, hand nearly open), is collision-free;
+#  - the straight start-goal motion collides.
+# Of the 6 poses with a free goal and start on branch 0, these 3 pass the last test, in sweep
+# order.
 kind: scene
 name: t_shape_cell
 description: "The T-shaped object at the mouth of a narrow cell (a narrow-passage variant of thesis Fig. 7.6, problem 4). Object: objects/t_shape.yaml."

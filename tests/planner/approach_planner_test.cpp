@@ -120,9 +120,12 @@ TEST(WristConstraint, FramePointsAtTheTargetAndAlphaRoundTrips) {
   EXPECT_NEAR(wrist_constraint_alpha(palm, p, ref), 0.0, 1e-12);
 }
 
+/// The shipped approach tasks: the benchmark's six, then the narrow-passage variants.
+const char* const kApproachTasks[] = {"can_on_table", "cans_on_desk", "can_in_box",     "cans_on_shelf", "t_shape",
+                                      "sphere",       "t_shape_cell_1", "t_shape_cell_2", "t_shape_cell_3"};
+
 TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
-  for (const char* t : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere", "t_shape_cell_1",
-                        "t_shape_cell_2", "t_shape_cell_3"}) {
+  for (const char* t : kApproachTasks) {
     const auto s = setup(t);
     EXPECT_EQ(s->goal_source, "palm pose") << t;
     EXPECT_FALSE(s->model->in_collision(s->problem.start)) << t;
@@ -277,8 +280,7 @@ TEST(ApproachPlanner, EveryShippedTaskIsSolvedOnSeveralSeeds) {
   // benchmark runs 100 seeds each); the cluttered ones (shelf, sphere) need the component
   // connection and expansion of approach_planner.h. A generous time limit: sanitizer builds
   // run ~10x slower.
-  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere", "t_shape_cell_1",
-                           "t_shape_cell_2", "t_shape_cell_3"}) {
+  for (const char* task : kApproachTasks) {
     const auto s = setup(task);
     for (unsigned seed : {1u, 2u}) {
       SCOPED_TRACE(std::string(task) + " seed " + std::to_string(seed));

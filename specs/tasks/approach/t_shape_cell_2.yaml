@@ -2,19 +2,9 @@
 # t_shape_cell.yaml), pre-grasp 2 of 3. Not one of the six benchmark tasks; run it with
 # `./tg plan-bench --tasks t_shape_cell_1,t_shape_cell_2,t_shape_cell_3`.
 #
-# The three tasks are every pre-grasp of one sweep that passes three tests. The sweep poses the
-# palm as tests/planner/scene_test.cpp does: grasping face (+x) towards a point of the object
-# ((0, 0, 100) and (0, 0, 180) of its frame), from elevations 0-60 deg by 15, azimuths +-40 deg
-# by 10 about the base's line of sight, the palm point (s, 0, 100) on that line for s = 80 to
-# 160 mm by 20, roll by 45 deg; hand open (fingers at their PIP lower limit, thumb base 0). The
-# tests:
-#  - the goal is collision-free on the arm's IK branch 0 (shoulder, elbow and wrist not flipped);
-#  - the start, made as cans_on_shelf.yaml's (the same palm pose 400 mm back along the palm's
-#    -x, on the same branch, hand nearly open), is collision-free;
-#  - the straight start-goal motion collides.
-# Of the 6 poses with a free goal and start on branch 0, these 3 pass the last test, in sweep
-# order. This one moves the palm 45 deg downwards, turned 10 deg right of the base's line of sight, towards
-# the crossbar's point (0, 0, 180).
+# How the three pre-grasps were found: specs/scenes/t_shape_cell.yaml. This one moves the palm
+# 45 deg downwards, turned 10 deg right of the base's line of sight, towards the crossbar's
+# point (0, 0, 180).
 # The contact below only makes this a valid task for the compiler; the plan stage ignores it.
 kind: task
 name: approach.t_shape_cell_2
