@@ -594,7 +594,8 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
   if (key == "sigma" || key == "rho_a" || key == "atlas_radius" || key == "epsilon") positive(read_number(v, key));
   else if (key == "max_time") positive(read_number(v, key));
   else if (key == "max_boxes" || key == "threads" || key == "neighbours" || key == "samples" || key == "n_a" ||
-           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts")
+           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts" ||
+           key == "instances")
     positive(read_int(v, key));
   else if (key == "seed") {
     if (read_int(v, key) < 0) throw SpecError(v.where, "seed must not be negative");

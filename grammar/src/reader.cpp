@@ -167,7 +167,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table()
       {"stage.comply", {"stiffness_joint", "stiffness_contact", "friction", "torque_min", "torque_max",
                         "configuration", "max_time"}},
       {"stage.plan", {"rho_a", "neighbours", "samples", "n_a", "n_h", "strategy", "seed", "max_time", "pmds",
-                      "postures", "start", "goal"}},
+                      "instances", "postures", "start", "goal"}},
   };
   return table;
 }

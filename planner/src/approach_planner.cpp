@@ -14,11 +14,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 #include <queue>
 #include <random>
+#include <thread>
 
 namespace taskgrasp::planner {
 namespace {
@@ -55,17 +59,81 @@ double van_der_corput(unsigned long i) {
   return r;
 }
 
+/// The portfolio of PlannerParameters::instances: instances run side by side, each on its own
+/// seed, and the answer is the one that solved after the fewest samples c (ties: the lowest
+/// index). An instance's run depends on its seed alone; the race only pauses or stops it, at the
+/// start of a sample, and only when another instance has joined x_i and x_f after no more samples
+/// than it has drawn so far (so that it could no longer win): paused while that instance checks
+/// its path, stopped once the path is returned. Which instance wins is therefore the same
+/// whatever the threads' timing, and so is its path.
+class Race {
+ public:
+  explicit Race(int instances) : claim_(static_cast<std::size_t>(instances), kNone), done_(static_cast<std::size_t>(instances), 0) {}
+
+  /// Instance k joined x_i and x_f after c samples and checks the path.
+  void claim(int k, long c) {
+    std::lock_guard lock(m_);
+    claim_[static_cast<std::size_t>(k)] = c;
+  }
+  /// The path failed its checks; instance k searches on.
+  void withdraw(int k) {
+    {
+      std::lock_guard lock(m_);
+      claim_[static_cast<std::size_t>(k)] = kNone;
+    }
+    cv_.notify_all();
+  }
+  /// Instance k returns its path.
+  void finish(int k) {
+    {
+      std::lock_guard lock(m_);
+      done_[static_cast<std::size_t>(k)] = 1;
+    }
+    cv_.notify_all();
+  }
+  /// Instance k, with c samples drawn (so it can only win with c or more): false once another
+  /// instance j has returned a path found after c_j samples, (c_j, j) < (c, k); waits while one
+  /// is checking such a path (until the deadline, when the caller's time limit takes over).
+  bool may_continue(int k, long c, Clock::time_point deadline) {
+    std::unique_lock lock(m_);
+    for (;;) {
+      bool pending = false;
+      for (std::size_t j = 0; j < claim_.size(); ++j) {
+        const int jj = static_cast<int>(j);
+        if (jj == k || claim_[j] > c || (claim_[j] == c && jj > k)) continue;
+        if (done_[j]) return false;
+        pending = true;
+      }
+      if (!pending || cv_.wait_until(lock, deadline) == std::cv_status::timeout) return true;
+    }
+  }
+  /// The claim of instance k (its samples when it returned a path), kNone if it did not.
+  long samples_of(int k) const {
+    std::lock_guard lock(m_);
+    return done_[static_cast<std::size_t>(k)] ? claim_[static_cast<std::size_t>(k)] : kNone;
+  }
+
+  static constexpr long kNone = std::numeric_limits<long>::max();
+
+ private:
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<long> claim_;
+  std::vector<char> done_;
+};
+
 class Planner {
  public:
-  Planner(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem, const PlannerParameters& p)
-      : space_(space), pmds_(pmds), problem_(problem), p_(p), rng_(p.seed), ik_(space.arm()) {
+  Planner(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem, const PlannerParameters& p,
+          Race* race = nullptr, int index = 0)
+      : space_(space), pmds_(pmds), problem_(problem), p_(p), rng_(p.seed), ik_(space.arm()), race_(race), index_(index) {
     nn_.setDistanceFunction([this](const int& a, const int& b) { return (nodes_[a].u - nodes_[b].u).norm(); });
   }
 
-  PlanResult run() {
-    const auto t0 = Clock::now();
+  PlanResult run(Clock::time_point t0 = Clock::now()) {
     space_.reset_checks();
     PlanResult res = search(t0);
+    res.stats.draws = c_;
     res.stats.collision_checks = space_.checks();
     res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     res.stats.prm_nodes = static_cast<long>(nodes_.size());
@@ -291,6 +359,7 @@ class Planner {
       return a.dist != b.dist ? a.dist < b.dist : a.node < b.node;
     });
     for (const Candidate& c : cand) {
+      if (beaten()) return;
       if (!c.forced && c.dist > threshold) continue;
       if (find(c.node) == find(id)) continue;
       ++stats_->connection_attempts;
@@ -533,14 +602,20 @@ class Planner {
     std::vector<double> D{0.0, 1.0};
     for (unsigned long i = 1; i < (1ul << p_.max_cubes_log2); ++i) D.push_back(van_der_corput(i));
 
+    long& c = c_;
+    deadline_ = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(p_.max_seconds));
     const auto try_finish = [&]() -> bool {
+      if (find(0) != find(1)) return false;
+      if (race_) race_->claim(index_, c);
       while (find(0) == find(1)) {
         if (auto path = find_path(st, t0)) {
           res.waypoints = std::move(*path);
           res.solved = true;
+          if (race_) race_->finish(index_);
           return true;
         }
       }
+      if (race_) race_->withdraw(index_);
       return false;
     };
     // The direct motion first.
@@ -550,7 +625,6 @@ class Planner {
       if (try_finish()) return res;
     }
 
-    long c = 2;
     double di = 0.0, df = 1.0;
     bool overlap = false;
     unsigned long visit = 0;
@@ -590,6 +664,10 @@ class Planner {
       }
       for (double d : pass) {
         if (c >= p_.samples) break;
+        if (beaten()) {
+          res.reason = kBeaten;
+          return res;
+        }
         if (elapsed(t0) > p_.max_seconds) {
           res.reason = "time limit reached (d_i = " + std::to_string(di) + ", d_f = " + std::to_string(df) + ")";
           return res;
@@ -642,6 +720,10 @@ class Planner {
         const int id = add_node(n);
         st.pmds_used[used]++;
         connect(id, threshold);
+        if (beaten_) {
+          res.reason = kBeaten;
+          return res;
+        }
         if (try_finish()) return res;
         update_sequence();
       }
@@ -673,9 +755,30 @@ class Planner {
   std::vector<std::vector<int>> adjacency_;
   std::vector<int> parent_;
   ompl::NearestNeighborsGNAT<int> nn_;
+  Race* race_ = nullptr;
+  int index_ = 0;
+  long c_ = 2;  ///< c of Alg. 7.4: samples drawn, failed ones included
+  bool beaten_ = false;
+  Clock::time_point deadline_;
+  static constexpr const char* kBeaten = "stopped: another instance found a path after fewer samples";
+
+  /// In a portfolio: has another instance won (Race::may_continue)? Waits while one checks a
+  /// path that would.
+  bool beaten() {
+    if (race_ && !beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
+    return beaten_;
+  }
 };
 
 }  // namespace
+
+unsigned instance_seed(unsigned seed, int k) {
+  if (k == 0) return seed;
+  std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32) + static_cast<std::uint64_t>(k) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return static_cast<unsigned>(z ^ (z >> 31));
+}
 
 Eigen::Isometry3d wrist_constraint_frame(const Eigen::Vector3d& origin, double alpha, const Eigen::Vector3d& point,
                                          const Eigen::Matrix3d& reference) {
@@ -707,8 +810,52 @@ double wrist_constraint_alpha(const Eigen::Isometry3d& palm, const Eigen::Vector
 PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
                          const PlannerParameters& parameters) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  Planner planner(space, pmds, problem, parameters);
-  return planner.run();
+  const int n = std::max(1, parameters.instances);
+  if (n == 1) {
+    Planner planner(space, pmds, problem, parameters);
+    PlanResult r = planner.run();
+    r.stats.instances = 1;
+    r.stats.all_samples = r.stats.samples;
+    r.stats.all_collision_checks = r.stats.collision_checks;
+    return r;
+  }
+  const auto t0 = Clock::now();
+  Race race(n);
+  std::vector<PlanResult> results(static_cast<std::size_t>(n));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  const auto instance = [&](int k) {
+    try {
+      const HandArmSpace own = space;  // its own check counter
+      PlannerParameters p = parameters;
+      p.seed = instance_seed(parameters.seed, k);
+      Planner planner(own, pmds, problem, p, &race, k);
+      results[static_cast<std::size_t>(k)] = planner.run(t0);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+      race.finish(k);  // a claim it left must not hold the others
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int k = 1; k < n; ++k) threads.emplace_back(instance, k);
+  instance(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  int best = -1;
+  for (int k = 0; k < n; ++k)
+    if (results[static_cast<std::size_t>(k)].solved && (best < 0 || race.samples_of(k) < race.samples_of(best))) best = k;
+  long all_samples = 0, all_checks = 0;
+  for (const auto& r : results) {
+    all_samples += r.stats.samples;
+    all_checks += r.stats.collision_checks;
+  }
+  PlanResult out = std::move(results[static_cast<std::size_t>(best < 0 ? 0 : best)]);
+  out.stats.instances = n;
+  out.stats.winner = best < 0 ? 0 : best;
+  out.stats.all_samples = all_samples;
+  out.stats.all_collision_checks = all_checks;
+  out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace taskgrasp::planner

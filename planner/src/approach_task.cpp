@@ -117,6 +117,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   p.n_h = static_cast<int>(num("n_h", p.n_h));
   p.pmds = static_cast<int>(num("pmds", p.pmds));
   p.seed = static_cast<unsigned>(num("seed", p.seed));
+  p.instances = static_cast<int>(num("instances", p.instances));
   p.max_seconds = num("max_time", p.max_seconds);
   p.strategy = param(plan, "strategy") == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
 

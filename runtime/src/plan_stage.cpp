@@ -125,6 +125,9 @@ class PlanStage final : public Stage {
     }
     j["points"] = points;
     json st;
+    st["instances"] = r.stats.instances;  // the portfolio; the counts below are its winner's
+    st["winner"] = r.stats.winner;
+    st["draws"] = r.stats.draws;
     st["samples"] = r.stats.samples;
     st["prm_nodes"] = r.stats.prm_nodes;
     st["prm_edges"] = r.stats.prm_edges;

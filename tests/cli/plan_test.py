@@ -52,6 +52,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for k in ("samples", "prm_nodes", "pmds_used", "collision_checks", "seconds"):
         check(k in st, f"statistics has {k}")
     check(st["prm_nodes"] > 2, "a roadmap was built (the straight motion collides)")
+    check(st["instances"] == 2 and st["winner"] in (0, 1), "a portfolio of two instances by default")
     check(j["check"]["ok"], "re-check recorded")
     # Deterministic for a seed.
     r2 = plan("specs/tasks/approach/can_in_box.yaml", tmp / "b")

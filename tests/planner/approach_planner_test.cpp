@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
 
 namespace {
 
@@ -205,6 +206,57 @@ TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
     EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad);
     EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad);
   }
+}
+
+void expect_same_path(const PlanResult& a, const PlanResult& b) {
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad) << "waypoint " << i;
+    EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad) << "waypoint " << i;
+  }
+}
+
+TEST(ApproachPlanner, PortfolioReturnsItsBestInstanceAsThatInstanceAloneWould) {
+  // PlannerParameters::instances: the answer is the path of the instance that found one after
+  // the fewest draws (ties: the lower index), exactly as that instance finds it alone, whatever
+  // the threads' timing. Close races: the two instances alone draw 58 / 50 (shelf, seed 27),
+  // 62 / 72 (shelf, 23), 21 / 21 (box, 16: a tie, instance 0 wins), 18 / 17 (box, 12) and 7 / 8
+  // (box, 4).
+  std::set<int> winners;
+  for (const auto& [task, seed] : std::vector<std::pair<std::string, unsigned>>{
+           {"cans_on_shelf", 27}, {"cans_on_shelf", 23}, {"can_in_box", 16}, {"can_in_box", 12}, {"can_in_box", 4}}) {
+    SCOPED_TRACE(task + " seed " + std::to_string(seed));
+    const auto s = setup(task);
+    PlannerParameters p = s->parameters;
+    p.seed = seed;
+    p.instances = 2;
+    const PlanResult both = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, both);
+    ASSERT_EQ(both.stats.instances, 2);
+    winners.insert(both.stats.winner);
+    std::vector<PlanResult> alone;
+    for (int k = 0; k < 2; ++k) {
+      PlannerParameters q = p;
+      q.instances = 1;
+      q.seed = instance_seed(seed, k);
+      alone.push_back(plan_approach(*s->space, &*s->pmds, s->problem, q));
+    }
+    EXPECT_EQ(instance_seed(seed, 0), seed);
+    const PlanResult& w = alone[static_cast<std::size_t>(both.stats.winner)];
+    const PlanResult& other = alone[static_cast<std::size_t>(1 - both.stats.winner)];
+    ASSERT_TRUE(w.solved) << "seed " << seed;
+    EXPECT_EQ(both.stats.draws, w.stats.draws) << "seed " << seed;
+    EXPECT_EQ(both.stats.samples, w.stats.samples) << "seed " << seed;
+    EXPECT_EQ(both.stats.collision_checks, w.stats.collision_checks) << "seed " << seed;
+    EXPECT_EQ(both.stats.prm_nodes, w.stats.prm_nodes) << "seed " << seed;
+    expect_same_path(both, w);
+    if (other.solved) {
+      EXPECT_TRUE(other.stats.draws > w.stats.draws || (other.stats.draws == w.stats.draws && both.stats.winner == 0))
+          << "seed " << seed << ": the other instance drew " << other.stats.draws << ", the winner " << w.stats.draws;
+    }
+    EXPECT_GE(both.stats.all_samples, both.stats.samples);
+  }
+  EXPECT_EQ(winners, (std::set<int>{0, 1})) << "these seeds exercise both instances winning";
 }
 
 TEST(PathCheck, AnswerDoesNotDependOnTheThreads) {

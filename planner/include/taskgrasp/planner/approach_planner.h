@@ -4,9 +4,10 @@
 // neighbours with ompl::NearestNeighborsGNAT, smoothing with ompl::geometric::PathSimplifier
 // (its reduceVertices and shortcutPath, under the Manhattan motion validator, seeded).
 //
-// Deterministic for a seed: one thread, its own std::mt19937_64, neighbour lists sorted by
-// (distance, node id), the simplifier's RNG seeded from the same seed. Only max_seconds (wall
-// clock) can change the outcome, and only by stopping it.
+// Deterministic for a seed: each instance (PlannerParameters::instances) runs on one thread
+// with its own std::mt19937_64, neighbour lists sorted by (distance, node id), the simplifier's
+// RNG seeded from the same seed; the portfolio's answer is chosen by samples, not by timing.
+// Only max_seconds (wall clock) can change the outcome, and only by stopping it.
 //
 // The algorithm, as implemented:
 //  - ADJUSTSIZE: at iteration k the half-sizes are rho * growth^(k-1) (rho_b for LINEAR in
@@ -59,6 +60,9 @@
 //    900 -> 550, box 1286 -> 580, sphere 7390 -> 5886.
 //  - The loop ends when c (samples, failed ones included, from 2) reaches `samples` (N), or at
 //    max_seconds.
+//  - Beyond the thesis (PlannerParameters::instances, 2 by default): independent instances on
+//    their own seeds and threads; the one that joins x_i and x_f after the fewest samples wins,
+//    and the others are paused while it checks its path and stopped when it returns it.
 #pragma once
 
 #include "taskgrasp/planner/hand_arm_space.h"
@@ -136,6 +140,14 @@ struct PlannerParameters {
   int smoothing_points = 8;
   StepOptions steps;             ///< planner's motion-check resolution
   double check_factor = 4.0;     ///< the re-check is this many times finer
+  /// Beyond the thesis: a portfolio of this many instances of the planner, each on its own
+  /// thread and seed (instance 0 on `seed` itself, so that 1 is the plain planner). The answer
+  /// is the path of the instance that found one after the fewest samples (ties: the lowest
+  /// index); the others are paused while its path is checked and stopped when it is returned.
+  /// The answer depends on seed and instances, not on the threads' timing or the machine's
+  /// cores. 2 on this project's 2-core target: plan times are heavy-tailed, and the median of
+  /// the better of two runs is well below one run's median.
+  int instances = 2;
 };
 
 struct ApproachProblem {
@@ -148,7 +160,8 @@ struct ApproachProblem {
 };
 
 struct PlanStats {
-  long samples = 0;          ///< hand-arm configurations drawn (c of Alg. 7.4, from 0)
+  long draws = 0;            ///< c of Alg. 7.4 at the end: hypercube visits (failed ones included), from 2
+  long samples = 0;          ///< hand-arm configurations drawn (every posture SAMPLEHAND tried), from 0
   long arm_samples = 0;      ///< arm configurations drawn
   long ik_failures = 0;      ///< SPHERE: poses without an IK solution
   long prm_nodes = 0;
@@ -172,6 +185,12 @@ struct PlanStats {
   double smoothing_seconds = 0.0;
   int path_nodes = 0;        ///< roadmap nodes on the A* path
   std::map<int, long> pmds_used;  ///< number of PMDs (besides the thumb base) -> nodes sampled with it
+  int instances = 1;              ///< PlannerParameters::instances; the fields above are the winner's
+  int winner = 0;                 ///< the instance whose path this is
+  /// Samples and checks of all instances together (the work done; the losers' share depends on
+  /// when they were stopped, so these two vary from run to run). `seconds` is the portfolio's.
+  long all_samples = 0;
+  long all_collision_checks = 0;
 };
 
 struct PlanResult {
@@ -180,6 +199,10 @@ struct PlanResult {
   std::vector<Configuration> waypoints;  ///< start ... goal, Manhattan corners included
   PlanStats stats;
 };
+
+/// The seed of instance k of a portfolio (PlannerParameters::instances): `seed` itself for
+/// k = 0, a SplitMix64 mix of seed and k for the others.
+unsigned instance_seed(unsigned seed, int k);
 
 /// Algorithm 7.4. `pmds` may be null only with use_pmds false.
 PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
