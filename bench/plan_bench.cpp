@@ -1,11 +1,16 @@
 // The plan-stage benchmark (issue 4): per approach task (specs/tasks/approach/) and planner,
 // success rate over N seeds, median and spread (interquartile range) of the time, samples and
-// PRM nodes, and the median collision checks. Planners: `pmd` (Algorithm 7.4 with the PMDs),
+// PRM nodes, and the median collision checks. Planners: `pmd` (Algorithm 7.4 with the PMDs, its
+// default portfolio of PlannerParameters::instances = 2 instances on two threads; `samples`,
+// `nodes` and `checks` are the winning instance's, `all_checks` those of every instance), `pmd-1`
+// (the same, one instance on one thread, as the OMPL baselines are),
 // `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
 // edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
 // hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
 // motions, baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan
-// motions: the thumb base moves alone, as the SA hand needs).
+// motions: the thumb base moves alone, as the SA hand needs), `rrtc-2` and `rrtc-m-2` (two
+// RRTConnect runs side by side, the first to solve stopping the other: the baselines on two
+// threads, as the pmd planner's portfolio).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 //
 // Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
@@ -58,6 +63,7 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     const std::string k = item.substr(0, eq);
     const double v = std::stod(item.substr(eq + 1));
     if (k == "n_a") p.n_a = static_cast<int>(v);
+    else if (k == "instances") p.instances = static_cast<int>(v);
     else if (k == "n_h") p.n_h = static_cast<int>(v);
     else if (k == "pmds") p.pmds = static_cast<int>(v);
     else if (k == "max_pmds") p.max_pmds = static_cast<int>(v);
@@ -107,7 +113,7 @@ int main(int argc, char** argv) {
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m] [--tasks a,b]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-1,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m,rrtc-2,rrtc-m-2] [--tasks a,b]\n";
       return 2;
     }
   }
@@ -118,8 +124,8 @@ int main(int argc, char** argv) {
   // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
   // steps: path_steps() of the returned path; the straight motion's is printed after each task.
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "t_sol_med", "samples", "nodes", "checks", "path_pts", "steps", "x_pmd", "x_sol");
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
+              "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -133,33 +139,35 @@ int main(int argc, char** argv) {
     // Seeds outer, planners inner: each seed's runs are side by side in time, so the machine's
     // load drifts affect every planner alike.
     struct Series {
-      std::vector<double> times, solution_times, samples, nodes, checks, points, steps;
+      std::vector<double> times, solution_times, samples, nodes, checks, all_checks, points, steps;
       int ok = 0;
     };
     std::vector<Series> series(planners.size());
     for (int s = first_seed; s < first_seed + seeds; ++s) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
-        auto& [times, solution_times, samples, nodes, checks, points, steps, ok] = series[pi];
+        auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
         PlanResult r;
-        if (pl == "pmd" || pl == "nopmd" || pl == "pmd-eager") {
+        if (pl == "pmd" || pl == "pmd-1" || pl == "nopmd" || pl == "pmd-eager") {
           PlannerParameters p = setup->parameters;
           p.seed = static_cast<unsigned>(s);
           p.max_seconds = max_time;
           p.use_pmds = pl != "nopmd";
           if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
+          if (pl == "pmd-1") p.instances = 1;
           if (const char* v = std::getenv("PLAN_BENCH_SET"); v && pl == "pmd") set_parameters(p, v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
-          const bool manhattan = pl == "prm-m" || pl == "rrtc-m";
+          const bool manhattan = pl == "prm-m" || pl == "rrtc-m" || pl == "rrtc-m-2";
+          const int instances = pl == "rrtc-2" || pl == "rrtc-m-2" ? 2 : 1;
           // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
           PlannerParameters p = setup->parameters;
           if (const char* v = std::getenv("PLAN_BENCH_SET")) set_parameters(p, v);
           r = plan_baseline(*setup->space, setup->problem, pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect,
-                            static_cast<unsigned>(s), max_time, p.smooth, p.check_factor, manhattan, p.smoothing_points);
+                            static_cast<unsigned>(s), max_time, p.smooth, p.check_factor, manhattan, p.smoothing_points, instances);
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
                                                    setup->problem.goal)
@@ -175,6 +183,9 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld", r.stats.connection_attempts,
                        r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected,
                        r.stats.lazy_smoothing_rejected);
+          if (r.stats.instances > 1)
+            std::fprintf(stderr, " instances %d winner %d all_samples %ld all_checks %ld", r.stats.instances, r.stats.winner,
+                         r.stats.all_samples, r.stats.all_collision_checks);
           std::fprintf(stderr, "\n");
         }
         times.push_back(r.stats.seconds);
@@ -182,6 +193,7 @@ int main(int argc, char** argv) {
         samples.push_back(static_cast<double>(r.stats.samples));
         nodes.push_back(static_cast<double>(r.stats.prm_nodes));
         checks.push_back(static_cast<double>(r.stats.collision_checks));
+        all_checks.push_back(static_cast<double>(r.stats.instances > 1 ? r.stats.all_collision_checks : r.stats.collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
         if (solved) steps.push_back(path_steps(*setup->space, r.waypoints));
       }
@@ -195,21 +207,24 @@ int main(int argc, char** argv) {
     const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
-      const auto& [times, solution_times, samples, nodes, checks, points, steps, ok] = series[pi];
+      const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
       char ratio[32] = "-", ratio_sol[32] = "-";  // no pmd run to compare with
       if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
       if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
+                  : pl == "pmd-1"     ? "pmd-1(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
                   : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
                   : pl == "prm"       ? "ompl-prm"
                   : pl == "prm-m"     ? "ompl-prm-manh"
                   : pl == "rrtc-m"    ? "ompl-rrtc-manh"
+                  : pl == "rrtc-2"    ? "ompl-rrtc-x2"
+                  : pl == "rrtc-m-2"  ? "ompl-rrtc-m-x2"
                                       : "ompl-rrtconnect",
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol);
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(all_checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol);
       std::fflush(stdout);
     }
     std::printf("# %s: the straight start-goal motion passes %.0f configurations at the planner's resolution\n", task_name.c_str(),

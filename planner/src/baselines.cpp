@@ -13,7 +13,10 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
 
 namespace taskgrasp::planner {
 namespace {
@@ -32,10 +35,12 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "ompl-rrtconnect"; }
 
-PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth, double check_factor, bool manhattan, int smoothing_points) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+/// One run; `stop` (when set by another instance) ends the search like the time limit.
+PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed, double max_seconds,
+                    bool smooth, double check_factor, bool manhattan, int smoothing_points, std::chrono::steady_clock::time_point t0,
+                    std::atomic<bool>* stop) {
   PlanResult res;
   space.reset_checks();
   MotionMemo memo;
@@ -56,7 +61,11 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   else planner = std::make_shared<og::RRTConnect>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(max_seconds);
+  const ob::PlannerStatus status =
+      stop ? planner->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(max_seconds),
+                                                              ob::PlannerTerminationCondition([stop] { return stop->load(); })))
+           : planner->solve(max_seconds);
+  if (stop && status == ob::PlannerStatus::EXACT_SOLUTION) stop->store(true);  // the first to solve ends the others
   res.stats.solution_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ob::PlannerData data(si);
   planner->getPlannerData(data);
@@ -122,6 +131,53 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   res.stats.collision_checks = space.checks();
   res.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+}  // namespace
+
+PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
+                         double max_seconds, bool smooth, double check_factor, bool manhattan, int smoothing_points, int instances) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (instances <= 1) return plan_one(space, problem, which, seed, max_seconds, smooth, check_factor, manhattan, smoothing_points, t0, nullptr);
+  std::atomic<bool> stop{false};
+  std::vector<PlanResult> results(static_cast<std::size_t>(instances));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(instances));
+  const auto instance = [&](int k) {
+    try {
+      const HandArmSpace own = space;  // its own check counter
+      results[static_cast<std::size_t>(k)] = plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor,
+                                                      manhattan, smoothing_points, t0, &stop);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+      stop.store(true);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int k = 1; k < instances; ++k) threads.emplace_back(instance, k);
+  instance(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  // The first to solve (by its solution time; the others were stopped, or solved later).
+  int best = 0;
+  for (int k = 0; k < instances; ++k) {
+    const PlanResult& r = results[static_cast<std::size_t>(k)];
+    const PlanResult& b = results[static_cast<std::size_t>(best)];
+    if (r.solved && (!b.solved || r.stats.solution_seconds < b.stats.solution_seconds)) best = k;
+  }
+  long all_samples = 0, all_checks = 0;
+  for (const auto& r : results) {
+    all_samples += r.stats.samples;
+    all_checks += r.stats.collision_checks;
+  }
+  PlanResult out = std::move(results[static_cast<std::size_t>(best)]);
+  out.stats.instances = instances;
+  out.stats.winner = best;
+  out.stats.all_samples = all_samples;
+  out.stats.all_collision_checks = all_checks;
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace taskgrasp::planner

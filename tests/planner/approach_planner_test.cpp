@@ -439,6 +439,18 @@ TEST(ApproachPlanner, RejectsCollidingEndpoints) {
   EXPECT_NE(r.reason.find("goal configuration is in collision"), std::string::npos);
 }
 
+TEST(Baselines, TwoRrtConnectRunsSideBySideReturnTheFirstSolution) {
+  // The baseline on two threads (as the PMD planner's portfolio): the first run to solve stops
+  // the other; its path is re-checked like any other.
+  const auto s = setup("can_on_table");
+  const PlanResult r = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 3, 10.0, true, 4.0, false,
+                                     PlannerParameters{}.smoothing_points, 2);
+  expect_valid_path(*s, r, false);
+  EXPECT_EQ(r.stats.instances, 2);
+  EXPECT_TRUE(r.stats.winner == 0 || r.stats.winner == 1);
+  EXPECT_GE(r.stats.all_collision_checks, r.stats.collision_checks);
+}
+
 TEST(Baselines, RrtConnectAndPrmPathsAreValid) {
   const auto s = setup("can_in_box");
   const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);

@@ -11,6 +11,9 @@
 //    include each motion's corner.
 // RRTConnect is repeatable for a seed; PRM is not (OMPL 1.5.2 grows its roadmap in a
 // background thread, so its sample counts vary from run to run).
+// With instances > 1, that many runs side by side on their own threads (seeds instance_seed),
+// the first to solve stopping the others, as ompl::tools::ParallelPlan does: the baseline on as
+// many cores as the PMD planner's portfolio. Its answer then depends on the threads' timing.
 #pragma once
 
 #include "taskgrasp/planner/approach_planner.h"
@@ -26,6 +29,6 @@ const char* to_string(Baseline);
 /// re-check, then not at all.
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
                          double max_seconds, bool smooth = true, double check_factor = 4.0, bool manhattan = false,
-                         int smoothing_points = PlannerParameters{}.smoothing_points);
+                         int smoothing_points = PlannerParameters{}.smoothing_points, int instances = 1);
 
 }  // namespace taskgrasp::planner
