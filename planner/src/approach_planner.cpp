@@ -3,6 +3,7 @@
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/path_check.h"
 #include "ompl_state.h"
+#include "portfolio.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -15,14 +16,12 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <exception>
 #include <limits>
 #include <mutex>
 #include <numbers>
 #include <numeric>
 #include <queue>
 #include <random>
-#include <thread>
 
 namespace taskgrasp::planner {
 namespace {
@@ -811,51 +810,21 @@ PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds
                          const PlannerParameters& parameters) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const int n = std::max(1, parameters.instances);
-  if (n == 1) {
-    Planner planner(space, pmds, problem, parameters);
-    PlanResult r = planner.run();
-    r.stats.instances = 1;
-    r.stats.all_samples = r.stats.samples;
-    r.stats.all_collision_checks = r.stats.collision_checks;
-    return r;
-  }
   const auto t0 = Clock::now();
   Race race(n);
-  std::vector<PlanResult> results(static_cast<std::size_t>(n));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-  const auto instance = [&](int k) {
-    try {
-      const HandArmSpace own = space;  // its own check counter
-      PlannerParameters p = parameters;
-      p.seed = instance_seed(parameters.seed, k);
-      Planner planner(own, pmds, problem, p, &race, k);
-      results[static_cast<std::size_t>(k)] = planner.run(t0);
-    } catch (...) {
-      errors[static_cast<std::size_t>(k)] = std::current_exception();
-      race.finish(k);  // a claim it left must not hold the others
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int k = 1; k < n; ++k) threads.emplace_back(instance, k);
-  instance(0);
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  std::vector<PlanResult> results = run_instances(
+      n,
+      [&](int k) {
+        const HandArmSpace own = space;  // its own check counter
+        PlannerParameters p = parameters;
+        p.seed = instance_seed(parameters.seed, k);
+        return Planner(own, pmds, problem, p, &race, k).run(t0);
+      },
+      [&](int k) { race.finish(k); });  // a claim it left must not hold the others
   int best = -1;
   for (int k = 0; k < n; ++k)
     if (results[static_cast<std::size_t>(k)].solved && (best < 0 || race.samples_of(k) < race.samples_of(best))) best = k;
-  long all_samples = 0, all_checks = 0;
-  for (const auto& r : results) {
-    all_samples += r.stats.samples;
-    all_checks += r.stats.collision_checks;
-  }
-  PlanResult out = std::move(results[static_cast<std::size_t>(best < 0 ? 0 : best)]);
-  out.stats.instances = n;
-  out.stats.winner = best < 0 ? 0 : best;
-  out.stats.all_samples = all_samples;
-  out.stats.all_collision_checks = all_checks;
-  out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  return out;
+  return portfolio_result(results, best < 0 ? 0 : best, t0);
 }
 
 }  // namespace taskgrasp::planner

@@ -2,6 +2,7 @@
 
 #include "taskgrasp/planner/path_check.h"
 #include "ompl_state.h"
+#include "portfolio.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -15,8 +16,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <exception>
-#include <thread>
 
 namespace taskgrasp::planner {
 namespace {
@@ -141,24 +140,14 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   const auto t0 = std::chrono::steady_clock::now();
   if (instances <= 1) return plan_one(space, problem, which, seed, max_seconds, smooth, check_factor, manhattan, smoothing_points, t0, nullptr);
   std::atomic<bool> stop{false};
-  std::vector<PlanResult> results(static_cast<std::size_t>(instances));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(instances));
-  const auto instance = [&](int k) {
-    try {
-      const HandArmSpace own = space;  // its own check counter
-      results[static_cast<std::size_t>(k)] = plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor,
-                                                      manhattan, smoothing_points, t0, &stop);
-    } catch (...) {
-      errors[static_cast<std::size_t>(k)] = std::current_exception();
-      stop.store(true);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int k = 1; k < instances; ++k) threads.emplace_back(instance, k);
-  instance(0);
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  std::vector<PlanResult> results = run_instances(
+      instances,
+      [&](int k) {
+        const HandArmSpace own = space;  // its own check counter
+        return plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor, manhattan, smoothing_points,
+                        t0, &stop);
+      },
+      [&](int) { stop.store(true); });
   // The first to solve (by its solution time; the others were stopped, or solved later).
   int best = 0;
   for (int k = 0; k < instances; ++k) {
@@ -166,18 +155,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
     const PlanResult& b = results[static_cast<std::size_t>(best)];
     if (r.solved && (!b.solved || r.stats.solution_seconds < b.stats.solution_seconds)) best = k;
   }
-  long all_samples = 0, all_checks = 0;
-  for (const auto& r : results) {
-    all_samples += r.stats.samples;
-    all_checks += r.stats.collision_checks;
-  }
-  PlanResult out = std::move(results[static_cast<std::size_t>(best)]);
-  out.stats.instances = instances;
-  out.stats.winner = best;
-  out.stats.all_samples = all_samples;
-  out.stats.all_collision_checks = all_checks;
-  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return out;
+  return portfolio_result(results, best, t0);
 }
 
 }  // namespace taskgrasp::planner

@@ -1,0 +1,42 @@
+#include "portfolio.h"
+
+#include <thread>
+
+namespace taskgrasp::planner {
+
+std::vector<PlanResult> run_instances(int n, const std::function<PlanResult(int)>& run, const std::function<void(int)>& on_error) {
+  std::vector<PlanResult> results(static_cast<std::size_t>(n));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  const auto instance = [&](int k) {
+    try {
+      results[static_cast<std::size_t>(k)] = run(k);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+      on_error(k);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int k = 1; k < n; ++k) threads.emplace_back(instance, k);
+  instance(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
+PlanResult portfolio_result(std::vector<PlanResult>& results, int winner, std::chrono::steady_clock::time_point t0) {
+  long all_samples = 0, all_checks = 0;
+  for (const auto& r : results) {
+    all_samples += r.stats.samples;
+    all_checks += r.stats.collision_checks;
+  }
+  PlanResult out = std::move(results[static_cast<std::size_t>(winner)]);
+  out.stats.instances = static_cast<int>(results.size());
+  out.stats.winner = winner;
+  out.stats.all_samples = all_samples;
+  out.stats.all_collision_checks = all_checks;
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace taskgrasp::planner
