@@ -64,6 +64,7 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     const double v = std::stod(item.substr(eq + 1));
     if (k == "n_a") p.n_a = static_cast<int>(v);
     else if (k == "instances") p.instances = static_cast<int>(v);
+    else if (k == "solo_draws") p.solo_draws = static_cast<long>(v);
     else if (k == "n_h") p.n_h = static_cast<int>(v);
     else if (k == "pmds") p.pmds = static_cast<int>(v);
     else if (k == "max_pmds") p.max_pmds = static_cast<int>(v);

@@ -65,9 +65,37 @@ double van_der_corput(unsigned long i) {
 /// than it has drawn so far (so that it could no longer win): paused while that instance checks
 /// its path, stopped once the path is returned. Which instance wins is therefore the same
 /// whatever the threads' timing, and so is its path.
+/// Instance 0 first draws PlannerParameters::solo_draws alone: the others start when it has
+/// (open), and not at all if it ends before (end_solo). That too depends on instance 0's run
+/// alone.
 class Race {
  public:
   explicit Race(int instances) : claim_(static_cast<std::size_t>(instances), kNone), done_(static_cast<std::size_t>(instances), 0) {}
+
+  /// Instance 0 has drawn solo_draws: the others may start.
+  void open() {
+    {
+      std::lock_guard lock(m_);
+      if (gate_ != Gate::kClosed) return;
+      gate_ = Gate::kOpen;
+    }
+    cv_.notify_all();
+  }
+  /// Instance 0 has ended; if the gate is still closed, the others never start.
+  void end_solo() {
+    {
+      std::lock_guard lock(m_);
+      if (gate_ != Gate::kClosed) return;
+      gate_ = Gate::kNever;
+    }
+    cv_.notify_all();
+  }
+  /// Instances k > 0: waits for the gate; false if they are not to run.
+  bool wait_for_start() {
+    std::unique_lock lock(m_);
+    cv_.wait(lock, [&] { return gate_ != Gate::kClosed; });
+    return gate_ == Gate::kOpen;
+  }
 
   /// Instance k joined x_i and x_f after c samples and checks the path.
   void claim(int k, long c) {
@@ -115,10 +143,12 @@ class Race {
   static constexpr long kNone = std::numeric_limits<long>::max();
 
  private:
+  enum class Gate { kClosed, kOpen, kNever };
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::vector<long> claim_;
   std::vector<char> done_;
+  Gate gate_ = Gate::kClosed;
 };
 
 class Planner {
@@ -764,7 +794,9 @@ class Planner {
   /// In a portfolio: has another instance won (Race::may_continue)? Waits while one checks a
   /// path that would.
   bool beaten() {
-    if (race_ && !beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
+    if (!race_) return false;
+    if (index_ == 0 && c_ >= p_.solo_draws) race_->open();
+    if (!beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
     return beaten_;
   }
 };
@@ -815,12 +847,18 @@ PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds
   std::vector<PlanResult> results = run_instances(
       n,
       [&](int k) {
+        if (k > 0 && !race.wait_for_start()) return PlanResult{false, "not started: instance 0 ended within its solo draws", {}, {}};
         const HandArmSpace own = space;  // its own check counter
         PlannerParameters p = parameters;
         p.seed = instance_seed(parameters.seed, k);
-        return Planner(own, pmds, problem, p, &race, k).run(t0);
+        PlanResult r = Planner(own, pmds, problem, p, &race, k).run(t0);
+        if (k == 0) race.end_solo();
+        return r;
       },
-      [&](int k) { race.finish(k); });  // a claim it left must not hold the others
+      [&](int k) {
+        race.finish(k);  // a claim it left must not hold the others
+        if (k == 0) race.end_solo();
+      });
   int best = -1;
   for (int k = 0; k < n; ++k)
     if (results[static_cast<std::size_t>(k)].solved && (best < 0 || race.samples_of(k) < race.samples_of(best))) best = k;

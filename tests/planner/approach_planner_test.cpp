@@ -219,42 +219,47 @@ void expect_same_path(const PlanResult& a, const PlanResult& b) {
 TEST(ApproachPlanner, PortfolioReturnsItsBestInstanceAsThatInstanceAloneWould) {
   // PlannerParameters::instances: the answer is the path of the instance that found one after
   // the fewest draws (ties: the lower index), exactly as that instance finds it alone, whatever
-  // the threads' timing. Close races: the two instances alone draw 58 / 50 (shelf, seed 27),
-  // 62 / 72 (shelf, 23), 21 / 21 (box, 16: a tie, instance 0 wins), 18 / 17 (box, 12) and 7 / 8
-  // (box, 4).
+  // the threads' timing; unless instance 0 is done within its solo_draws, when the other never
+  // starts. Close races: the two instances alone draw 58 / 50 (shelf, seed 27), 62 / 72 (shelf,
+  // 23), 21 / 21 (box, 16: a tie, instance 0 wins), 18 / 17 (box, 12) and 7 / 8 (box, 4). Each
+  // is run with no solo draws (the race alone) and with 32 (the box's are then instance 0's).
   std::set<int> winners;
   for (const auto& [task, seed] : std::vector<std::pair<std::string, unsigned>>{
            {"cans_on_shelf", 27}, {"cans_on_shelf", 23}, {"can_in_box", 16}, {"can_in_box", 12}, {"can_in_box", 4}}) {
-    SCOPED_TRACE(task + " seed " + std::to_string(seed));
     const auto s = setup(task);
-    PlannerParameters p = s->parameters;
-    p.seed = seed;
-    p.instances = 2;
-    const PlanResult both = plan_approach(*s->space, &*s->pmds, s->problem, p);
-    expect_valid_path(*s, both);
-    ASSERT_EQ(both.stats.instances, 2);
-    winners.insert(both.stats.winner);
     std::vector<PlanResult> alone;
     for (int k = 0; k < 2; ++k) {
-      PlannerParameters q = p;
+      PlannerParameters q = s->parameters;
       q.instances = 1;
       q.seed = instance_seed(seed, k);
       alone.push_back(plan_approach(*s->space, &*s->pmds, s->problem, q));
+      ASSERT_TRUE(alone.back().solved) << task << " seed " << seed << " instance " << k;
     }
     EXPECT_EQ(instance_seed(seed, 0), seed);
-    const PlanResult& w = alone[static_cast<std::size_t>(both.stats.winner)];
-    const PlanResult& other = alone[static_cast<std::size_t>(1 - both.stats.winner)];
-    ASSERT_TRUE(w.solved) << "seed " << seed;
-    EXPECT_EQ(both.stats.draws, w.stats.draws) << "seed " << seed;
-    EXPECT_EQ(both.stats.samples, w.stats.samples) << "seed " << seed;
-    EXPECT_EQ(both.stats.collision_checks, w.stats.collision_checks) << "seed " << seed;
-    EXPECT_EQ(both.stats.prm_nodes, w.stats.prm_nodes) << "seed " << seed;
-    expect_same_path(both, w);
-    if (other.solved) {
-      EXPECT_TRUE(other.stats.draws > w.stats.draws || (other.stats.draws == w.stats.draws && both.stats.winner == 0))
-          << "seed " << seed << ": the other instance drew " << other.stats.draws << ", the winner " << w.stats.draws;
+    for (const long solo : {0L, 32L}) {
+      SCOPED_TRACE(task + " seed " + std::to_string(seed) + " solo_draws " + std::to_string(solo));
+      PlannerParameters p = s->parameters;
+      p.seed = seed;
+      p.instances = 2;
+      p.solo_draws = solo;
+      const PlanResult both = plan_approach(*s->space, &*s->pmds, s->problem, p);
+      expect_valid_path(*s, both);
+      ASSERT_EQ(both.stats.instances, 2);
+      const long d0 = alone[0].stats.draws, d1 = alone[1].stats.draws;
+      const int expected = d0 <= solo || d0 <= d1 ? 0 : 1;
+      ASSERT_EQ(both.stats.winner, expected) << "draws alone: " << d0 << " / " << d1;
+      winners.insert(both.stats.winner);
+      const PlanResult& w = alone[static_cast<std::size_t>(expected)];
+      EXPECT_EQ(both.stats.draws, w.stats.draws);
+      EXPECT_EQ(both.stats.samples, w.stats.samples);
+      EXPECT_EQ(both.stats.collision_checks, w.stats.collision_checks);
+      EXPECT_EQ(both.stats.prm_nodes, w.stats.prm_nodes);
+      expect_same_path(both, w);
+      EXPECT_GE(both.stats.all_samples, both.stats.samples);
+      if (d0 <= solo) {
+        EXPECT_EQ(both.stats.all_samples, both.stats.samples) << "the other instance never started";
+      }
     }
-    EXPECT_GE(both.stats.all_samples, both.stats.samples);
   }
   EXPECT_EQ(winners, (std::set<int>{0, 1})) << "these seeds exercise both instances winning";
 }

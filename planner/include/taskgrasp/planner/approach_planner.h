@@ -62,7 +62,8 @@
 //    max_seconds.
 //  - Beyond the thesis (PlannerParameters::instances, 2 by default): independent instances on
 //    their own seeds and threads; the one that joins x_i and x_f after the fewest samples wins,
-//    and the others are paused while it checks its path and stopped when it returns it.
+//    and the others are paused while it checks its path and stopped when it returns it. They
+//    start once instance 0 has drawn solo_draws samples alone (never, if it is done by then).
 #pragma once
 
 #include "taskgrasp/planner/hand_arm_space.h"
@@ -148,6 +149,10 @@ struct PlannerParameters {
   /// cores. 2 on this project's 2-core target: plan times are heavy-tailed, and the median of
   /// the better of two runs is well below one run's median.
   int instances = 2;
+  /// With instances > 1: instance 0 draws this many (c of Alg. 7.4) alone before the others
+  /// start, so that the easy plans, done within them, pay for no second thread. 32 is above
+  /// the 90th percentile of the table, desk, box and T-shape tasks' draws (7-21, seeds 1-30).
+  long solo_draws = 32;
 };
 
 struct ApproachProblem {
