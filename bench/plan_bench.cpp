@@ -121,12 +121,13 @@ int main(int argc, char** argv) {
   grammar::LoadOptions options;
   options.urdf_importer = compiler::import_urdf_hand;
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
-  // the time limit for failures. t_med/p25/p75: the whole plan, smoothing and re-check included.
+  // the time limit for failures. t_med/p25/p75/p90/max: the whole plan, smoothing and re-check
+  // included.
   // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
   // steps: path_steps() of the returned path; the straight motion's is printed after each task.
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25", "t_p75",
-              "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol");
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25",
+              "t_p75", "t_p90", "t_max", "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol");
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -212,7 +213,7 @@ int main(int argc, char** argv) {
       char ratio[32] = "-", ratio_sol[32] = "-";  // no pmd run to compare with
       if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
       if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-1"     ? "pmd-1(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
@@ -223,7 +224,8 @@ int main(int argc, char** argv) {
                   : pl == "rrtc-2"    ? "ompl-rrtc-x2"
                   : pl == "rrtc-m-2"  ? "ompl-rrtc-m-x2"
                                       : "ompl-rrtconnect",
-                  100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(solution_times, 0.5),
+                  100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
+                  quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
                   quantile(nodes, 0.5), quantile(checks, 0.5), quantile(all_checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol);
       std::fflush(stdout);
