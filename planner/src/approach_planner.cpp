@@ -60,11 +60,11 @@ double van_der_corput(unsigned long i) {
 
 /// The portfolio of PlannerParameters::instances: instances run side by side, each on its own
 /// seed, and the answer is the one that solved after the fewest samples c (ties: the lowest
-/// index). An instance's run depends on its seed alone; the race only pauses or stops it, at the
-/// start of a sample, and only when another instance has joined x_i and x_f after no more samples
-/// than it has drawn so far (so that it could no longer win): paused while that instance checks
-/// its path, stopped once the path is returned. Which instance wins is therefore the same
-/// whatever the threads' timing, and so is its path.
+/// index). An instance's run depends on its seed alone; the race only pauses or stops it (before
+/// a sample, and between the edges a sample tries), and only when another instance has joined
+/// x_i and x_f after no more samples than it has drawn so far (so that it could no longer win):
+/// paused while that instance checks its path, stopped once the path is returned. Which
+/// instance wins is therefore the same whatever the threads' timing, and so is its path.
 /// Instance 0 first draws PlannerParameters::solo_draws alone: the others start when it has
 /// (open), and not at all if it ends before (end_solo). That too depends on instance 0's run
 /// alone.
