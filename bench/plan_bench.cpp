@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
         samples.push_back(static_cast<double>(r.stats.samples));
         nodes.push_back(static_cast<double>(r.stats.prm_nodes));
         checks.push_back(static_cast<double>(r.stats.collision_checks));
-        all_checks.push_back(static_cast<double>(r.stats.instances > 1 ? r.stats.all_collision_checks : r.stats.collision_checks));
+        all_checks.push_back(static_cast<double>(r.stats.all_collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
         if (solved) steps.push_back(path_steps(*setup->space, r.waypoints));
       }

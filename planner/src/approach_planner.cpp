@@ -788,6 +788,7 @@ class Planner {
   int index_ = 0;
   long c_ = 2;  ///< c of Alg. 7.4: samples drawn, failed ones included
   bool beaten_ = false;
+  bool opened_ = false;  ///< instance 0 has let the others start (Race::open)
   Clock::time_point deadline_;
   static constexpr const char* kBeaten = "stopped: another instance found a path after fewer samples";
 
@@ -795,7 +796,10 @@ class Planner {
   /// path that would.
   bool beaten() {
     if (!race_) return false;
-    if (index_ == 0 && c_ >= p_.solo_draws) race_->open();
+    if (index_ == 0 && !opened_ && c_ >= p_.solo_draws) {
+      race_->open();
+      opened_ = true;
+    }
     if (!beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
     return beaten_;
   }
@@ -851,7 +855,7 @@ PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds
         const HandArmSpace own = space;  // its own check counter
         PlannerParameters p = parameters;
         p.seed = instance_seed(parameters.seed, k);
-        PlanResult r = Planner(own, pmds, problem, p, &race, k).run(t0);
+        PlanResult r = Planner(own, pmds, problem, p, n > 1 ? &race : nullptr, k).run(t0);  // one: nothing to race
         if (k == 0) race.end_solo();
         return r;
       },

@@ -14,6 +14,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -138,14 +139,14 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
                          double max_seconds, bool smooth, double check_factor, bool manhattan, int smoothing_points, int instances) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = std::chrono::steady_clock::now();
-  if (instances <= 1) return plan_one(space, problem, which, seed, max_seconds, smooth, check_factor, manhattan, smoothing_points, t0, nullptr);
+  instances = std::max(1, instances);
   std::atomic<bool> stop{false};
   std::vector<PlanResult> results = run_instances(
       instances,
       [&](int k) {
         const HandArmSpace own = space;  // its own check counter
         return plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor, manhattan, smoothing_points,
-                        t0, &stop);
+                        t0, instances > 1 ? &stop : nullptr);  // one: OMPL's own time limit alone
       },
       [&](int) { stop.store(true); });
   // The first to solve (by its solution time; the others were stopped, or solved later).

@@ -190,6 +190,14 @@ TEST(ApproachTask, BadBlocksAreSpecErrors) {
   EXPECT_THROW(make_approach(no_arm), SpecError);
 }
 
+void expect_same_path(const PlanResult& a, const PlanResult& b) {
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad) << "waypoint " << i;
+    EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad) << "waypoint " << i;
+  }
+}
+
 TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
   const auto s = setup("can_on_table");
   PlannerParameters p = s->parameters;
@@ -201,19 +209,7 @@ TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
   EXPECT_EQ(a.stats.samples, b.stats.samples);
   EXPECT_EQ(a.stats.prm_nodes, b.stats.prm_nodes);
   EXPECT_EQ(a.stats.collision_checks, b.stats.collision_checks);
-  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
-  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
-    EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad);
-    EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad);
-  }
-}
-
-void expect_same_path(const PlanResult& a, const PlanResult& b) {
-  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
-  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
-    EXPECT_EQ(a.waypoints[i].arm_rad, b.waypoints[i].arm_rad) << "waypoint " << i;
-    EXPECT_EQ(a.waypoints[i].hand_rad, b.waypoints[i].hand_rad) << "waypoint " << i;
-  }
+  expect_same_path(a, b);
 }
 
 TEST(ApproachPlanner, PortfolioReturnsItsBestInstanceAsThatInstanceAloneWould) {
