@@ -65,37 +65,12 @@ double van_der_corput(unsigned long i) {
 /// x_i and x_f after no more samples than it has drawn so far (so that it could no longer win):
 /// paused while that instance checks its path, stopped once the path is returned. Which
 /// instance wins is therefore the same whatever the threads' timing, and so is its path.
-/// Instance 0 first draws PlannerParameters::solo_draws alone: the others start when it has
-/// (open), and not at all if it ends before (end_solo). That too depends on instance 0's run
-/// alone.
+/// Instance 0 first draws PlannerParameters::solo_draws alone: the others start (their threads
+/// are created) when it has, and not at all if it ends before. That too depends on instance 0's
+/// run alone.
 class Race {
  public:
   explicit Race(int instances) : claim_(static_cast<std::size_t>(instances), kNone), done_(static_cast<std::size_t>(instances), 0) {}
-
-  /// Instance 0 has drawn solo_draws: the others may start.
-  void open() {
-    {
-      std::lock_guard lock(m_);
-      if (gate_ != Gate::kClosed) return;
-      gate_ = Gate::kOpen;
-    }
-    cv_.notify_all();
-  }
-  /// Instance 0 has ended; if the gate is still closed, the others never start.
-  void end_solo() {
-    {
-      std::lock_guard lock(m_);
-      if (gate_ != Gate::kClosed) return;
-      gate_ = Gate::kNever;
-    }
-    cv_.notify_all();
-  }
-  /// Instances k > 0: waits for the gate; false if they are not to run.
-  bool wait_for_start() {
-    std::unique_lock lock(m_);
-    cv_.wait(lock, [&] { return gate_ != Gate::kClosed; });
-    return gate_ == Gate::kOpen;
-  }
 
   /// Instance k joined x_i and x_f after c samples and checks the path.
   void claim(int k, long c) {
@@ -143,19 +118,18 @@ class Race {
   static constexpr long kNone = std::numeric_limits<long>::max();
 
  private:
-  enum class Gate { kClosed, kOpen, kNever };
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::vector<long> claim_;
   std::vector<char> done_;
-  Gate gate_ = Gate::kClosed;
 };
 
 class Planner {
  public:
   Planner(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem, const PlannerParameters& p,
-          Race* race = nullptr, int index = 0)
-      : space_(space), pmds_(pmds), problem_(problem), p_(p), rng_(p.seed), ik_(space.arm()), race_(race), index_(index) {
+          Race* race = nullptr, int index = 0, const std::function<void()>* launch = nullptr)
+      : space_(space), pmds_(pmds), problem_(problem), p_(p), rng_(p.seed), ik_(space.arm()), race_(race), index_(index),
+        launch_(launch) {
     nn_.setDistanceFunction([this](const int& a, const int& b) { return (nodes_[a].u - nodes_[b].u).norm(); });
   }
 
@@ -163,8 +137,7 @@ class Planner {
     space_.reset_checks();
     PlanResult res = search(t0);
     res.stats.draws = c_;
-    res.stats.collision_checks = space_.checks();
-    res.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    res.stats.collision_checks = space_.checks();  // seconds: the portfolio's (portfolio_result)
     res.stats.prm_nodes = static_cast<long>(nodes_.size());
     res.stats.prm_edges = std::count_if(edges_.begin(), edges_.end(), [](const Edge& e) { return e.alive; });
     return res;
@@ -788,7 +761,8 @@ class Planner {
   int index_ = 0;
   long c_ = 2;  ///< c of Alg. 7.4: samples drawn, failed ones included
   bool beaten_ = false;
-  bool opened_ = false;  ///< instance 0 has let the others start (Race::open)
+  const std::function<void()>* launch_ = nullptr;  ///< instance 0's: starts the others
+  bool launched_ = false;
   Clock::time_point deadline_;
   static constexpr const char* kBeaten = "stopped: another instance found a path after fewer samples";
 
@@ -796,9 +770,9 @@ class Planner {
   /// path that would.
   bool beaten() {
     if (!race_) return false;
-    if (index_ == 0 && !opened_ && c_ >= p_.solo_draws) {
-      race_->open();
-      opened_ = true;
+    if (launch_ && !launched_ && c_ >= p_.solo_draws) {
+      (*launch_)();
+      launched_ = true;
     }
     if (!beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
     return beaten_;
@@ -850,19 +824,15 @@ PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds
   Race race(n);
   std::vector<PlanResult> results = run_instances(
       n,
-      [&](int k) {
-        if (k > 0 && !race.wait_for_start()) return PlanResult{false, "not started: instance 0 ended within its solo draws", {}, {}};
+      [&](int k, const std::function<void()>& launch) {
         const HandArmSpace own = space;  // its own check counter
         PlannerParameters p = parameters;
         p.seed = instance_seed(parameters.seed, k);
-        PlanResult r = Planner(own, pmds, problem, p, n > 1 ? &race : nullptr, k).run(t0);  // one: nothing to race
-        if (k == 0) race.end_solo();
-        return r;
+        if (n == 1) return Planner(own, pmds, problem, p).run(t0);  // nothing to race
+        return Planner(own, pmds, problem, p, &race, k, k == 0 ? &launch : nullptr).run(t0);
       },
-      [&](int k) {
-        race.finish(k);  // a claim it left must not hold the others
-        if (k == 0) race.end_solo();
-      });
+      [&](int k) { race.finish(k); },  // a claim it left must not hold the others
+      Launch::kByInstance0);
   int best = -1;
   for (int k = 0; k < n; ++k)
     if (results[static_cast<std::size_t>(k)].solved && (best < 0 || race.samples_of(k) < race.samples_of(best))) best = k;

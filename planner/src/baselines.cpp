@@ -143,7 +143,7 @@ PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& probl
   std::atomic<bool> stop{false};
   std::vector<PlanResult> results = run_instances(
       instances,
-      [&](int k) {
+      [&](int k, const std::function<void()>&) {
         const HandArmSpace own = space;  // its own check counter
         return plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor, manhattan, smoothing_points,
                         t0, instances > 1 ? &stop : nullptr);  // one: OMPL's own time limit alone

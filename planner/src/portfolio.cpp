@@ -4,19 +4,25 @@
 
 namespace taskgrasp::planner {
 
-std::vector<PlanResult> run_instances(int n, const std::function<PlanResult(int)>& run, const std::function<void(int)>& on_error) {
-  std::vector<PlanResult> results(static_cast<std::size_t>(n));
+std::vector<PlanResult> run_instances(int n, const InstanceRun& run, const std::function<void(int)>& on_error, Launch when) {
+  std::vector<PlanResult> results(static_cast<std::size_t>(n), PlanResult{false, "not started", {}, {}});
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  std::vector<std::thread> threads;
+  const std::function<void()> no_op = [] {};
+  std::function<void()> launch;
   const auto instance = [&](int k) {
     try {
-      results[static_cast<std::size_t>(k)] = run(k);
+      results[static_cast<std::size_t>(k)] = run(k, k == 0 ? launch : no_op);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
       on_error(k);
     }
   };
-  std::vector<std::thread> threads;
-  for (int k = 1; k < n; ++k) threads.emplace_back(instance, k);
+  launch = [&] {
+    if (threads.empty())
+      for (int k = 1; k < n; ++k) threads.emplace_back(instance, k);
+  };
+  if (when == Launch::kAtOnce) launch();
   instance(0);
   for (auto& t : threads) t.join();
   for (const auto& e : errors)
