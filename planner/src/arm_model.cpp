@@ -113,8 +113,8 @@ const ArmLink* ArmModel::link(const std::string& link_name) const {
   return nullptr;
 }
 
-std::array<Eigen::Isometry3d, kArmJoints + 1> ArmModel::segment_poses(const ArmAngles& q_rad) const {
-  std::array<Eigen::Isometry3d, kArmJoints + 1> out;
+ArmModel::SegmentPoses ArmModel::segment_poses(const ArmAngles& q_rad) const {
+  SegmentPoses out;
   out[0] = Eigen::Isometry3d::Identity();
   for (std::size_t k = 0; k < kArmJoints; ++k) {
     const ArmJoint& j = joints_[k];
@@ -123,8 +123,9 @@ std::array<Eigen::Isometry3d, kArmJoints + 1> ArmModel::segment_poses(const ArmA
   return out;
 }
 
-std::vector<Eigen::Isometry3d> ArmModel::link_poses(const ArmAngles& q_rad) const {
-  const auto seg = segment_poses(q_rad);
+std::vector<Eigen::Isometry3d> ArmModel::link_poses(const ArmAngles& q_rad) const { return link_poses(segment_poses(q_rad)); }
+
+std::vector<Eigen::Isometry3d> ArmModel::link_poses(const SegmentPoses& seg) const {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(links_.size());
   for (const auto& l : links_) out.push_back(seg[static_cast<std::size_t>(l.segment)] * l.in_segment);
@@ -135,7 +136,9 @@ Eigen::Isometry3d ArmModel::flange_pose(const ArmAngles& q_rad) const {
   return segment_poses(q_rad)[kArmJoints] * flange_in_segment_;
 }
 
-Eigen::Isometry3d ArmModel::palm_pose(const ArmAngles& q_rad) const { return flange_pose(q_rad) * hand_mount_; }
+Eigen::Isometry3d ArmModel::palm_pose(const ArmAngles& q_rad) const { return palm_pose(segment_poses(q_rad)); }
+
+Eigen::Isometry3d ArmModel::palm_pose(const SegmentPoses& seg) const { return seg[kArmJoints] * flange_in_segment_ * hand_mount_; }
 
 bool ArmModel::within_limits(const ArmAngles& q_rad, double tolerance_rad) const {
   for (std::size_t k = 0; k < kArmJoints; ++k) {

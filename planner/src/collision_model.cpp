@@ -58,6 +58,8 @@ struct Part {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the body frame
   Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();   ///< bounding sphere, body frame
   double radius = 0.0;
+  Eigen::Isometry3d box_pose = Eigen::Isometry3d::Identity();  ///< bounding box frame, in the body frame
+  Eigen::Vector3d box_half = Eigen::Vector3d::Zero();           ///< its half extents
 };
 
 Part make_part(const ConvexSolid& s) {
@@ -68,18 +70,22 @@ Part make_part(const ConvexSolid& s) {
     case ConvexSolid::Kind::kBox:
       p.shape = std::make_shared<fcl::Boxd>(z[0], z[1], z[2]);
       p.radius = 0.5 * z.norm();
+      p.box_half = 0.5 * z;
       break;
     case ConvexSolid::Kind::kCylinder:
       p.shape = std::make_shared<fcl::Cylinderd>(z[0], z[1]);
       p.radius = std::hypot(z[0], 0.5 * z[1]);
+      p.box_half = Eigen::Vector3d(z[0], z[0], 0.5 * z[1]);
       break;
     case ConvexSolid::Kind::kCapsule:
       p.shape = std::make_shared<fcl::Capsuled>(z[0], z[1]);
       p.radius = z[0] + 0.5 * z[1];
+      p.box_half = Eigen::Vector3d(z[0], z[0], z[0] + 0.5 * z[1]);
       break;
     case ConvexSolid::Kind::kSphere:
       p.shape = std::make_shared<fcl::Sphered>(z[0]);
       p.radius = z[0];
+      p.box_half = Eigen::Vector3d::Constant(z[0]);
       break;
     case ConvexSolid::Kind::kPolytope: {
       const auto& m = s.polytope;
@@ -95,10 +101,13 @@ Part make_part(const ConvexSolid& s) {
       const Eigen::Vector3d c = 0.5 * (lo + hi);
       for (const auto& v : m.vertices_mm) p.radius = std::max(p.radius, (v - c).norm());
       p.centre_local = c;  // the polytope is in the body frame; pose is the identity
+      p.box_pose = Eigen::Translation3d(c) * Eigen::Isometry3d::Identity();
+      p.box_half = 0.5 * (hi - lo);
       return p;
     }
   }
   p.centre_local = p.pose.translation();
+  p.box_pose = p.pose;
   return p;
 }
 
@@ -159,6 +168,14 @@ void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
 bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Body& b, const Eigen::Isometry3d& t) {
   const Eigen::Vector3d p = t.linear().transpose() * (centre_world - t.translation()) - b.box_centre_local;
   const Eigen::Vector3d outside = (p.cwiseAbs() - b.box_half_local).cwiseMax(0.0);
+  return outside.squaredNorm() > radius * radius;
+}
+
+/// Is the sphere (centre in the world frame) clear of the box (half extents `half`, frame `box`
+/// in the world)?
+bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Eigen::Vector3d& half, const Eigen::Isometry3d& box) {
+  const Eigen::Vector3d p = box.linear().transpose() * (centre_world - box.translation());
+  const Eigen::Vector3d outside = (p.cwiseAbs() - half).cwiseMax(0.0);
   return outside.squaredNorm() > radius * radius;
 }
 
@@ -238,10 +255,11 @@ struct CollisionModel::Impl {
       throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
                                   " hand angles, got " + std::to_string(x.hand_rad.size()));
     std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
-    const auto arm_links = arm.link_poses(x.arm_rad);
+    const ArmModel::SegmentPoses segments = arm.segment_poses(x.arm_rad);
+    const auto arm_links = arm.link_poses(segments);
     std::vector<double>& angles = x.hand_rad;
     tree->apply_couplings(angles);  // followers from their leaders
-    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(x.arm_rad);
+    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(segments);
     std::vector<compiler::LinkPose> hand_links;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const Body& b = bodies[i];
@@ -313,7 +331,12 @@ struct CollisionModel::Impl {
       const Eigen::Vector3d ca = ta * pa.centre_local;
       for (const Part& pb : b.parts) {
         const double reach = pa.radius + pb.radius;
-        if ((ca - tb * pb.centre_local).squaredNorm() > reach * reach) continue;
+        const Eigen::Vector3d cb = tb * pb.centre_local;
+        if ((ca - cb).squaredNorm() > reach * reach) continue;
+        // Each part's bounding sphere against the other's bounding box, before GJK.
+        if (sphere_clear_of_box(ca, pa.radius, pb.box_half, tb * pb.box_pose) ||
+            sphere_clear_of_box(cb, pb.radius, pa.box_half, ta * pa.box_pose))
+          continue;
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;
         fcl::collide(pa.shape.get(), ta * pa.pose, pb.shape.get(), tb * pb.pose, request, result);
@@ -328,13 +351,14 @@ struct CollisionModel::Impl {
   /// The poses of the bodies the arm angles alone place (rigid_with_flange) and of the
   /// static ones; the fingers' entries are left at the identity (not to be used).
   std::vector<Eigen::Isometry3d> arm_placed_poses(const ArmAngles& q_rad) const {
-    const auto links = arm.link_poses(q_rad);
+    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
+    const auto links = arm.link_poses(segments);
     std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const Body& b = bodies[i];
       if (b.kind == Kind::kArm) out[i] = world_base * links[b.index];
       else if (b.kind == Kind::kObject) out[i] = world_object;
-      else if (b.kind == Kind::kHand && b.link == hand.root) out[i] = world_base * arm.palm_pose(q_rad);
+      else if (b.kind == Kind::kHand && b.link == hand.root) out[i] = world_base * arm.palm_pose(segments);
     }
     return out;
   }

@@ -66,11 +66,15 @@ class ArmModel {
   const Eigen::Isometry3d& hand_mount() const { return hand_mount_; }
 
   /// Frames of segments 0..6 in the base frame (segment 0 is the identity).
-  std::array<Eigen::Isometry3d, kArmJoints + 1> segment_poses(const ArmAngles& q_rad) const;
+  using SegmentPoses = std::array<Eigen::Isometry3d, kArmJoints + 1>;
+  SegmentPoses segment_poses(const ArmAngles& q_rad) const;
   /// Every link's frame in the base frame, in links() order.
   std::vector<Eigen::Isometry3d> link_poses(const ArmAngles& q_rad) const;
   Eigen::Isometry3d flange_pose(const ArmAngles& q_rad) const;  ///< T_base_flange
   Eigen::Isometry3d palm_pose(const ArmAngles& q_rad) const;    ///< T_base_flange * hand_mount
+  /// The same from segment poses already computed (one forward kinematics for several frames).
+  std::vector<Eigen::Isometry3d> link_poses(const SegmentPoses& segments) const;
+  Eigen::Isometry3d palm_pose(const SegmentPoses& segments) const;
 
   /// True if every angle is within its limits, widened by `tolerance_rad`.
   bool within_limits(const ArmAngles& q_rad, double tolerance_rad = 0.0) const;
