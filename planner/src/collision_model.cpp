@@ -3,12 +3,15 @@
 #include "taskgrasp/compiler/kinematic_tree.h"
 #include "taskgrasp/compiler/kinematics.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -103,6 +106,28 @@ Part make_part(const ConvexSolid& s) {
       p.centre_local = c;  // the polytope is in the body frame; pose is the identity
       p.box_pose = Eigen::Translation3d(c) * Eigen::Isometry3d::Identity();
       p.box_half = 0.5 * (hi - lo);
+      {  // the box along the vertices' principal axes, when it is smaller
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const auto& v : m.vertices_mm) mean += v;
+        mean /= static_cast<double>(m.vertices_mm.size());
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (const auto& v : m.vertices_mm) cov += (v - mean) * (v - mean).transpose();
+        Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
+        if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+        Eigen::Vector3d plo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), phi = -plo;
+        for (const auto& v : m.vertices_mm) {
+          const Eigen::Vector3d q = axes.transpose() * v;
+          plo = plo.cwiseMin(q);
+          phi = phi.cwiseMax(q);
+        }
+        const Eigen::Vector3d half = 0.5 * (phi - plo);
+        if (half.prod() < p.box_half.prod()) {
+          p.box_pose = Eigen::Isometry3d::Identity();
+          p.box_pose.linear() = axes;
+          p.box_pose.translation() = axes * (0.5 * (phi + plo));
+          p.box_half = half;
+        }
+      }
       return p;
     }
   }
@@ -168,14 +193,6 @@ void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
 bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Body& b, const Eigen::Isometry3d& t) {
   const Eigen::Vector3d p = t.linear().transpose() * (centre_world - t.translation()) - b.box_centre_local;
   const Eigen::Vector3d outside = (p.cwiseAbs() - b.box_half_local).cwiseMax(0.0);
-  return outside.squaredNorm() > radius * radius;
-}
-
-/// Is the sphere (centre in the world frame) clear of the box (half extents `half`, frame `box`
-/// in the world)?
-bool sphere_clear_of_box(const Eigen::Vector3d& centre_world, double radius, const Eigen::Vector3d& half, const Eigen::Isometry3d& box) {
-  const Eigen::Vector3d p = box.linear().transpose() * (centre_world - box.translation());
-  const Eigen::Vector3d outside = (p.cwiseAbs() - half).cwiseMax(0.0);
   return outside.squaredNorm() > radius * radius;
 }
 
@@ -333,9 +350,9 @@ struct CollisionModel::Impl {
         const double reach = pa.radius + pb.radius;
         const Eigen::Vector3d cb = tb * pb.centre_local;
         if ((ca - cb).squaredNorm() > reach * reach) continue;
-        // Each part's bounding sphere against the other's bounding box, before GJK.
-        if (sphere_clear_of_box(ca, pa.radius, pb.box_half, tb * pb.box_pose) ||
-            sphere_clear_of_box(cb, pb.radius, pa.box_half, ta * pa.box_pose))
+        // The parts' bounding boxes, before GJK.
+        const Eigen::Isometry3d ba = ta * pa.box_pose, bb = tb * pb.box_pose;
+        if (!fcl::OBBd(ba.linear(), ba.translation(), pa.box_half).overlap(fcl::OBBd(bb.linear(), bb.translation(), pb.box_half)))
           continue;
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;
