@@ -18,6 +18,7 @@ add_library(taskgrasp_planner
   src/path_check.cpp
   src/pmd.cpp
   src/portfolio.cpp
+  src/bounding_volumes.cpp
 )
 add_library(taskgrasp::planner ALIAS taskgrasp_planner)
 target_include_directories(taskgrasp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,9 +1,9 @@
 #include "taskgrasp/planner/collision_model.h"
 
+#include "bounding_volumes.h"
+
 #include "taskgrasp/compiler/kinematic_tree.h"
 #include "taskgrasp/compiler/kinematics.h"
-
-#include <Eigen/Eigenvalues>
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
@@ -61,34 +61,47 @@ struct Part {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the body frame
   Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();   ///< bounding sphere, body frame
   double radius = 0.0;
-  Eigen::Isometry3d box_pose = Eigen::Isometry3d::Identity();  ///< bounding box frame, in the body frame
-  Eigen::Vector3d box_half = Eigen::Vector3d::Zero();           ///< its half extents
+  BoundingBox box;          ///< body frame
+  BoundingCapsule capsule;  ///< body frame
 };
 
 Part make_part(const ConvexSolid& s) {
   Part p;
   p.pose = s.pose;
   const Eigen::Vector3d& z = s.size_mm;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // of the primitive's box, in its frame
+  BoundingCapsule cap;                             // the primitive's, in its frame
   switch (s.kind) {
-    case ConvexSolid::Kind::kBox:
+    case ConvexSolid::Kind::kBox: {
       p.shape = std::make_shared<fcl::Boxd>(z[0], z[1], z[2]);
       p.radius = 0.5 * z.norm();
-      p.box_half = 0.5 * z;
+      half = 0.5 * z;
+      Eigen::Index k = 0;
+      half.maxCoeff(&k);
+      cap.b = Eigen::Vector3d::Unit(k) * half[k];
+      cap.a = -cap.b;
+      Eigen::Vector3d across = half;
+      across[k] = 0.0;
+      cap.radius = across.norm();
       break;
+    }
     case ConvexSolid::Kind::kCylinder:
       p.shape = std::make_shared<fcl::Cylinderd>(z[0], z[1]);
       p.radius = std::hypot(z[0], 0.5 * z[1]);
-      p.box_half = Eigen::Vector3d(z[0], z[0], 0.5 * z[1]);
+      half = Eigen::Vector3d(z[0], z[0], 0.5 * z[1]);
+      cap = {Eigen::Vector3d(0, 0, -0.5 * z[1]), Eigen::Vector3d(0, 0, 0.5 * z[1]), z[0]};
       break;
     case ConvexSolid::Kind::kCapsule:
       p.shape = std::make_shared<fcl::Capsuled>(z[0], z[1]);
       p.radius = z[0] + 0.5 * z[1];
-      p.box_half = Eigen::Vector3d(z[0], z[0], z[0] + 0.5 * z[1]);
+      half = Eigen::Vector3d(z[0], z[0], z[0] + 0.5 * z[1]);
+      cap = {Eigen::Vector3d(0, 0, -0.5 * z[1]), Eigen::Vector3d(0, 0, 0.5 * z[1]), z[0]};
       break;
     case ConvexSolid::Kind::kSphere:
       p.shape = std::make_shared<fcl::Sphered>(z[0]);
       p.radius = z[0];
-      p.box_half = Eigen::Vector3d::Constant(z[0]);
+      half = Eigen::Vector3d::Constant(z[0]);
+      cap.radius = z[0];
       break;
     case ConvexSolid::Kind::kPolytope: {
       const auto& m = s.polytope;
@@ -104,35 +117,15 @@ Part make_part(const ConvexSolid& s) {
       const Eigen::Vector3d c = 0.5 * (lo + hi);
       for (const auto& v : m.vertices_mm) p.radius = std::max(p.radius, (v - c).norm());
       p.centre_local = c;  // the polytope is in the body frame; pose is the identity
-      p.box_pose = Eigen::Translation3d(c) * Eigen::Isometry3d::Identity();
-      p.box_half = 0.5 * (hi - lo);
-      {  // the box along the vertices' principal axes, when it is smaller
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (const auto& v : m.vertices_mm) mean += v;
-        mean /= static_cast<double>(m.vertices_mm.size());
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-        for (const auto& v : m.vertices_mm) cov += (v - mean) * (v - mean).transpose();
-        Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
-        if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-        Eigen::Vector3d plo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), phi = -plo;
-        for (const auto& v : m.vertices_mm) {
-          const Eigen::Vector3d q = axes.transpose() * v;
-          plo = plo.cwiseMin(q);
-          phi = phi.cwiseMax(q);
-        }
-        const Eigen::Vector3d half = 0.5 * (phi - plo);
-        if (half.prod() < p.box_half.prod()) {
-          p.box_pose = Eigen::Isometry3d::Identity();
-          p.box_pose.linear() = axes;
-          p.box_pose.translation() = axes * (0.5 * (phi + plo));
-          p.box_half = half;
-        }
-      }
+      p.box = box_of_points(m.vertices_mm);
+      p.capsule = capsule_of_points(m.vertices_mm);
       return p;
     }
   }
   p.centre_local = p.pose.translation();
-  p.box_pose = p.pose;
+  p.box.pose = p.pose;
+  p.box.half = half;
+  p.capsule = {p.pose * cap.a, p.pose * cap.b, cap.radius};
   return p;
 }
 
@@ -350,9 +343,10 @@ struct CollisionModel::Impl {
         const double reach = pa.radius + pb.radius;
         const Eigen::Vector3d cb = tb * pb.centre_local;
         if ((ca - cb).squaredNorm() > reach * reach) continue;
-        // The parts' bounding boxes, before GJK.
-        const Eigen::Isometry3d ba = ta * pa.box_pose, bb = tb * pb.box_pose;
-        if (!fcl::OBBd(ba.linear(), ba.translation(), pa.box_half).overlap(fcl::OBBd(bb.linear(), bb.translation(), pb.box_half)))
+        // The parts' bounding capsules and boxes, before GJK.
+        if (capsules_apart(pa.capsule, ta, pb.capsule, tb)) continue;
+        const Eigen::Isometry3d ba = ta * pa.box.pose, bb = tb * pb.box.pose;
+        if (!fcl::OBBd(ba.linear(), ba.translation(), pa.box.half).overlap(fcl::OBBd(bb.linear(), bb.translation(), pb.box.half)))
           continue;
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;

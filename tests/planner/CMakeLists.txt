@@ -12,9 +12,11 @@ add_executable(planner_tests
   scene_test.cpp
   pmd_test.cpp
   approach_planner_test.cpp
+  bounding_volumes_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE taskgrasp::planner taskgrasp::urdf GTest::gtest_main taskgrasp_warnings)
 target_include_directories(planner_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)  # internal headers under test
 target_compile_definitions(planner_tests PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_tests TEST_PREFIX planner. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS planner)
 
