@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -129,12 +130,42 @@ Part make_part(const ConvexSolid& s) {
   return p;
 }
 
+std::shared_ptr<Bvh> make_bvh(const compiler::TriangleMesh& mesh) {
+  std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+  auto bvh = std::make_shared<Bvh>();
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, triangles);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+/// A body's mesh as an FCL BVH, built on first use (a body that is a union of convex solids only
+/// needs it for distances). Shared by the copies of a model; safe to use from several threads.
+class LazyBvh {
+ public:
+  explicit LazyBvh(compiler::TriangleMesh mesh) : mesh_(std::move(mesh)) {}
+  const Bvh* get() const {
+    std::call_once(once_, [this] { bvh_ = make_bvh(mesh_); });
+    return bvh_.get();
+  }
+
+ private:
+  compiler::TriangleMesh mesh_;
+  mutable std::once_flag once_;
+  mutable std::shared_ptr<Bvh> bvh_;
+};
+
 struct Body {
   std::string name;
   Kind kind = Kind::kArm;
   std::size_t index = 0;  ///< arm: into ArmModel::links(); hand: into KinematicTree::links(); obstacle: into scene
   std::string link;
-  std::shared_ptr<Bvh> bvh;
+  std::shared_ptr<const LazyBvh> bvh;
   Eigen::Vector3d centre_local = Eigen::Vector3d::Zero();  ///< bounding sphere, body frame
   double radius = 0.0;
   Eigen::Vector3d box_centre_local = Eigen::Vector3d::Zero();  ///< bounding box, body frame
@@ -154,19 +185,6 @@ bool add_parts(std::vector<Part>& parts, const GeometrySpec& g) {
   return true;
 }
 
-std::shared_ptr<Bvh> make_bvh(const compiler::TriangleMesh& mesh) {
-  std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles)
-    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
-  auto bvh = std::make_shared<Bvh>();
-  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-  bvh->addSubModel(points, triangles);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
-}
 
 void set_bounds(Body& b, const compiler::TriangleMesh& mesh) {
   Eigen::Vector3d lo = mesh.vertices_mm.front(), hi = lo;
@@ -327,7 +345,7 @@ struct CollisionModel::Impl {
     if (!a.parts.empty() && !b.parts.empty()) return collide_parts(a, t[p.a], b, t[p.b]);
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
-    fcl::collide(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
+    fcl::collide(a.bvh->get(), t[p.a], b.bvh->get(), t[p.b], request, result);
     if (result.isCollision()) return true;
     // No crossing triangles: one body may still lie wholly inside the other. Then all its
     // vertices are inside, so testing one against the other's convex primitives decides it.
@@ -423,7 +441,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
   }
   const auto add = [&](Body b, const compiler::TriangleMesh& mesh) {
     if (mesh.triangles.empty()) return;
-    b.bvh = make_bvh(mesh);
+    b.bvh = std::make_shared<const LazyBvh>(mesh);
     set_bounds(b, mesh);
     m.names.push_back(b.name);
     m.bodies.push_back(std::move(b));
@@ -615,7 +633,7 @@ DistanceResult CollisionModel::Impl::distance(const Configuration& x, bool with_
       }
       fcl::DistanceRequestd request(true);
       fcl::DistanceResultd result;
-      fcl::distance(a.bvh.get(), t[p.a], b.bvh.get(), t[p.b], request, result);
+      fcl::distance(a.bvh->get(), t[p.a], b.bvh->get(), t[p.b], request, result);
       if (result.min_distance < best.distance_mm) {
         best.distance_mm = std::max(0.0, result.min_distance);
         best.pair = pair_names[k];
