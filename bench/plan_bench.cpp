@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -52,6 +53,22 @@ double quantile(std::vector<double> v, double q) {
   const auto i = static_cast<std::size_t>(pos);
   const double f = pos - static_cast<double>(i);
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+/// printf onto the end of `out`.
+[[gnu::format(printf, 2, 3)]] void appendf(std::string& out, const char* format, ...) {
+  std::va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  if (n > 0) {
+    const std::size_t at = out.size();
+    out.resize(at + static_cast<std::size_t>(n) + 1);
+    std::vsnprintf(out.data() + at, static_cast<std::size_t>(n) + 1, format, again);
+    out.resize(at + static_cast<std::size_t>(n));
+  }
+  va_end(again);
 }
 
 /// PLAN_BENCH_SET="name=value,...": overrides of the pmd planner's parameters, for sweeps.
@@ -139,14 +156,18 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: straight start-goal motion: %s\n", task_name.c_str(), chk.ok ? "free" : chk.problem.c_str());
     }
     // Seeds outer, planners inner: each seed's runs are side by side in time, so the machine's
-    // load drifts affect every planner alike.
+    // load drifts affect every planner alike. The planners' order turns by one each seed, so
+    // that none always runs first (after the previous seed's last run, with colder caches).
+    // The verbose lines are printed in the planners' order all the same.
     struct Series {
       std::vector<double> times, solution_times, samples, nodes, checks, all_checks, points, steps;
       int ok = 0;
     };
     std::vector<Series> series(planners.size());
     for (int s = first_seed; s < first_seed + seeds; ++s) {
-      for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+      std::vector<std::string> lines(planners.size());
+      for (std::size_t turn = 0; turn < planners.size(); ++turn) {
+        const std::size_t pi = (turn + static_cast<std::size_t>(s - first_seed)) % planners.size();
         const std::string& pl = planners[pi];
         auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
         PlanResult r;
@@ -176,19 +197,20 @@ int main(int argc, char** argv) {
                                              .ok;
         if (solved) ++ok;
         if (std::getenv("PLAN_BENCH_VERBOSE")) {
-          std::fprintf(stderr, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f t_sol %.3f smooth %.3f pmds",
+          std::string& line = lines[pi];
+          appendf(line, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f t_sol %.3f smooth %.3f pmds",
                        task_name.c_str(), pl.c_str(), s, r.solved ? "solved" : "FAILED", r.reason.c_str(), r.stats.samples,
                        r.stats.arm_samples, r.stats.ik_failures, r.stats.prm_nodes, r.stats.prm_edges, r.stats.collision_checks,
                        r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds,
                        r.stats.solution_seconds, r.stats.smoothing_seconds);
-          for (const auto& [k, v] : r.stats.pmds_used) std::fprintf(stderr, " %d:%ld", k, v);
-          std::fprintf(stderr, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld", r.stats.connection_attempts,
+          for (const auto& [k, v] : r.stats.pmds_used) appendf(line, " %d:%ld", k, v);
+          appendf(line, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld", r.stats.connection_attempts,
                        r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected,
                        r.stats.lazy_smoothing_rejected);
           if (r.stats.instances > 1)
-            std::fprintf(stderr, " instances %d winner %d all_samples %ld all_checks %ld", r.stats.instances, r.stats.winner,
-                         r.stats.all_samples, r.stats.all_collision_checks);
-          std::fprintf(stderr, "\n");
+            appendf(line, " instances %d winner %d all_samples %ld all_checks %ld", r.stats.instances, r.stats.winner,
+                    r.stats.all_samples, r.stats.all_collision_checks);
+          line += '\n';
         }
         times.push_back(r.stats.seconds);
         solution_times.push_back(solved ? r.stats.solution_seconds : r.stats.seconds);
@@ -199,6 +221,7 @@ int main(int argc, char** argv) {
         points.push_back(static_cast<double>(r.waypoints.size()));
         if (solved) steps.push_back(path_steps(*setup->space, r.waypoints));
       }
+      for (const auto& line : lines) std::fputs(line.c_str(), stderr);
     }
     // The pmd planner's medians of t and t_sol, the denominators of x_pmd and x_sol.
     const auto pmd_median = [&](auto member) {
