@@ -761,8 +761,7 @@ class Planner {
   int index_ = 0;
   long c_ = 2;  ///< c of Alg. 7.4: samples drawn, failed ones included
   bool beaten_ = false;
-  const std::function<void()>* launch_ = nullptr;  ///< instance 0's: starts the others
-  bool launched_ = false;
+  const std::function<void()>* launch_ = nullptr;  ///< instance 0's, until called: starts the others
   Clock::time_point deadline_;
   static constexpr const char* kBeaten = "stopped: another instance found a path after fewer samples";
 
@@ -770,9 +769,9 @@ class Planner {
   /// path that would.
   bool beaten() {
     if (!race_) return false;
-    if (launch_ && !launched_ && c_ >= p_.solo_draws) {
+    if (launch_ && c_ >= p_.solo_draws) {
       (*launch_)();
-      launched_ = true;
+      launch_ = nullptr;
     }
     if (!beaten_) beaten_ = !race_->may_continue(index_, c_, deadline_);
     return beaten_;

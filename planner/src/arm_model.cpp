@@ -132,13 +132,13 @@ std::vector<Eigen::Isometry3d> ArmModel::link_poses(const SegmentPoses& seg) con
   return out;
 }
 
-Eigen::Isometry3d ArmModel::flange_pose(const ArmAngles& q_rad) const {
-  return segment_poses(q_rad)[kArmJoints] * flange_in_segment_;
-}
+Eigen::Isometry3d ArmModel::flange_pose(const ArmAngles& q_rad) const { return flange_pose(segment_poses(q_rad)); }
+
+Eigen::Isometry3d ArmModel::flange_pose(const SegmentPoses& seg) const { return seg[kArmJoints] * flange_in_segment_; }
 
 Eigen::Isometry3d ArmModel::palm_pose(const ArmAngles& q_rad) const { return palm_pose(segment_poses(q_rad)); }
 
-Eigen::Isometry3d ArmModel::palm_pose(const SegmentPoses& seg) const { return seg[kArmJoints] * flange_in_segment_ * hand_mount_; }
+Eigen::Isometry3d ArmModel::palm_pose(const SegmentPoses& seg) const { return flange_pose(seg) * hand_mount_; }
 
 bool ArmModel::within_limits(const ArmAngles& q_rad, double tolerance_rad) const {
   for (std::size_t k = 0; k < kArmJoints; ++k) {

@@ -13,16 +13,21 @@ namespace {
 /// Added to the capsules' radii, so that rounding cannot leave a point outside (lengths are in mm).
 constexpr double kMargin_mm = 1e-6;
 
-/// The points' principal axes (columns, a right-handed frame; the last has the largest spread).
-Eigen::Matrix3d principal_axes(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& v : points) mean += v;
-  mean /= static_cast<double>(points.size());
+/// The points' mean and principal axes (columns, a right-handed frame; the last has the
+/// largest spread).
+struct Principal {
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d axes;
+};
+Principal principal_axes(const std::vector<Eigen::Vector3d>& points) {
+  Principal p{Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
+  for (const auto& v : points) p.mean += v;
+  p.mean /= static_cast<double>(points.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& v : points) cov += (v - mean) * (v - mean).transpose();
-  Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
-  if (axes.determinant() < 0) axes.col(0) = -axes.col(0);
-  return axes;
+  for (const auto& v : points) cov += (v - p.mean) * (v - p.mean).transpose();
+  p.axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
+  if (p.axes.determinant() < 0) p.axes.col(0) = -p.axes.col(0);
+  return p;
 }
 
 }  // namespace
@@ -62,15 +67,13 @@ bool capsules_apart(const BoundingCapsule& c1, const Eigen::Isometry3d& t1, cons
 }
 
 BoundingCapsule capsule_of_points(const std::vector<Eigen::Vector3d>& points) {
-  const Eigen::Matrix3d axes = principal_axes(points);
-  const Eigen::Vector3d w = axes.col(2);
+  const Principal principal = principal_axes(points);
+  const Eigen::Vector3d& centre = principal.mean;
+  const Eigen::Vector3d w = principal.axes.col(2);
   // Each point as (position along w, distance from the line through the origin along w).
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, radius = 0.0;
   std::vector<std::pair<double, double>> cyl;
   cyl.reserve(points.size());
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& v : points) centre += v;
-  centre /= static_cast<double>(points.size());
   for (const auto& v : points) {
     const Eigen::Vector3d d = v - centre;
     const double along = d.dot(w);
@@ -117,7 +120,7 @@ BoundingBox box_of_points(const std::vector<Eigen::Vector3d>& points) {
     return b;
   };
   const BoundingBox aligned = box_along(Eigen::Matrix3d::Identity());
-  const BoundingBox principal = box_along(principal_axes(points));
+  const BoundingBox principal = box_along(principal_axes(points).axes);
   return principal.half.prod() < aligned.half.prod() ? principal : aligned;
 }
 

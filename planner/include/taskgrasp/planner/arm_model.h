@@ -74,6 +74,7 @@ class ArmModel {
   Eigen::Isometry3d palm_pose(const ArmAngles& q_rad) const;    ///< T_base_flange * hand_mount
   /// The same from segment poses already computed (one forward kinematics for several frames).
   std::vector<Eigen::Isometry3d> link_poses(const SegmentPoses& segments) const;
+  Eigen::Isometry3d flange_pose(const SegmentPoses& segments) const;
   Eigen::Isometry3d palm_pose(const SegmentPoses& segments) const;
 
   /// True if every angle is within its limits, widened by `tolerance_rad`.
