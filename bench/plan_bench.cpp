@@ -12,17 +12,24 @@
 // RRTConnect runs side by side, the first to solve stopping the other: the baselines on two
 // threads, as the pmd planner's portfolio).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
+// Each ratio x comes with its 95% bootstrap interval over the seeds (bench_statistics.h), as
+// RRTConnect's times are heavy-tailed and one run's x moves by 10-15%. After each task, an
+// estimate of the floor under any plan there (re-checking the straight start-goal motion) and
+// the x it leaves. --markdown prints the run as one table, with the thesis's times beside.
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown]
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
-// Not part of ctest: 100 seeds x 6 tasks x 3 planners takes a long time.
+// Not part of ctest (a smoke test runs two seeds): 100 seeds x 6 tasks x 3 planners takes minutes.
 #include "taskgrasp/compiler/urdf_import.h"
 #include "taskgrasp/grammar/loader.h"
 #include "taskgrasp/planner/approach_task.h"
 #include "taskgrasp/planner/baselines.h"
 #include "taskgrasp/planner/path_check.h"
+#include "bench_statistics.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdarg>
 #include <cstdio>
@@ -35,6 +42,8 @@
 
 using namespace taskgrasp;
 using namespace taskgrasp::planner;
+using taskgrasp::bench::quantile;
+using taskgrasp::bench::ratio_interval;
 
 namespace {
 
@@ -44,15 +53,6 @@ std::vector<std::string> split(const std::string& s) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
 /// printf onto the end of `out`.
@@ -109,6 +109,56 @@ double path_steps(const HandArmSpace& space, const std::vector<Configuration>& p
   return total;
 }
 
+/// An estimate of a floor under any planner's whole plan on a task, in seconds: checking every
+/// configuration of the straight start-goal motion at the re-check's resolution (check_factor
+/// times finer than the planner's), split ideally over two threads. Every path passes at least
+/// as many configurations (steps are a norm of the motion) and every returned path is
+/// re-checked at that resolution. An estimate, not a bound: a free configuration elsewhere may
+/// cost less than the straight motion's, which lie near the obstacles (though some of those
+/// collide and end early). Median of 15 timed passes.
+double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& model, const Configuration& a,
+                             const Configuration& b, double check_factor) {
+  const Eigen::VectorXd ua = space.to_unit(a), ub = space.to_unit(b);
+  const auto n = static_cast<long>(std::ceil(space.steps_between(ua, ub) * check_factor));
+  std::vector<JointVector> motion;
+  for (long k = 0; k <= n; ++k) motion.push_back(model.joint_vector(space.from_unit(ua + (ub - ua) * (static_cast<double>(k) / static_cast<double>(n)))));
+  std::vector<double> passes;
+  long colliding = 0;
+  for (int r = 0; r < 15; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const JointVector& x : motion) colliding += model.in_collision(x) ? 1 : 0;
+    passes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  if (colliding < 0) std::abort();  // keeps the checks from being optimised away
+  return quantile(passes, 0.5) / 2.0;
+}
+
+/// The thesis's PMD-planner times beside which the table is reported (means; Table 7.2 gives
+/// the classical planner's too). "-" for tasks that are not the thesis's.
+std::string thesis_time(const std::string& task) {
+  if (task == "can_on_table") return "16.83 s (classical 915.28 s), Table 7.2";
+  if (task == "cans_on_desk") return "21.06 s, Table 7.3";
+  if (task == "can_in_box") return "7.75 s, Table 7.3";
+  if (task == "cans_on_shelf") return "71.64 s, Table 7.3";
+  if (task == "t_shape") return "24.09 s, Table 7.3";
+  if (task == "sphere") return "85 ± 68 s, Table 7.4";
+  return "-";
+}
+
+std::string planner_label(const std::string& pl) {
+  if (pl == "pmd") return "PMD (2 instances)";
+  if (pl == "pmd-1") return "PMD (1 instance)";
+  if (pl == "pmd-eager") return "PMD, eager edges";
+  if (pl == "nopmd") return "no PMDs";
+  if (pl == "prm") return "PRM straight";
+  if (pl == "prm-m") return "PRM Manhattan";
+  if (pl == "rrtc") return "RRTC straight";
+  if (pl == "rrtc-m") return "RRTC Manhattan";
+  if (pl == "rrtc-2") return "RRTC straight x2";
+  if (pl == "rrtc-m-2") return "RRTC Manhattan x2";
+  return pl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +166,7 @@ int main(int argc, char** argv) {
   double max_time = 10.0;
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
+  bool markdown = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -130,8 +181,9 @@ int main(int argc, char** argv) {
     else if (a == "--max-time") max_time = std::stod(next());
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
+    else if (a == "--markdown") markdown = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-1,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m,rrtc-2,rrtc-m-2] [--tasks a,b]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-1,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m,rrtc-2,rrtc-m-2] [--tasks a,b] [--markdown]\n";
       return 2;
     }
   }
@@ -143,8 +195,20 @@ int main(int argc, char** argv) {
   // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
   // steps: path_steps() of the returned path; the straight motion's is printed after each task.
-  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25",
-              "t_p75", "t_p90", "t_max", "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol");
+  // x_lo, x_hi: the 95% bootstrap interval of x_pmd (ratio_interval: resampled seeds).
+  std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25",
+              "t_p75", "t_p90", "t_max", "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol",
+              "x_lo", "x_hi");
+  // --markdown: the same run as one table, with the thesis's times beside (Tables 7.2-7.4).
+  std::string report = "| scene | thesis: PMD planner, mean |";
+  std::string rule = "|---|---|";
+  const bool has_pmd = std::find(planners.begin(), planners.end(), "pmd") != planners.end();
+  for (const auto& pl : planners) {
+    if (pl == "pmd") report += " " + planner_label(pl) + ": success, t [p25, p75], max, t_sol |", rule += "---|";
+    else if (has_pmd) report += " " + planner_label(pl) + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
+    else report += " " + planner_label(pl) + ": success, t, t_sol |", rule += "---|";
+  }
+  report += " floor: re-checking the straight motion; x it leaves over the fastest baseline |\n" + rule + "---|\n";
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -230,13 +294,31 @@ int main(int argc, char** argv) {
       return 0.0;
     };
     const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
+    const Series* pmd_series = nullptr;
+    for (std::size_t pi = 0; pi < planners.size(); ++pi)
+      if (planners[pi] == "pmd") pmd_series = &series[pi];
+    appendf(report, "| %s | %s |", task_name.c_str(), thesis_time(task_name).c_str());
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
       const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
-      char ratio[32] = "-", ratio_sol[32] = "-";  // no pmd run to compare with
+      char ratio[32] = "-", ratio_sol[32] = "-", ratio_lo[32] = "-", ratio_hi[32] = "-";  // no pmd run to compare with
       if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
       if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
-      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s\n", task_name.c_str(),
+      if (pmd_series && pmd_t > 0) {
+        const auto [lo, hi] = ratio_interval(times, pmd_series->times);
+        std::snprintf(ratio_lo, sizeof ratio_lo, "%.2f", lo);
+        std::snprintf(ratio_hi, sizeof ratio_hi, "%.2f", hi);
+      }
+      const double success = 100.0 * ok / seeds;
+      if (pl == "pmd")
+        appendf(report, " %.0f%%, %.3f [%.3f, %.3f], %.3f, %.3f |", success, quantile(times, 0.5), quantile(times, 0.25),
+                quantile(times, 0.75), quantile(times, 1.0), quantile(solution_times, 0.5));
+      else if (pmd_series)
+        appendf(report, " %.0f%%, %.3f, %.3f | %.1f [%.1f, %.1f] / %.1f |", success, quantile(times, 0.5), quantile(solution_times, 0.5),
+                std::atof(ratio), std::atof(ratio_lo), std::atof(ratio_hi), std::atof(ratio_sol));
+      else
+        appendf(report, " %.0f%%, %.3f, %.3f |", success, quantile(times, 0.5), quantile(solution_times, 0.5));
+      std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s %8s %8s\n", task_name.c_str(),
                   pl == "pmd"         ? "pmd(Alg 7.4)"
                   : pl == "pmd-1"     ? "pmd-1(Alg 7.4)"
                   : pl == "pmd-eager" ? "pmd-eager"
@@ -250,11 +332,33 @@ int main(int argc, char** argv) {
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
                   quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
-                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(all_checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol);
+                  quantile(nodes, 0.5), quantile(checks, 0.5), quantile(all_checks, 0.5), quantile(points, 0.5), steps.empty() ? 0.0 : quantile(steps, 0.5), ratio, ratio_sol, ratio_lo, ratio_hi);
       std::fflush(stdout);
     }
     std::printf("# %s: the straight start-goal motion passes %.0f configurations at the planner's resolution\n", task_name.c_str(),
                 path_steps(*setup->space, {setup->problem.start, setup->problem.goal}));
+    // The floor, and what it leaves of x against the fastest baseline of this run.
+    const double floor_s = recheck_floor_seconds(*setup->space, *setup->model, setup->problem.start, setup->problem.goal,
+                                                 setup->parameters.check_factor);
+    double fastest = 0.0;
+    std::string fastest_name = "-";
+    for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+      if (planners[pi].rfind("pmd", 0) == 0 || planners[pi] == "nopmd") continue;
+      const double t = quantile(series[pi].times, 0.5);
+      if (fastest_name == "-" || t < fastest) fastest = t, fastest_name = planner_label(planners[pi]);
+    }
+    std::printf("# %s: re-checking that motion at %gx takes about %.2f ms (two threads, ideally split)", task_name.c_str(),
+                setup->parameters.check_factor, 1e3 * floor_s);
+    if (fastest_name != "-") std::printf("; a planner that re-checks its path beats %s's median by about %.1fx at most", fastest_name.c_str(), fastest / floor_s);
+    std::printf("\n");
+    if (fastest_name != "-") appendf(report, " %.2f ms, %.0fx |", 1e3 * floor_s, fastest / floor_s);
+    else appendf(report, " %.2f ms |", 1e3 * floor_s);
+    report += '\n';
+  }
+  if (markdown) {
+    std::printf("\nSeeds %d-%d, %g s limit; times in s (medians; t the whole plan, t_sol to a solution); x: the\n"
+                "planner's median t over the PMD planner's (2 instances), [95%% bootstrap interval over seeds]; x_sol: the same for t_sol.\n\n%s",
+                first_seed, first_seed + seeds - 1, max_time, report.c_str());
   }
   return 0;
 }

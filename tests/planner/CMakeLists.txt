@@ -1,7 +1,8 @@
 # Tests of taskgrasp::planner: arm kinematics (FK, closed-form IK), the hand-arm collision model,
 # the shipped arm and scene specs, principal motion directions (pmd_test), and the approach
 # planner, approach tasks and OMPL baselines (approach_planner_test; ~5 s). Wired in by
-# tests/CMakeLists.txt; the benchmark is bench/plan_bench.cpp, not a test.
+# tests/CMakeLists.txt; the benchmark is bench/plan_bench.cpp, not a test (its statistics are
+# tested here, and a smoke test runs it on two seeds).
 include(GoogleTest)
 
 add_executable(planner_tests
@@ -13,10 +14,19 @@ add_executable(planner_tests
   pmd_test.cpp
   approach_planner_test.cpp
   bounding_volumes_test.cpp
+  bench_statistics_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE taskgrasp::planner taskgrasp::urdf GTest::gtest_main taskgrasp_warnings)
 target_include_directories(planner_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)  # internal headers under test
+target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src ${PROJECT_SOURCE_DIR}/bench)  # internal headers under test
 target_compile_definitions(planner_tests PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_tests TEST_PREFIX planner. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS planner)
+
+# The plan benchmark still runs and prints its report: two seeds of the table task.
+if(TASKGRASP_BENCH)
+  add_test(NAME planner.plan_bench_smoke
+           COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd,rrtc --tasks can_on_table --markdown)
+  set_tests_properties(planner.plan_bench_smoke PROPERTIES LABELS planner
+                       PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x \\|")
+endif()
 
