@@ -109,19 +109,27 @@ double path_steps(const HandArmSpace& space, const std::vector<Configuration>& p
   return total;
 }
 
-/// An estimate of a floor under any planner's whole plan on a task, in seconds: checking every
-/// configuration of the straight start-goal motion at the re-check's resolution (check_factor
-/// times finer than the planner's), split ideally over two threads. Every path passes at least
-/// as many configurations (steps are a norm of the motion) and every returned path is
-/// re-checked at that resolution. An estimate, not a bound: a free configuration elsewhere may
-/// cost less than the straight motion's, which lie near the obstacles (though some of those
-/// collide and end early). Median of 15 timed passes.
+/// An estimate of a floor under a planner's whole plan on a task, in seconds: checking every
+/// configuration of the straight start-goal motion (`manhattan`: its Manhattan form, the thumb
+/// base moving alone, as on the paths of the PMD planner and of the Manhattan baselines) at the
+/// re-check's resolution (check_factor times finer than the planner's), split ideally over two
+/// threads. Every path passes at least as many configurations (steps are a norm of the
+/// motion) and every returned path is re-checked at that resolution. An estimate, not a bound:
+/// a free configuration elsewhere may cost less than the straight motion's, which lie near the
+/// obstacles (though some of those collide and end early). Median of 15 timed passes.
 double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& model, const Configuration& a,
-                             const Configuration& b, double check_factor) {
-  const Eigen::VectorXd ua = space.to_unit(a), ub = space.to_unit(b);
-  const auto n = static_cast<long>(std::ceil(space.steps_between(ua, ub) * check_factor));
-  std::vector<JointVector> motion;
-  for (long k = 0; k <= n; ++k) motion.push_back(model.joint_vector(space.from_unit(ua + (ub - ua) * (static_cast<double>(k) / static_cast<double>(n)))));
+                             const Configuration& b, double check_factor, bool manhattan) {
+  std::vector<Eigen::VectorXd> corners{space.to_unit(a)};
+  if (manhattan) space.append_manhattan(corners.front(), space.to_unit(b), ManhattanOrder::kThumbFirst, corners);
+  else corners.push_back(space.to_unit(b));
+  std::vector<JointVector> motion{model.joint_vector(space.from_unit(corners.front()))};
+  for (std::size_t c = 0; c + 1 < corners.size(); ++c) {
+    const Eigen::VectorXd& ua = corners[c];
+    const Eigen::VectorXd& ub = corners[c + 1];
+    const auto n = static_cast<long>(std::ceil(space.steps_between(ua, ub) * check_factor));
+    for (long k = 1; k <= n; ++k)
+      motion.push_back(model.joint_vector(space.from_unit(ua + (ub - ua) * (static_cast<double>(k) / static_cast<double>(n)))));
+  }
   std::vector<double> passes;
   long colliding = 0;
   for (int r = 0; r < 15; ++r) {
@@ -208,7 +216,7 @@ int main(int argc, char** argv) {
     else if (has_pmd) report += " " + planner_label(pl) + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
     else report += " " + planner_label(pl) + ": success, t, t_sol |", rule += "---|";
   }
-  report += " floor: re-checking the straight motion; x it leaves over the fastest baseline |\n" + rule + "---|\n";
+  report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines |\n" + rule + "---|\n";
   for (const auto& task_name : tasks) {
     const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
     const auto loaded = grammar::load_spec_file(path, options);
@@ -337,22 +345,34 @@ int main(int argc, char** argv) {
     }
     std::printf("# %s: the straight start-goal motion passes %.0f configurations at the planner's resolution\n", task_name.c_str(),
                 path_steps(*setup->space, {setup->problem.start, setup->problem.goal}));
-    // The floor, and what it leaves of x against the fastest baseline of this run.
-    const double floor_s = recheck_floor_seconds(*setup->space, *setup->model, setup->problem.start, setup->problem.goal,
-                                                 setup->parameters.check_factor);
-    double fastest = 0.0;
-    std::string fastest_name = "-";
-    for (std::size_t pi = 0; pi < planners.size(); ++pi) {
-      if (planners[pi].rfind("pmd", 0) == 0 || planners[pi] == "nopmd") continue;
-      const double t = quantile(series[pi].times, 0.5);
-      if (fastest_name == "-" || t < fastest) fastest = t, fastest_name = planner_label(planners[pi]);
-    }
-    std::printf("# %s: re-checking that motion at %gx takes about %.2f ms (two threads, ideally split)", task_name.c_str(),
-                setup->parameters.check_factor, 1e3 * floor_s);
-    if (fastest_name != "-") std::printf("; a planner that re-checks its path beats %s's median by about %.1fx at most", fastest_name.c_str(), fastest / floor_s);
+    // The floors, and what they leave of x against the fastest baseline of this run (of the
+    // Manhattan ones, for the Manhattan floor).
+    const auto& pp = setup->parameters;
+    const double floor_s = recheck_floor_seconds(*setup->space, *setup->model, setup->problem.start, setup->problem.goal, pp.check_factor, false);
+    const double floor_m = recheck_floor_seconds(*setup->space, *setup->model, setup->problem.start, setup->problem.goal, pp.check_factor, true);
+    const auto fastest = [&](bool manhattan_only) {
+      std::pair<double, std::string> best{0.0, "-"};
+      for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+        const std::string& pl = planners[pi];
+        if (pl.rfind("pmd", 0) == 0 || pl == "nopmd") continue;
+        if (manhattan_only && pl != "rrtc-m" && pl != "prm-m" && pl != "rrtc-m-2") continue;
+        const double t = quantile(series[pi].times, 0.5);
+        if (best.second == "-" || t < best.first) best = {t, planner_label(pl)};
+      }
+      return best;
+    };
+    const auto [fast_s, fast_s_name] = fastest(false);
+    const auto [fast_m, fast_m_name] = fastest(true);
+    std::printf("# %s: re-checking that motion at %gx takes about %.2f ms, its Manhattan form %.2f ms (two threads, ideally split)",
+                task_name.c_str(), pp.check_factor, 1e3 * floor_s, 1e3 * floor_m);
+    if (fast_s_name != "-") std::printf("; that leaves x at most about %.1f over %s", fast_s / floor_s, fast_s_name.c_str());
+    if (fast_m_name != "-") std::printf(", %.1f over %s", fast_m / floor_m, fast_m_name.c_str());
     std::printf("\n");
-    if (fastest_name != "-") appendf(report, " %.2f ms, %.0fx |", 1e3 * floor_s, fastest / floor_s);
-    else appendf(report, " %.2f ms |", 1e3 * floor_s);
+    appendf(report, " %.2f ms", 1e3 * floor_s);
+    if (fast_s_name != "-") appendf(report, ", %.0fx", fast_s / floor_s);
+    appendf(report, "; %.2f ms", 1e3 * floor_m);
+    if (fast_m_name != "-") appendf(report, ", %.0fx", fast_m / floor_m);
+    report += " |";
     report += '\n';
   }
   if (markdown) {

@@ -27,6 +27,6 @@ if(TASKGRASP_BENCH)
   add_test(NAME planner.plan_bench_smoke
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd,rrtc --tasks can_on_table --markdown)
   set_tests_properties(planner.plan_bench_smoke PROPERTIES LABELS planner
-                       PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x \\|")
+                       PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x; [0-9.]+ ms \\|")
 endif()
 
