@@ -141,31 +141,41 @@ double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& mo
   return quantile(passes, 0.5) / 2.0;
 }
 
-/// The thesis's PMD-planner times beside which the table is reported (means; Table 7.2 gives
-/// the classical planner's too). "-" for tasks that are not the thesis's.
-std::string thesis_time(const std::string& task) {
-  if (task == "can_on_table") return "16.83 s (classical 915.28 s), Table 7.2";
-  if (task == "cans_on_desk") return "21.06 s, Table 7.3";
-  if (task == "can_in_box") return "7.75 s, Table 7.3";
-  if (task == "cans_on_shelf") return "71.64 s, Table 7.3";
-  if (task == "t_shape") return "24.09 s, Table 7.3";
-  if (task == "sphere") return "85 ± 68 s, Table 7.4";
-  return "-";
+/// Looks `key` up in a table of (key, value) pairs; `fallback` when it is not there.
+template <std::size_t N>
+std::string lookup(const std::pair<const char*, const char*> (&table)[N], const std::string& key, const std::string& fallback) {
+  for (const auto& [k, v] : table)
+    if (key == k) return v;
+  return fallback;
 }
 
-std::string planner_label(const std::string& pl) {
-  if (pl == "pmd") return "PMD (2 instances)";
-  if (pl == "pmd-1") return "PMD (1 instance)";
-  if (pl == "pmd-eager") return "PMD, eager edges";
-  if (pl == "nopmd") return "no PMDs";
-  if (pl == "prm") return "PRM straight";
-  if (pl == "prm-m") return "PRM Manhattan";
-  if (pl == "rrtc") return "RRTC straight";
-  if (pl == "rrtc-m") return "RRTC Manhattan";
-  if (pl == "rrtc-2") return "RRTC straight x2";
-  if (pl == "rrtc-m-2") return "RRTC Manhattan x2";
-  return pl;
-}
+/// The thesis's PMD-planner times beside which the table is reported (means; Table 7.2 gives
+/// the classical planner's too).
+constexpr std::pair<const char*, const char*> kThesisTimes[] = {
+    {"can_on_table", "16.83 s (classical 915.28 s), Table 7.2"},
+    {"cans_on_desk", "21.06 s, Table 7.3"},
+    {"can_in_box", "7.75 s, Table 7.3"},
+    {"cans_on_shelf", "71.64 s, Table 7.3"},
+    {"t_shape", "24.09 s, Table 7.3"},
+    {"sphere", "85 ± 68 s, Table 7.4"},
+};
+
+/// Each planner's name in the text table's column and its label in the --markdown table.
+constexpr std::pair<const char*, const char*> kColumnNames[] = {
+    {"pmd", "pmd(Alg 7.4)"},      {"pmd-1", "pmd-1(Alg 7.4)"},   {"pmd-eager", "pmd-eager"},
+    {"nopmd", "no-pmd(Alg 7.4)"}, {"prm", "ompl-prm"},           {"prm-m", "ompl-prm-manh"},
+    {"rrtc", "ompl-rrtconnect"},  {"rrtc-m", "ompl-rrtc-manh"},  {"rrtc-2", "ompl-rrtc-x2"},
+    {"rrtc-m-2", "ompl-rrtc-m-x2"},
+};
+constexpr std::pair<const char*, const char*> kLabels[] = {
+    {"pmd", "PMD (2 instances)"},   {"pmd-1", "PMD (1 instance)"},     {"pmd-eager", "PMD, eager edges"},
+    {"nopmd", "no PMDs"},           {"prm", "PRM straight"},           {"prm-m", "PRM Manhattan"},
+    {"rrtc", "RRTC straight"},      {"rrtc-m", "RRTC Manhattan"},      {"rrtc-2", "RRTC straight x2"},
+    {"rrtc-m-2", "RRTC Manhattan x2"},
+};
+
+std::string thesis_time(const std::string& task) { return lookup(kThesisTimes, task, "-"); }
+std::string planner_label(const std::string& pl) { return lookup(kLabels, pl, pl); }
 
 }  // namespace
 
@@ -327,16 +337,7 @@ int main(int argc, char** argv) {
       else
         appendf(report, " %.0f%%, %.3f, %.3f |", success, quantile(times, 0.5), quantile(solution_times, 0.5));
       std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s %8s %8s\n", task_name.c_str(),
-                  pl == "pmd"         ? "pmd(Alg 7.4)"
-                  : pl == "pmd-1"     ? "pmd-1(Alg 7.4)"
-                  : pl == "pmd-eager" ? "pmd-eager"
-                  : pl == "nopmd"     ? "no-pmd(Alg 7.4)"
-                  : pl == "prm"       ? "ompl-prm"
-                  : pl == "prm-m"     ? "ompl-prm-manh"
-                  : pl == "rrtc-m"    ? "ompl-rrtc-manh"
-                  : pl == "rrtc-2"    ? "ompl-rrtc-x2"
-                  : pl == "rrtc-m-2"  ? "ompl-rrtc-m-x2"
-                                      : "ompl-rrtconnect",
+                  lookup(kColumnNames, pl, "ompl-rrtconnect").c_str(),
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
                   quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
