@@ -18,6 +18,8 @@
 // the x it leaves. --markdown prints the run as one table, with the thesis's times beside.
 //
 // Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown]
+// --tasks takes shipped approach tasks by name (specs/tasks/approach/NAME.yaml) or the spec
+// files of any others (a path, or a name ending in .yaml): the user's own scenes.
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
 // Not part of ctest (a smoke test runs two seeds): 100 seeds x 6 tasks x 3 planners takes minutes.
 #include "taskgrasp/compiler/urdf_import.h"
@@ -34,7 +36,9 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <sstream>
 #include <string>
@@ -227,11 +231,24 @@ int main(int argc, char** argv) {
     else report += " " + planner_label(pl) + ": success, t, t_sol |", rule += "---|";
   }
   report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines |\n" + rule + "---|\n";
-  for (const auto& task_name : tasks) {
-    const std::string path = std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_name + ".yaml";
-    const auto loaded = grammar::load_spec_file(path, options);
-    const auto& task = std::get<grammar::TaskSpec>(loaded.spec);
-    const auto setup = make_approach(task);
+  for (const auto& task_arg : tasks) {
+    // A shipped task by name, or any approach task's spec file (a path, or a name ending in .yaml).
+    const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
+    const std::string path = is_file ? task_arg : std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_arg + ".yaml";
+    const std::string task_name = is_file ? std::filesystem::path(task_arg).stem().string() : task_arg;
+    std::unique_ptr<ApproachSetup> setup;
+    try {
+      const auto loaded = grammar::load_spec_file(path, options);
+      const auto* task = std::get_if<grammar::TaskSpec>(&loaded.spec);
+      if (!task) throw std::runtime_error(path + ": not a task spec");
+      setup = make_approach(*task);
+    } catch (const grammar::SpecError& e) {
+      std::fprintf(stderr, "%s\n", e.report().c_str());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 2;
+    }
     if (std::getenv("PLAN_BENCH_VERBOSE")) {
       const auto chk = check_path(setup->arm, setup->hand, *setup->model, {setup->problem.start, setup->problem.goal},
                                   setup->problem.start, setup->problem.goal);

@@ -28,5 +28,10 @@ if(TASKGRASP_BENCH)
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd,rrtc --tasks can_on_table --markdown)
   set_tests_properties(planner.plan_bench_smoke PROPERTIES LABELS planner
                        PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x; [0-9.]+ ms \\|")
+  # A spec file given to --tasks: its errors name file:line:col.
+  add_test(NAME planner.plan_bench_bad_task
+           COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --tasks ${PROJECT_SOURCE_DIR}/tests/bad_input/box_negative.yaml)
+  set_tests_properties(planner.plan_bench_bad_task PROPERTIES LABELS planner
+                       PASS_REGULAR_EXPRESSION "box_negative\\.yaml:6:23: error: box edges must be positive")
 endif()
 
