@@ -128,7 +128,7 @@ std::vector<Eigen::Isometry3d> ArmModel::link_poses(const ArmAngles& q_rad) cons
 std::vector<Eigen::Isometry3d> ArmModel::link_poses(const SegmentPoses& seg) const {
   std::vector<Eigen::Isometry3d> out;
   out.reserve(links_.size());
-  for (const auto& l : links_) out.push_back(seg[static_cast<std::size_t>(l.segment)] * l.in_segment);
+  for (std::size_t i = 0; i < links_.size(); ++i) out.push_back(link_pose(seg, i));
   return out;
 }
 

@@ -277,52 +277,85 @@ struct CollisionModel::Impl {
     return v;
   }
 
-  std::vector<Eigen::Isometry3d> poses(const Configuration& x) const { return poses(joint_vector(x)); }
-  std::vector<Eigen::Isometry3d> poses(JointVector x) const {
-    if (x.hand_rad.size() != tree->angles().size())
-      throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
-                                  " hand angles, got " + std::to_string(x.hand_rad.size()));
-    std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
-    const ArmModel::SegmentPoses segments = arm.segment_poses(x.arm_rad);
-    const auto arm_links = arm.link_poses(segments);
-    std::vector<double>& angles = x.hand_rad;
-    tree->apply_couplings(angles);  // followers from their leaders
-    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(segments);
-    std::vector<compiler::LinkPose> hand_links;
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const Body& b = bodies[i];
-      switch (b.kind) {
-        case Kind::kArm: out[i] = world_base * arm_links[b.index]; break;
-        case Kind::kHand: {
-          if (hand_links.empty()) tree->link_poses(angles, hand_links);
-          const compiler::LinkPose& lp = hand_links[b.index];
-          Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-          t.linear() = lp.rotation;
-          t.translation() = lp.position_mm;
-          out[i] = world_palm * t;
-          break;
-        }
-        case Kind::kObstacle: break;  // meshes are in the world frame
-        case Kind::kObject: out[i] = world_object; break;
-      }
-    }
-    return out;
-  }
+  std::vector<Eigen::Isometry3d> poses(const Configuration& x) const { return place_scratch(joint_vector(x)).t; }
 
   /// Body frames and bounding-sphere centres in the world, for one configuration.
   struct Placement {
     std::vector<Eigen::Isometry3d> t;
     std::vector<Eigen::Vector3d> centre;
   };
-  Placement place(std::vector<Eigen::Isometry3d> t) const {
-    Placement out{std::move(t), std::vector<Eigen::Vector3d>(bodies.size())};
-    for (std::size_t i = 0; i < bodies.size(); ++i) out.centre[i] = out.t[i] * bodies[i].centre_local;
-    return out;
+
+  /// A thread's buffers for the boolean checks, reused from check to check so that one makes
+  /// no allocation (a check is a few microseconds; its five allocations and frees were ~4% of
+  /// the planners' profile). The reference place_scratch returns is valid until the next call
+  /// on the same thread.
+  struct Scratch {
+    std::vector<double> angles;
+    std::vector<compiler::LinkPose> hand_links;
+    Placement placed;
+  };
+  static Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
   }
-  Placement place(const Configuration& x) const { return place(poses(x)); }
-  Placement place(const JointVector& x) const { return place(poses(x)); }
-  /// The bodies the arm angles alone place (arm_placed_poses).
-  Placement place(const ArmAngles& q_rad) const { return place(arm_placed_poses(q_rad)); }
+
+  /// place(x) into the thread's scratch: the same poses, computed by the same expressions.
+  const Placement& place_scratch(const JointVector& x) const {
+    if (x.hand_rad.size() != tree->angles().size())
+      throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
+                                  " hand angles, got " + std::to_string(x.hand_rad.size()));
+    Scratch& s = scratch();
+    s.placed.t.resize(bodies.size());
+    s.placed.centre.resize(bodies.size());
+    const ArmModel::SegmentPoses segments = arm.segment_poses(x.arm_rad);
+    s.angles.assign(x.hand_rad.begin(), x.hand_rad.end());
+    tree->apply_couplings(s.angles);  // followers from their leaders
+    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(segments);
+    s.hand_links.clear();
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const Body& b = bodies[i];
+      Eigen::Isometry3d& out = s.placed.t[i];
+      switch (b.kind) {
+        case Kind::kArm: out = world_base * arm.link_pose(segments, b.index); break;
+        case Kind::kHand: {
+          if (s.hand_links.empty()) tree->link_poses(s.angles, s.hand_links);
+          const compiler::LinkPose& lp = s.hand_links[b.index];
+          Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+          t.linear() = lp.rotation;
+          t.translation() = lp.position_mm;
+          out = world_palm * t;
+          break;
+        }
+        case Kind::kObstacle: out = Eigen::Isometry3d::Identity(); break;  // meshes are in the world frame
+        case Kind::kObject: out = world_object; break;
+      }
+      s.placed.centre[i] = out * b.centre_local;
+    }
+    return s.placed;
+  }
+
+  /// The placement of the bodies the arm angles alone place (rigid_with_flange) and of the
+  /// static ones, into the thread's scratch; the fingers' entries are left at the identity
+  /// (not to be used).
+  const Placement& place_scratch(const ArmAngles& q_rad) const {
+    Scratch& s = scratch();
+    s.placed.t.resize(bodies.size());
+    s.placed.centre.resize(bodies.size());
+    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const Body& b = bodies[i];
+      Eigen::Isometry3d& out = s.placed.t[i];
+      if (b.kind == Kind::kArm) out = world_base * arm.link_pose(segments, b.index);
+      else if (b.kind == Kind::kObject) out = world_object;
+      else if (b.kind == Kind::kHand && b.link == hand.root) out = world_base * arm.palm_pose(segments);
+      else out = Eigen::Isometry3d::Identity();
+      s.placed.centre[i] = out * b.centre_local;
+    }
+    return s.placed;
+  }
+  /// A placement of one's own (a copy of the scratch's), for the callers that keep it.
+  Placement place(const Configuration& x) const { return place_scratch(joint_vector(x)); }
+  Placement place(const JointVector& x) const { return place_scratch(x); }
 
   /// Are the pair's bounding spheres apart? (The first, cheapest rejection; inline, as it
   /// rejects ~90% of the pairs of a free configuration.)
@@ -376,21 +409,6 @@ struct CollisionModel::Impl {
   }
 
   DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
-
-  /// The poses of the bodies the arm angles alone place (rigid_with_flange) and of the
-  /// static ones; the fingers' entries are left at the identity (not to be used).
-  std::vector<Eigen::Isometry3d> arm_placed_poses(const ArmAngles& q_rad) const {
-    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
-    const auto links = arm.link_poses(segments);
-    std::vector<Eigen::Isometry3d> out(bodies.size(), Eigen::Isometry3d::Identity());
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const Body& b = bodies[i];
-      if (b.kind == Kind::kArm) out[i] = world_base * links[b.index];
-      else if (b.kind == Kind::kObject) out[i] = world_object;
-      else if (b.kind == Kind::kHand && b.link == hand.root) out[i] = world_base * arm.palm_pose(segments);
-    }
-    return out;
-  }
 
   /// Arm links and the hand's root link (the palm): placed by the arm angles alone.
   bool rigid_with_flange(const Body& b) const { return b.kind == Kind::kArm || (b.kind == Kind::kHand && b.link == hand.root); }
@@ -565,7 +583,7 @@ CollisionModel& CollisionModel::operator=(CollisionModel&&) noexcept = default;
 bool CollisionModel::in_collision(const Configuration& x) const { return in_collision(impl_->joint_vector(x)); }
 
 bool CollisionModel::in_collision(const JointVector& x) const {
-  const auto t = impl_->place(x);
+  const auto& t = impl_->place_scratch(x);
   return impl_->any(impl_->self, impl_->self_hint, t) || impl_->any(impl_->environment, impl_->environment_hint, t);
 }
 
@@ -575,11 +593,11 @@ JointVector CollisionModel::joint_vector(const Configuration& x) const { return 
 bool CollisionModel::self_collision(const Configuration& x) const { return impl_->any(impl_->self, impl_->self_hint, impl_->place(x)); }
 
 bool CollisionModel::arm_self_collision(const ArmAngles& q_rad) const {
-  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->place(q_rad));
+  return impl_->any(impl_->arm_self, impl_->arm_self_hint, impl_->place_scratch(q_rad));
 }
 
 bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
-  const auto t = impl_->place(q_rad);
+  const auto& t = impl_->place_scratch(q_rad);
   return impl_->any(impl_->flange_self, impl_->flange_self_hint, t) ||
          impl_->any(impl_->flange_environment, impl_->flange_environment_hint, t);
 }
@@ -587,7 +605,7 @@ bool CollisionModel::arm_collision(const ArmAngles& q_rad) const {
 bool CollisionModel::finger_collision(const Configuration& x) const { return finger_collision(impl_->joint_vector(x)); }
 
 bool CollisionModel::finger_collision(const JointVector& x) const {
-  const auto t = impl_->place(x);
+  const auto& t = impl_->place_scratch(x);
   return impl_->any(impl_->finger_self, impl_->finger_self_hint, t) ||
          impl_->any(impl_->finger_environment, impl_->finger_environment_hint, t);
 }

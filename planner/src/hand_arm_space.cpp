@@ -132,14 +132,36 @@ JointVector HandArmSpace::joint_vector(const Eigen::VectorXd& u) const {
   return x;
 }
 
+namespace {
+/// A thread's JointVector for the checks, reused so that a check allocates nothing.
+JointVector& scratch_joint_vector() {
+  thread_local JointVector x;
+  return x;
+}
+}  // namespace
+
+void HandArmSpace::fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const {
+  // joint_vector(u), without its temporaries: the same values (to_rad's expression per entry).
+  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = lo(i) + u(i) * (hi(i) - lo(i));
+  x.hand_rad.assign(model_->hand_angle_names().size(), 0.0);
+  for (std::size_t k = 0; k < model_slot_.size(); ++k) {
+    const int i = kArm + static_cast<int>(k);
+    x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = lo(i) + u(i) * (hi(i) - lo(i));
+  }
+}
+
 bool HandArmSpace::valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  return !model_->in_collision(joint_vector(u));
+  JointVector& x = scratch_joint_vector();
+  fill_joint_vector(u, x);
+  return !model_->in_collision(x);
 }
 
 bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  return !model_->finger_collision(joint_vector(u));
+  JointVector& x = scratch_joint_vector();
+  fill_joint_vector(u, x);
+  return !model_->finger_collision(x);
 }
 
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {

@@ -88,12 +88,17 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     const int count = std::max(1, static_cast<int>(std::ceil(steps)));
     for (int s = (i == 0 ? 0 : 1); s <= count; ++s) samples.push_back({static_cast<int>(i), static_cast<double>(s) / count});
   }
-  const auto at = [&](const Sample& s) {
+  // Sample s's configuration into x (whose buffers each thread reuses).
+  const auto fill = [&](const Sample& s, JointVector& x) {
     const JointVector& va = ends[static_cast<std::size_t>(s.segment)];
     const JointVector& vb = ends[static_cast<std::size_t>(s.segment) + 1];
-    JointVector x = va;
+    x.hand_rad.resize(va.hand_rad.size());
     for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = va.arm_rad[k] + s.t * (vb.arm_rad[k] - va.arm_rad[k]);
     for (std::size_t k = 0; k < x.hand_rad.size(); ++k) x.hand_rad[k] = va.hand_rad[k] + s.t * (vb.hand_rad[k] - va.hand_rad[k]);
+  };
+  const auto at = [&](const Sample& s) {
+    JointVector x;
+    fill(s, x);
     return x;
   };
   // Blocks in path order, handed out one at a time; a thread stops once a collision is known
@@ -104,11 +109,12 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
   std::atomic<std::size_t> next_block{0};
   std::atomic<std::size_t> first_hit{n};
   const auto work = [&] {
+    JointVector x;
     for (std::size_t blk; (blk = next_block.fetch_add(1)) < blocks;) {
       const std::size_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
       if (lo >= first_hit.load()) return;
       for (std::size_t k = lo; k < hi && k < first_hit.load(); ++k)
-        if (model.in_collision(at(samples[k]))) {
+        if (fill(samples[k], x), model.in_collision(x)) {
           for (std::size_t seen = first_hit.load(); k < seen && !first_hit.compare_exchange_weak(seen, k);) {
           }
           break;

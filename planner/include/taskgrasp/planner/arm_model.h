@@ -74,6 +74,10 @@ class ArmModel {
   Eigen::Isometry3d palm_pose(const ArmAngles& q_rad) const;    ///< T_base_flange * hand_mount
   /// The same from segment poses already computed (one forward kinematics for several frames).
   std::vector<Eigen::Isometry3d> link_poses(const SegmentPoses& segments) const;
+  /// Link i's pose (links()[i]), as link_poses(segments)[i].
+  Eigen::Isometry3d link_pose(const SegmentPoses& segments, std::size_t i) const {
+    return segments[static_cast<std::size_t>(links_[i].segment)] * links_[i].in_segment;
+  }
   Eigen::Isometry3d flange_pose(const SegmentPoses& segments) const;
   Eigen::Isometry3d palm_pose(const SegmentPoses& segments) const;
 

@@ -137,6 +137,7 @@ class HandArmSpace {
   std::vector<double> lo_, hi_;
   int thumb_ = -1;
   std::vector<int> model_slot_;  ///< per hand coordinate, its index in the model's hand angles
+  void fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const;
   mutable long checks_ = 0;
 };
 
