@@ -209,6 +209,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  for (const auto& pl : planners) {
+    if (lookup(kColumnNames, pl, "").empty()) {
+      std::cerr << "unknown planner '" << pl << "'; known: pmd, pmd-1, pmd-eager, nopmd, prm, rrtc, prm-m, rrtc-m, rrtc-2, rrtc-m-2\n";
+      return 2;
+    }
+  }
   grammar::LoadOptions options;
   options.urdf_importer = compiler::import_urdf_hand;
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
@@ -337,12 +343,14 @@ int main(int argc, char** argv) {
       const std::string& pl = planners[pi];
       const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
       char ratio[32] = "-", ratio_sol[32] = "-", ratio_lo[32] = "-", ratio_hi[32] = "-";  // no pmd run to compare with
-      if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", quantile(times, 0.5) / pmd_t);
-      if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", quantile(solution_times, 0.5) / pmd_t_sol);
+      const double x = pmd_t > 0 ? quantile(times, 0.5) / pmd_t : 0.0;
+      const double x_sol = pmd_t_sol > 0 ? quantile(solution_times, 0.5) / pmd_t_sol : 0.0;
+      const auto [x_lo, x_hi] = pmd_series && pmd_t > 0 ? ratio_interval(times, pmd_series->times) : std::pair{0.0, 0.0};
+      if (pmd_t > 0) std::snprintf(ratio, sizeof ratio, "%.2f", x);
+      if (pmd_t_sol > 0) std::snprintf(ratio_sol, sizeof ratio_sol, "%.2f", x_sol);
       if (pmd_series && pmd_t > 0) {
-        const auto [lo, hi] = ratio_interval(times, pmd_series->times);
-        std::snprintf(ratio_lo, sizeof ratio_lo, "%.2f", lo);
-        std::snprintf(ratio_hi, sizeof ratio_hi, "%.2f", hi);
+        std::snprintf(ratio_lo, sizeof ratio_lo, "%.2f", x_lo);
+        std::snprintf(ratio_hi, sizeof ratio_hi, "%.2f", x_hi);
       }
       const double success = 100.0 * ok / seeds;
       if (pl == "pmd")
@@ -350,11 +358,11 @@ int main(int argc, char** argv) {
                 quantile(times, 0.75), quantile(times, 1.0), quantile(solution_times, 0.5));
       else if (pmd_series)
         appendf(report, " %.0f%%, %.3f, %.3f | %.1f [%.1f, %.1f] / %.1f |", success, quantile(times, 0.5), quantile(solution_times, 0.5),
-                std::atof(ratio), std::atof(ratio_lo), std::atof(ratio_hi), std::atof(ratio_sol));
+                x, x_lo, x_hi, x_sol);
       else
         appendf(report, " %.0f%%, %.3f, %.3f |", success, quantile(times, 0.5), quantile(solution_times, 0.5));
       std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s %8s %8s\n", task_name.c_str(),
-                  lookup(kColumnNames, pl, "ompl-rrtconnect").c_str(),
+                  lookup(kColumnNames, pl, pl).c_str(),
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
                   quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
