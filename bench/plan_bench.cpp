@@ -126,13 +126,13 @@ double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& mo
   std::vector<Eigen::VectorXd> corners{space.to_unit(a)};
   if (manhattan) space.append_manhattan(corners.front(), space.to_unit(b), ManhattanOrder::kThumbFirst, corners);
   else corners.push_back(space.to_unit(b));
-  std::vector<JointVector> motion{model.joint_vector(space.from_unit(corners.front()))};
+  std::vector<JointVector> motion{space.joint_vector(corners.front())};
   for (std::size_t c = 0; c + 1 < corners.size(); ++c) {
     const Eigen::VectorXd& ua = corners[c];
     const Eigen::VectorXd& ub = corners[c + 1];
     const auto n = static_cast<long>(std::ceil(space.steps_between(ua, ub) * check_factor));
     for (long k = 1; k <= n; ++k)
-      motion.push_back(model.joint_vector(space.from_unit(ua + (ub - ua) * (static_cast<double>(k) / static_cast<double>(n)))));
+      motion.push_back(space.joint_vector(ua + (ub - ua) * (static_cast<double>(k) / static_cast<double>(n))));
   }
   std::vector<double> passes;
   long colliding = 0;

@@ -299,17 +299,18 @@ struct CollisionModel::Impl {
     return s;
   }
 
-  /// place(x) into the thread's scratch: the same poses, computed by the same expressions.
-  const Placement& place_scratch(const JointVector& x) const {
-    if (x.hand_rad.size() != tree->angles().size())
-      throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
-                                  " hand angles, got " + std::to_string(x.hand_rad.size()));
+  /// The placement of every body into the thread's scratch. Without `hand_rad`, only the
+  /// bodies the arm angles alone place (rigid_with_flange) and the static ones: the fingers'
+  /// entries are left at the identity (not to be used).
+  const Placement& place_scratch(const ArmAngles& q_rad, const std::vector<double>* hand_rad) const {
     Scratch& s = scratch();
     s.placed.t.resize(bodies.size());
     s.placed.centre.resize(bodies.size());
-    const ArmModel::SegmentPoses segments = arm.segment_poses(x.arm_rad);
-    s.angles.assign(x.hand_rad.begin(), x.hand_rad.end());
-    tree->apply_couplings(s.angles);  // followers from their leaders
+    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
+    if (hand_rad) {
+      s.angles.assign(hand_rad->begin(), hand_rad->end());
+      tree->apply_couplings(s.angles);  // followers from their leaders
+    }
     const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(segments);
     s.hand_links.clear();
     for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -318,6 +319,10 @@ struct CollisionModel::Impl {
       switch (b.kind) {
         case Kind::kArm: out = world_base * arm.link_pose(segments, b.index); break;
         case Kind::kHand: {
+          if (!hand_rad) {
+            out = b.link == hand.root ? world_palm : Eigen::Isometry3d::Identity();
+            break;
+          }
           if (s.hand_links.empty()) tree->link_poses(s.angles, s.hand_links);
           const compiler::LinkPose& lp = s.hand_links[b.index];
           Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -333,26 +338,13 @@ struct CollisionModel::Impl {
     }
     return s.placed;
   }
-
-  /// The placement of the bodies the arm angles alone place (rigid_with_flange) and of the
-  /// static ones, into the thread's scratch; the fingers' entries are left at the identity
-  /// (not to be used).
-  const Placement& place_scratch(const ArmAngles& q_rad) const {
-    Scratch& s = scratch();
-    s.placed.t.resize(bodies.size());
-    s.placed.centre.resize(bodies.size());
-    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      const Body& b = bodies[i];
-      Eigen::Isometry3d& out = s.placed.t[i];
-      if (b.kind == Kind::kArm) out = world_base * arm.link_pose(segments, b.index);
-      else if (b.kind == Kind::kObject) out = world_object;
-      else if (b.kind == Kind::kHand && b.link == hand.root) out = world_base * arm.palm_pose(segments);
-      else out = Eigen::Isometry3d::Identity();
-      s.placed.centre[i] = out * b.centre_local;
-    }
-    return s.placed;
+  const Placement& place_scratch(const JointVector& x) const {
+    if (x.hand_rad.size() != tree->angles().size())
+      throw std::invalid_argument("CollisionModel: a JointVector needs " + std::to_string(tree->angles().size()) +
+                                  " hand angles, got " + std::to_string(x.hand_rad.size()));
+    return place_scratch(x.arm_rad, &x.hand_rad);
   }
+  const Placement& place_scratch(const ArmAngles& q_rad) const { return place_scratch(q_rad, nullptr); }
   /// A placement of one's own (a copy of the scratch's), for the callers that keep it.
   Placement place(const Configuration& x) const { return place_scratch(joint_vector(x)); }
   Placement place(const JointVector& x) const { return place_scratch(x); }

@@ -95,7 +95,7 @@ std::vector<std::string> HandArmSpace::joint_names() const {
 
 Eigen::VectorXd HandArmSpace::to_rad(const Eigen::VectorXd& u) const {
   Eigen::VectorXd q(dims());
-  for (int i = 0; i < dims(); ++i) q(i) = lo(i) + u(i) * (hi(i) - lo(i));
+  for (int i = 0; i < dims(); ++i) q(i) = rad(u, i);
   return q;
 }
 
@@ -124,11 +124,8 @@ Configuration HandArmSpace::from_unit(const Eigen::VectorXd& u) const {
 }
 
 JointVector HandArmSpace::joint_vector(const Eigen::VectorXd& u) const {
-  const Eigen::VectorXd q = to_rad(u);
   JointVector x;
-  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = q(i);
-  x.hand_rad.assign(model_->hand_angle_names().size(), 0.0);
-  for (std::size_t k = 0; k < model_slot_.size(); ++k) x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = q(kArm + static_cast<int>(k));
+  fill_joint_vector(u, x);
   return x;
 }
 
@@ -141,13 +138,10 @@ JointVector& scratch_joint_vector() {
 }  // namespace
 
 void HandArmSpace::fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const {
-  // joint_vector(u), without its temporaries: the same values (to_rad's expression per entry).
-  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = lo(i) + u(i) * (hi(i) - lo(i));
+  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = rad(u, i);
   x.hand_rad.assign(model_->hand_angle_names().size(), 0.0);
-  for (std::size_t k = 0; k < model_slot_.size(); ++k) {
-    const int i = kArm + static_cast<int>(k);
-    x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = lo(i) + u(i) * (hi(i) - lo(i));
-  }
+  for (std::size_t k = 0; k < model_slot_.size(); ++k)
+    x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = rad(u, kArm + static_cast<int>(k));
 }
 
 bool HandArmSpace::valid(const Eigen::VectorXd& u) const {
@@ -166,9 +160,8 @@ bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
 
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  const Eigen::VectorXd q = to_rad(u);
   ArmAngles a{};
-  for (int i = 0; i < kArm; ++i) a[static_cast<std::size_t>(i)] = q(i);
+  for (int i = 0; i < kArm; ++i) a[static_cast<std::size_t>(i)] = rad(u, i);
   return !model_->arm_collision(a);
 }
 

@@ -96,11 +96,6 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     for (std::size_t k = 0; k < kArmJoints; ++k) x.arm_rad[k] = va.arm_rad[k] + s.t * (vb.arm_rad[k] - va.arm_rad[k]);
     for (std::size_t k = 0; k < x.hand_rad.size(); ++k) x.hand_rad[k] = va.hand_rad[k] + s.t * (vb.hand_rad[k] - va.hand_rad[k]);
   };
-  const auto at = [&](const Sample& s) {
-    JointVector x;
-    fill(s, x);
-    return x;
-  };
   // Blocks in path order, handed out one at a time; a thread stops once a collision is known
   // before its next block. The first collision in path order is the answer.
   constexpr std::size_t kBlock = 16;
@@ -113,12 +108,13 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
     for (std::size_t blk; (blk = next_block.fetch_add(1)) < blocks;) {
       const std::size_t lo = blk * kBlock, hi = std::min(n, lo + kBlock);
       if (lo >= first_hit.load()) return;
-      for (std::size_t k = lo; k < hi && k < first_hit.load(); ++k)
-        if (fill(samples[k], x), model.in_collision(x)) {
-          for (std::size_t seen = first_hit.load(); k < seen && !first_hit.compare_exchange_weak(seen, k);) {
-          }
-          break;
+      for (std::size_t k = lo; k < hi && k < first_hit.load(); ++k) {
+        fill(samples[k], x);
+        if (!model.in_collision(x)) continue;
+        for (std::size_t seen = first_hit.load(); k < seen && !first_hit.compare_exchange_weak(seen, k);) {
         }
+        break;
+      }
     }
   };
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -130,7 +126,8 @@ PathCheck check_path(const ArmModel& arm, const grammar::HandSpec& hand, const C
   const std::size_t hit = first_hit.load();
   out.configurations = static_cast<long>(std::min(n, hit + 1));
   if (hit < n) {
-    const JointVector x = at(samples[hit]);
+    JointVector x;
+    fill(samples[hit], x);
     Configuration named;
     named.arm_rad = x.arm_rad;
     for (std::size_t k = 0; k < x.hand_rad.size(); ++k) named.hand_rad[model.hand_angle_names()[k]] = x.hand_rad[k];

@@ -137,6 +137,9 @@ class HandArmSpace {
   std::vector<double> lo_, hi_;
   int thumb_ = -1;
   std::vector<int> model_slot_;  ///< per hand coordinate, its index in the model's hand angles
+  /// Coordinate i of u in rad (to_rad's entry i).
+  double rad(const Eigen::VectorXd& u, int i) const { return lo(i) + u(i) * (hi(i) - lo(i)); }
+  /// joint_vector(u) into x, whose buffer is reused.
   void fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const;
   mutable long checks_ = 0;
 };
