@@ -6,7 +6,7 @@
 // (the same, one instance on one thread, as the OMPL baselines are),
 // `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
 // edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
-// hand), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
+// hand; `nopmd-1` on one instance), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
 // motions, baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan
 // motions: the thumb base moves alone, as the SA hand needs), `rrtc-2` and `rrtc-m-2` (two
 // RRTConnect runs side by side, the first to solve stopping the other: the baselines on two
@@ -15,13 +15,17 @@
 // Each ratio x comes with its 95% bootstrap interval over the seeds (bench_statistics.h), as
 // RRTConnect's times are heavy-tailed and one run's x moves by 10-15%. After each task, an
 // estimate of the floor under any plan there (re-checking the straight start-goal motion) and
-// the x it leaves. --markdown prints the run as one table, with the thesis's times beside.
+// the x it leaves. --markdown prints the run as one table, with the thesis's times beside;
+// --thesis prints Tables 7.2-7.4 in the thesis's own rows and statistics (means), beside its
+// numbers (thesis_tables.h).
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis]
 // --tasks takes shipped approach tasks by name (specs/tasks/approach/NAME.yaml) or the spec
 // files of any others (a path, or a name ending in .yaml): the user's own scenes.
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
 // Not part of ctest (a smoke test runs two seeds): 100 seeds x 6 tasks x 3 planners takes minutes.
+#include "thesis_tables.h"
+
 #include "taskgrasp/compiler/urdf_import.h"
 #include "taskgrasp/grammar/loader.h"
 #include "taskgrasp/planner/approach_task.h"
@@ -167,18 +171,28 @@ constexpr std::pair<const char*, const char*> kThesisTimes[] = {
 /// Each planner's name in the text table's column and its label in the --markdown table.
 constexpr std::pair<const char*, const char*> kColumnNames[] = {
     {"pmd", "pmd(Alg 7.4)"},      {"pmd-1", "pmd-1(Alg 7.4)"},   {"pmd-eager", "pmd-eager"},
-    {"nopmd", "no-pmd(Alg 7.4)"}, {"prm", "ompl-prm"},           {"prm-m", "ompl-prm-manh"},
+    {"nopmd", "no-pmd(Alg 7.4)"}, {"nopmd-1", "no-pmd-1(Alg 7.4)"}, {"prm", "ompl-prm"},     {"prm-m", "ompl-prm-manh"},
     {"rrtc", "ompl-rrtconnect"},  {"rrtc-m", "ompl-rrtc-manh"},  {"rrtc-2", "ompl-rrtc-x2"},
     {"rrtc-m-2", "ompl-rrtc-m-x2"},
 };
 constexpr std::pair<const char*, const char*> kLabels[] = {
     {"pmd", "PMD (2 instances)"},   {"pmd-1", "PMD (1 instance)"},     {"pmd-eager", "PMD, eager edges"},
-    {"nopmd", "no PMDs"},           {"prm", "PRM straight"},           {"prm-m", "PRM Manhattan"},
+    {"nopmd", "no PMDs"},           {"nopmd-1", "no PMDs (1 instance)"}, {"prm", "PRM straight"},         {"prm-m", "PRM Manhattan"},
     {"rrtc", "RRTC straight"},      {"rrtc-m", "RRTC Manhattan"},      {"rrtc-2", "RRTC straight x2"},
     {"rrtc-m-2", "RRTC Manhattan x2"},
 };
 
 std::string thesis_time(const std::string& task) { return lookup(kThesisTimes, task, "-"); }
+
+/// Algorithm 7.4 (this project's planner) rather than an OMPL baseline.
+bool is_algorithm_7_4(const std::string& planner) { return planner.rfind("pmd", 0) == 0 || planner.rfind("nopmd", 0) == 0; }
+
+/// The planners' names, comma-separated, for the usage and errors.
+std::string known_planners() {
+  std::string out;
+  for (const auto& [name, column] : kColumnNames) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
 std::string planner_label(const std::string& pl) { return lookup(kLabels, pl, pl); }
 
 }  // namespace
@@ -189,6 +203,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
   bool markdown = false;
+  bool thesis = false;
+  taskgrasp::bench::ThesisRunsByTask thesis_runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -204,14 +220,16 @@ int main(int argc, char** argv) {
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else if (a == "--markdown") markdown = true;
+    else if (a == "--thesis") thesis = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,pmd-1,pmd-eager,nopmd,prm,rrtc,prm-m,rrtc-m,rrtc-2,rrtc-m-2] [--tasks a,b] [--markdown]\n";
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners P,...] [--tasks a,b] [--markdown] [--thesis]\n"
+                << "planners: " << known_planners() << "\n";
       return 2;
     }
   }
   for (const auto& pl : planners) {
     if (lookup(kColumnNames, pl, "").empty()) {
-      std::cerr << "unknown planner '" << pl << "'; known: pmd, pmd-1, pmd-eager, nopmd, prm, rrtc, prm-m, rrtc-m, rrtc-2, rrtc-m-2\n";
+      std::cerr << "unknown planner '" << pl << "'; known: " << known_planners() << "\n";
       return 2;
     }
   }
@@ -276,13 +294,13 @@ int main(int argc, char** argv) {
         const std::string& pl = planners[pi];
         auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
         PlanResult r;
-        if (pl == "pmd" || pl == "pmd-1" || pl == "nopmd" || pl == "pmd-eager") {
+        if (is_algorithm_7_4(pl)) {
           PlannerParameters p = setup->parameters;
           p.seed = static_cast<unsigned>(s);
           p.max_seconds = max_time;
-          p.use_pmds = pl != "nopmd";
+          p.use_pmds = pl.rfind("nopmd", 0) != 0;
           if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
-          if (pl == "pmd-1") p.instances = 1;
+          if (pl == "pmd-1" || pl == "nopmd-1") p.instances = 1;
           if (const char* v = std::getenv("PLAN_BENCH_SET"); v && pl == "pmd") set_parameters(p, v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
@@ -301,6 +319,7 @@ int main(int argc, char** argv) {
                                                    setup->problem.goal)
                                              .ok;
         if (solved) ++ok;
+        if (is_algorithm_7_4(pl)) thesis_runs[task_name][pl].add(r, solved);
         if (std::getenv("PLAN_BENCH_VERBOSE")) {
           std::string& line = lines[pi];
           appendf(line, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f t_sol %.3f smooth %.3f pmds",
@@ -380,7 +399,7 @@ int main(int argc, char** argv) {
       std::pair<double, std::string> best{0.0, "-"};
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
-        if (pl.rfind("pmd", 0) == 0 || pl == "nopmd") continue;
+        if (is_algorithm_7_4(pl)) continue;
         if (manhattan_only && pl != "rrtc-m" && pl != "prm-m" && pl != "rrtc-m-2") continue;
         const double t = quantile(series[pi].times, 0.5);
         if (best.second == "-" || t < best.first) best = {t, planner_label(pl)};
@@ -406,5 +425,7 @@ int main(int argc, char** argv) {
                 "planner's median t over the PMD planner's (2 instances), [95%% bootstrap interval over seeds]; x_sol: the same for t_sol.\n\n%s",
                 first_seed, first_seed + seeds - 1, max_time, report.c_str());
   }
+  // --thesis: Tables 7.2-7.4 in the thesis's rows (means), beside its numbers (thesis_tables.h).
+  if (thesis) std::printf("\n%s", taskgrasp::bench::thesis_tables(thesis_runs).c_str());
   return 0;
 }

@@ -1,8 +1,8 @@
 # Tests of taskgrasp::planner: arm kinematics (FK, closed-form IK), the hand-arm collision model,
 # the shipped arm and scene specs, principal motion directions (pmd_test), and the approach
 # planner, approach tasks and OMPL baselines (approach_planner_test; ~5 s). Wired in by
-# tests/CMakeLists.txt; the benchmark is bench/plan_bench.cpp, not a test (its statistics are
-# tested here, and a smoke test runs it on two seeds).
+# tests/CMakeLists.txt; the benchmark is bench/plan_bench.cpp, not a test (its statistics and
+# thesis tables are tested here, and a smoke test runs it on two seeds).
 include(GoogleTest)
 
 add_executable(planner_tests
@@ -15,6 +15,7 @@ add_executable(planner_tests
   approach_planner_test.cpp
   bounding_volumes_test.cpp
   bench_statistics_test.cpp
+  thesis_tables_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE taskgrasp::planner taskgrasp::urdf GTest::gtest_main taskgrasp_warnings)
 target_include_directories(planner_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
@@ -28,6 +29,11 @@ if(TASKGRASP_BENCH)
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd,rrtc --tasks can_on_table --markdown)
   set_tests_properties(planner.plan_bench_smoke PROPERTIES LABELS planner
                        PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x; [0-9.]+ ms \\|")
+  # --thesis: Table 7.2's rows, the planner with and without PMDs beside the thesis's.
+  add_test(NAME planner.plan_bench_thesis
+           COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd-1,nopmd-1 --tasks can_on_table --thesis)
+  set_tests_properties(planner.plan_bench_thesis PROPERTIES LABELS planner
+                       PASS_REGULAR_EXPRESSION "\\| Time to find a solution \\[s\\] \\| 16\\.83 \\| 915\\.28 \\| [0-9.]+ \\| [0-9.]+ \\|")
   # A spec file given to --tasks: its errors name file:line:col.
   add_test(NAME planner.plan_bench_bad_task
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --tasks ${PROJECT_SOURCE_DIR}/tests/bad_input/box_negative.yaml)
