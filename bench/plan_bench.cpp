@@ -6,7 +6,8 @@
 // (the same, one instance on one thread, as the OMPL baselines are),
 // `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
 // edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
-// hand; `nopmd-1` on one instance), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
+// hand; `nopmd-1` on one instance), `pmd-thesis` and `nopmd-thesis` (both as the thesis gives
+// Algorithm 7.4, without this project's additions: as_published), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
 // motions, baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan
 // motions: the thumb base moves alone, as the SA hand needs), `rrtc-2` and `rrtc-m-2` (two
 // RRTConnect runs side by side, the first to solve stopping the other: the baselines on two
@@ -171,18 +172,37 @@ constexpr std::pair<const char*, const char*> kThesisTimes[] = {
 /// Each planner's name in the text table's column and its label in the --markdown table.
 constexpr std::pair<const char*, const char*> kColumnNames[] = {
     {"pmd", "pmd(Alg 7.4)"},      {"pmd-1", "pmd-1(Alg 7.4)"},   {"pmd-eager", "pmd-eager"},
-    {"nopmd", "no-pmd(Alg 7.4)"}, {"nopmd-1", "no-pmd-1(Alg 7.4)"}, {"prm", "ompl-prm"},     {"prm-m", "ompl-prm-manh"},
+    {"nopmd", "no-pmd(Alg 7.4)"}, {"nopmd-1", "no-pmd-1(Alg 7.4)"}, {"pmd-thesis", "pmd-thesis"}, {"nopmd-thesis", "no-pmd-thesis"},
+    {"prm", "ompl-prm"},          {"prm-m", "ompl-prm-manh"},
     {"rrtc", "ompl-rrtconnect"},  {"rrtc-m", "ompl-rrtc-manh"},  {"rrtc-2", "ompl-rrtc-x2"},
     {"rrtc-m-2", "ompl-rrtc-m-x2"},
 };
 constexpr std::pair<const char*, const char*> kLabels[] = {
     {"pmd", "PMD (2 instances)"},   {"pmd-1", "PMD (1 instance)"},     {"pmd-eager", "PMD, eager edges"},
-    {"nopmd", "no PMDs"},           {"nopmd-1", "no PMDs (1 instance)"}, {"prm", "PRM straight"},         {"prm-m", "PRM Manhattan"},
+    {"nopmd", "no PMDs"},           {"nopmd-1", "no PMDs (1 instance)"}, {"pmd-thesis", "PMD, as published"},
+    {"nopmd-thesis", "no PMDs, as published"}, {"prm", "PRM straight"},   {"prm-m", "PRM Manhattan"},
     {"rrtc", "RRTC straight"},      {"rrtc-m", "RRTC Manhattan"},      {"rrtc-2", "RRTC straight x2"},
     {"rrtc-m-2", "RRTC Manhattan x2"},
 };
 
 std::string thesis_time(const std::string& task) { return lookup(kThesisTimes, task, "-"); }
+
+/// Algorithm 7.4 as the thesis gives it, without this project's additions (each marked "beyond
+/// the thesis" in approach_planner.h): the hand box on the posture data's mean, no try of the
+/// segment's own posture, no bridging to the end components or expansion around them, every
+/// edge and smoothing motion checked in full when tried, one instance, up to thumb base + 5
+/// PMDs (Table 7.2). The box sizes and growth stay this project's (rho_a in the thesis's units
+/// would spend ~20 iterations on boxes that do not leave the segment).
+void as_published(PlannerParameters& p) {
+  p.hand_box_on_segment = false;
+  p.segment_posture_first = false;
+  p.connect_to_ends = false;
+  p.expand_ends = false;
+  p.lazy_edge_points = -1;
+  p.smoothing_points = -1;
+  p.instances = 1;
+  p.max_pmds = 5;
+}
 
 /// Algorithm 7.4 (this project's planner) rather than an OMPL baseline.
 bool is_algorithm_7_4(const std::string& planner) { return planner.rfind("pmd", 0) == 0 || planner.rfind("nopmd", 0) == 0; }
@@ -301,6 +321,7 @@ int main(int argc, char** argv) {
           p.use_pmds = pl.rfind("nopmd", 0) != 0;
           if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
           if (pl == "pmd-1" || pl == "nopmd-1") p.instances = 1;
+          if (pl.ends_with("-thesis")) as_published(p);
           if (const char* v = std::getenv("PLAN_BENCH_SET"); v && pl == "pmd") set_parameters(p, v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;

@@ -2,10 +2,11 @@
 //
 // The thesis reports means over 1000 runs of one planner instance each (Table 7.2 on a 3 GHz
 // Core2, Tables 7.3-7.4 on a 4-core i5 with one run per core), so these tables give means too
-// (over the solved runs), of the one-instance planners when the bench ran them (`pmd-1`,
-// `nopmd-1`), else of the default portfolio (`pmd`, `nopmd`). Table 7.2 compares the planner
-// with and without PMDs (its "classical" column samples the hand over its whole joint box), on
-// the can on a table; Table 7.3 gives the PMD planner on the four problems of Fig. 7.6; Table
+// (over the solved runs), of the one-instance planner when the bench ran it (`pmd-1`), else of
+// the default portfolio (`pmd`). Table 7.2 compares the planner with and without PMDs (its
+// "classical" column samples the hand over its whole joint box) on the can on a table, once
+// for each pair the bench ran: `pmd-1` / `nopmd-1`, `pmd` / `nopmd`, and `pmd-thesis` /
+// `nopmd-thesis` (the algorithm as published, plan_bench.cpp's as_published); Table 7.3 gives the PMD planner on the four problems of Fig. 7.6; Table
 // 7.4 the SPHERE strategy (wrist orientation constraint), mean +- standard deviation.
 //
 // Rows are named as in the thesis. "c" is the draw counter of Alg. 7.4 (PlanStats::draws, the
@@ -111,17 +112,17 @@ inline std::string thesis_tables(const ThesisRunsByTask& runs) {
   };
   const auto success = [](const ThesisRuns& r) { return format("%.0f%%", 100.0 * r.solved / std::max(1, r.runs)); };
 
-  // Table 7.2: with and without PMDs, can on a table.
+  // Table 7.2: with and without PMDs, can on a table; one table for each pair the bench ran:
+  // both on one instance, both on the default portfolio, both as published.
   if (const auto* t = task("can_on_table")) {
-    // Both on one instance, or both on the default portfolio.
-    std::string pmd_name, nopmd_name;
-    const ThesisRuns *pmd = nullptr, *nopmd = nullptr;
-    for (const auto& [p, n] : {std::pair{"pmd-1", "nopmd-1"}, std::pair{"pmd", "nopmd"}}) {
-      if (pmd && nopmd) break;
-      pmd = pick(*t, p, p, &pmd_name);
-      nopmd = pick(*t, n, n, &nopmd_name);
-    }
-    if (pmd && nopmd) {
+    for (const auto& [pmd_name, nopmd_name] : {std::pair<std::string, std::string>{"pmd-1", "nopmd-1"},
+                                               {"pmd", "nopmd"},
+                                               {"pmd-thesis", "nopmd-thesis"}}) {
+      const auto p_it = t->find(pmd_name);
+      const auto n_it = t->find(nopmd_name);
+      if (p_it == t->end() || n_it == t->end()) continue;
+      const ThesisRuns* pmd = &p_it->second;
+      const ThesisRuns* nopmd = &n_it->second;
       out += "| Table 7.2 (can_on_table) | thesis: proposed | thesis: classical | here: " + pmd_name + " | here: " + nopmd_name + " |\n";
       out += "|---|---|---|---|---|\n";
       const auto row = [&](const char* label, const char* thesis_p, const char* thesis_c, const std::string& p, const std::string& c) {
@@ -150,34 +151,47 @@ inline std::string thesis_tables(const ThesisRunsByTask& runs) {
                               {"can_in_box", "7.75, 0.022, 437.7, 24.6, 3.4"},
                               {"cans_on_shelf", "71.64, 0.821, 2093.8, 131.7, 4.2"},
                               {"t_shape", "24.09, 0.142, 2205.6, 81.9, 4.9"}};
-  std::string rows;
+  // Columns: this project's planner (one instance if run), and the published algorithm if run.
+  const auto cell73 = [&](const ThesisRuns& r) {
+    return success(r) + ", " + format("%.4f", mean(r.solution_seconds)) + ", " + format("%.4f", mean(r.smoothing_seconds)) + ", " +
+           format("%.1f", mean(r.draws)) + " / " + format("%.1f", mean(r.samples)) + ", " + format("%.1f", mean(r.prm_nodes)) + ", " +
+           format("%.1f", mean(r.path_nodes));
+  };
+  std::vector<std::pair<std::string, std::string>> rows;  // (the row up to this project's planner, the published one's cell)
   std::string used;
+  bool published = false;
   for (const Problem& pr : problems) {
     const auto* t = task(pr.task);
     if (!t) continue;
-    std::string name;
+    std::string name, thesis_name;
     const ThesisRuns* pmd = pick(*t, "pmd-1", "pmd", &name);
+    const ThesisRuns* as_published = pick(*t, "pmd-thesis", "pmd-thesis", &thesis_name);
     if (!pmd) continue;
     used = name;
-    rows += std::string("| ") + pr.task + " | " + pr.thesis + " | " + success(*pmd) + ", " + format("%.4f", mean(pmd->solution_seconds)) +
-            ", " + format("%.4f", mean(pmd->smoothing_seconds)) + ", " + format("%.1f", mean(pmd->draws)) + " / " +
-            format("%.1f", mean(pmd->samples)) + ", " + format("%.1f", mean(pmd->prm_nodes)) + ", " + format("%.1f", mean(pmd->path_nodes)) +
-            " |\n";
+    published = published || as_published;
+    rows.emplace_back(std::string("| ") + pr.task + " | " + pr.thesis + " | " + cell73(*pmd) + " |", as_published ? cell73(*as_published) : "-");
   }
   if (!rows.empty()) {
     out += "| Table 7.3 (means) | thesis: time to find a solution [s], smoothing time [s], number of samples, nodes in the PRM, "
-           "nodes in the solution path | here (" + used + "): success, the same, samples as c / hand-arm samples |\n|---|---|---|\n" + rows + "\n";
+           "nodes in the solution path | here (" + used + "): success, the same, samples as c / hand-arm samples |" +
+           (published ? " here (pmd-thesis): the same |\n|---|---|---|---|\n" : "\n|---|---|---|\n");
+    for (const auto& [row, published_cell] : rows) out += row + (published ? " " + published_cell + " |" : "") + "\n";
+    out += "\n";
   }
 
   // Table 7.4: the SPHERE strategy.
   if (const auto* t = task("sphere")) {
-    std::string name;
+    const auto row74 = [&](const std::string& name, const ThesisRuns& r) {
+      return "| here (" + name + ") | " + success(r) + " | " + format("%.0f", mean(r.prm_nodes)) + " ± " + format("%.0f", standard_deviation(r.prm_nodes)) +
+             " | " + format("%.4f", mean(r.total_seconds)) + " ± " + format("%.4f", standard_deviation(r.total_seconds)) + " |\n";
+    };
+    std::string name, thesis_name;
     if (const ThesisRuns* pmd = pick(*t, "pmd-1", "pmd", &name)) {
       out += "| Table 7.4 (SPHERE, with the orientation constraint; means ± standard deviations) | success | nodes | total time [s] |\n|---|---|---|---|\n";
       out += "| thesis | 100% | 90 ± 71 | 85 ± 68 |\n";
-      out += "| here (" + name + ") | " + success(*pmd) + " | " + format("%.0f", mean(pmd->prm_nodes)) + " ± " +
-             format("%.0f", standard_deviation(pmd->prm_nodes)) + " | " + format("%.4f", mean(pmd->total_seconds)) + " ± " +
-             format("%.4f", standard_deviation(pmd->total_seconds)) + " |\n\n";
+      out += row74(name, *pmd);
+      if (const ThesisRuns* as_published = pick(*t, "pmd-thesis", "pmd-thesis", &thesis_name)) out += row74(thesis_name, *as_published);
+      out += "\n";
     }
   }
   return out;

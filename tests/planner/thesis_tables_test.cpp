@@ -52,12 +52,20 @@ TEST(ThesisTables, Table72ComparesTheOneInstancePlannersWithAndWithoutPmds) {
   EXPECT_EQ(out.find("Table 7.3"), std::string::npos) << "no Fig. 7.6 task was run";
   EXPECT_EQ(out.find("Table 7.4"), std::string::npos) << "the sphere task was not run";
 
-  // Without nopmd-1, both sides are the portfolios, never one of each.
+  EXPECT_EQ(out.find("| here: pmd | here:"), std::string::npos) << "pmd ran without nopmd";
+
+  // Without nopmd-1, both sides are the portfolios, never one of each; with the published
+  // pair too, a table for each.
   by_task["can_on_table"].erase("nopmd-1");
   by_task["can_on_table"]["nopmd"].add(run(4.0, 80, 30, {{0, 30}}), true);
-  const std::string portfolios = taskgrasp::bench::thesis_tables(by_task);
-  EXPECT_NE(portfolios.find("| here: pmd | here: nopmd |"), std::string::npos) << portfolios;
-  EXPECT_NE(portfolios.find("| Time to find a solution [s] | 16.83 | 915.28 | 9.0000 | 4.0000 |"), std::string::npos) << portfolios;
+  by_task["can_on_table"]["pmd-thesis"].add(run(7.0, 70, 7, {{5, 7}}), true);
+  by_task["can_on_table"]["nopmd-thesis"].add(run(8.0, 80, 8, {{13, 8}}), true);
+  const std::string pairs = taskgrasp::bench::thesis_tables(by_task);
+  EXPECT_EQ(pairs.find("| here: pmd-1 |"), std::string::npos) << pairs;
+  EXPECT_NE(pairs.find("| here: pmd | here: nopmd |\n|---|---|---|---|---|\n| Success | - | - | 100% | 100% |\n| Time to find a solution [s] | 16.83 | 915.28 | 9.0000 | 4.0000 |"),
+            std::string::npos) << pairs;
+  EXPECT_NE(pairs.find("| here: pmd-thesis | here: nopmd-thesis |\n|---|---|---|---|---|\n| Success | - | - | 100% | 100% |\n| Time to find a solution [s] | 16.83 | 915.28 | 7.0000 | 8.0000 |"),
+            std::string::npos) << pairs;
 }
 
 TEST(ThesisTables, TablesWithoutTheirPlannersAreLeftOut) {
@@ -68,8 +76,16 @@ TEST(ThesisTables, TablesWithoutTheirPlannersAreLeftOut) {
   by_task["sphere"]["pmd"].add(run(2.0, 10, 8, {}), false);
   const std::string out = taskgrasp::bench::thesis_tables(by_task);
   EXPECT_EQ(out.find("Table 7.2"), std::string::npos) << out;
-  EXPECT_NE(out.find("| t_shape | 24.09, 0.142, 2205.6, 81.9, 4.9 | 100%, 1.0000, 0.1000, 10.0 / 30.0, 4.0, 5.0 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| t_shape | 24.09, 0.142, 2205.6, 81.9, 4.9 | 100%, 1.0000, 0.1000, 10.0 / 30.0, 4.0, 5.0 |\n"), std::string::npos) << out;
   EXPECT_NE(out.find("| here (pmd) | 50% | 4 ± 0 | 2.0000 ± 0.0000 |"), std::string::npos) << out;
+
+  // The published algorithm gets a column of its own in Table 7.3 and a row in Table 7.4.
+  by_task["t_shape"]["pmd-thesis"].add(run(5.0, 50, 20, {}), true);
+  by_task["sphere"]["pmd-thesis"].add(run(6.0, 60, 30, {}), true);
+  const std::string published = taskgrasp::bench::thesis_tables(by_task);
+  EXPECT_NE(published.find("| t_shape | 24.09, 0.142, 2205.6, 81.9, 4.9 | 100%, 1.0000, 0.1000, 10.0 / 30.0, 4.0, 5.0 | 100%, 5.0000, 0.5000, 50.0 / 150.0, 20.0, 5.0 |\n"),
+            std::string::npos) << published;
+  EXPECT_NE(published.find("| here (pmd-thesis) | 100% | 30 ± 0 | 12.0000 ± 0.0000 |"), std::string::npos) << published;
 }
 
 }  // namespace
