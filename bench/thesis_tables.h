@@ -83,6 +83,12 @@ inline std::string node_shares(const ThesisRuns& r) {
   return shares + " (thumb base + " + ks + " PMDs" + (segment ? "; 0: the segment's own hand posture" : "") + ")";
 }
 
+/// The runs of `planner`, or null if the bench did not run it.
+inline const ThesisRuns* find(const std::map<std::string, ThesisRuns>& by_planner, const std::string& planner) {
+  const auto it = by_planner.find(planner);
+  return it == by_planner.end() ? nullptr : &it->second;
+}
+
 /// The runs of `preferred` if the bench ran it, else those of `fallback`; null if neither
 /// (`name`: the one found).
 inline const ThesisRuns* pick(const std::map<std::string, ThesisRuns>& by_planner, const std::string& preferred,
@@ -118,11 +124,9 @@ inline std::string thesis_tables(const ThesisRunsByTask& runs) {
     for (const auto& [pmd_name, nopmd_name] : {std::pair<std::string, std::string>{"pmd-1", "nopmd-1"},
                                                {"pmd", "nopmd"},
                                                {"pmd-thesis", "nopmd-thesis"}}) {
-      const auto p_it = t->find(pmd_name);
-      const auto n_it = t->find(nopmd_name);
-      if (p_it == t->end() || n_it == t->end()) continue;
-      const ThesisRuns* pmd = &p_it->second;
-      const ThesisRuns* nopmd = &n_it->second;
+      const ThesisRuns* pmd = find(*t, pmd_name);
+      const ThesisRuns* nopmd = find(*t, nopmd_name);
+      if (!pmd || !nopmd) continue;
       out += "| Table 7.2 (can_on_table) | thesis: proposed | thesis: classical | here: " + pmd_name + " | here: " + nopmd_name + " |\n";
       out += "|---|---|---|---|---|\n";
       const auto row = [&](const char* label, const char* thesis_p, const char* thesis_c, const std::string& p, const std::string& c) {
@@ -163,9 +167,9 @@ inline std::string thesis_tables(const ThesisRunsByTask& runs) {
   for (const Problem& pr : problems) {
     const auto* t = task(pr.task);
     if (!t) continue;
-    std::string name, thesis_name;
+    std::string name;
     const ThesisRuns* pmd = pick(*t, "pmd-1", "pmd", &name);
-    const ThesisRuns* as_published = pick(*t, "pmd-thesis", "pmd-thesis", &thesis_name);
+    const ThesisRuns* as_published = find(*t, "pmd-thesis");
     if (!pmd) continue;
     used = name;
     published = published || as_published;
@@ -185,12 +189,12 @@ inline std::string thesis_tables(const ThesisRunsByTask& runs) {
       return "| here (" + name + ") | " + success(r) + " | " + format("%.0f", mean(r.prm_nodes)) + " ± " + format("%.0f", standard_deviation(r.prm_nodes)) +
              " | " + format("%.4f", mean(r.total_seconds)) + " ± " + format("%.4f", standard_deviation(r.total_seconds)) + " |\n";
     };
-    std::string name, thesis_name;
+    std::string name;
     if (const ThesisRuns* pmd = pick(*t, "pmd-1", "pmd", &name)) {
       out += "| Table 7.4 (SPHERE, with the orientation constraint; means ± standard deviations) | success | nodes | total time [s] |\n|---|---|---|---|\n";
       out += "| thesis | 100% | 90 ± 71 | 85 ± 68 |\n";
       out += row74(name, *pmd);
-      if (const ThesisRuns* as_published = pick(*t, "pmd-thesis", "pmd-thesis", &thesis_name)) out += row74(thesis_name, *as_published);
+      if (const ThesisRuns* as_published = find(*t, "pmd-thesis")) out += row74("pmd-thesis", *as_published);
       out += "\n";
     }
   }
