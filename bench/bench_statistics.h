@@ -1,9 +1,11 @@
 // Statistics of the plan benchmark (bench/plan_bench.cpp), in a header of their own so that
-// tests/planner/bench_statistics_test.cpp can pin them: quantiles of a series of runs, and the
-// bootstrap interval of a ratio of two planners' medians over the same seeds.
+// tests/planner/bench_statistics_test.cpp can pin them: quantiles, means and standard
+// deviations of a series of runs, and the bootstrap interval of a ratio of two planners'
+// medians over the same seeds.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <utility>
@@ -19,6 +21,22 @@ inline double quantile(std::vector<double> v, double q) {
   const auto i = static_cast<std::size_t>(pos);
   const double f = pos - static_cast<double>(i);
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+/// The mean of v (0 for an empty v).
+inline double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+/// The sample standard deviation of v (n - 1 in the denominator; 0 for fewer than 2 entries).
+inline double standard_deviation(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 /// 95% percentile-bootstrap interval of median(num) / median(den), over seeds. The two series

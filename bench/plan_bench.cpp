@@ -5,12 +5,13 @@
 // `nodes` and `checks` are the winning instance's, `all_checks` those of every instance), `pmd-1`
 // (the same, one instance on one thread, as the OMPL baselines are),
 // `pmd-eager` (the same with every edge checked at full resolution when it is made, no lazy
-// edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's "classical"
-// hand; `nopmd-1` on one instance), `pmd-thesis` and `nopmd-thesis` (both as the thesis gives
-// Algorithm 7.4, without this project's additions: as_published), `prm` and `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight
-// motions, baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan
-// motions: the thumb base moves alone, as the SA hand needs), `rrtc-2` and `rrtc-m-2` (two
-// RRTConnect runs side by side, the first to solve stopping the other: the baselines on two
+// edges), `nopmd` (the same without PMDs: hand sampled over its full joint box, Table 7.2's
+// "classical" hand; `nopmd-1` on one instance), `pmd-thesis` and `nopmd-thesis` (both as the
+// thesis gives Algorithm 7.4, without this project's additions: as_published), `prm` and
+// `rrtc` (OMPL's PRM and RRTConnect in the full 6 + 13-D space with straight motions,
+// baselines.h), `prm-m` and `rrtc-m` (the same under the PMD planner's Manhattan motions: the
+// thumb base moves alone, as the SA hand needs), `rrtc-2` and `rrtc-m-2` (two RRTConnect runs
+// side by side, the first to solve stopping the other: the baselines on two
 // threads, as the pmd planner's portfolio).
 // Every solved path is re-checked (path_check.h); a failed re-check counts as a failure.
 // Each ratio x comes with its 95% bootstrap interval over the seeds (bench_statistics.h), as
@@ -340,7 +341,7 @@ int main(int argc, char** argv) {
                                                    setup->problem.goal)
                                              .ok;
         if (solved) ++ok;
-        if (is_algorithm_7_4(pl)) thesis_runs[task_name][pl].add(r, solved);
+        if (thesis && is_algorithm_7_4(pl)) thesis_runs[task_name][pl].add(r, solved);
         if (std::getenv("PLAN_BENCH_VERBOSE")) {
           std::string& line = lines[pi];
           appendf(line, "  %s %s seed %d: %s %s; samples %ld arm %ld ik_fail %ld nodes %ld edges %ld checks %ld iter %ld cubes %ld rho %.4g t %.3f t_sol %.3f smooth %.3f pmds",

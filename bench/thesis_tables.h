@@ -6,8 +6,10 @@
 // the default portfolio (`pmd`). Table 7.2 compares the planner with and without PMDs (its
 // "classical" column samples the hand over its whole joint box) on the can on a table, once
 // for each pair the bench ran: `pmd-1` / `nopmd-1`, `pmd` / `nopmd`, and `pmd-thesis` /
-// `nopmd-thesis` (the algorithm as published, plan_bench.cpp's as_published); Table 7.3 gives the PMD planner on the four problems of Fig. 7.6; Table
-// 7.4 the SPHERE strategy (wrist orientation constraint), mean +- standard deviation.
+// `nopmd-thesis` (the algorithm as published, plan_bench.cpp's as_published). Table 7.3 gives
+// the PMD planner on the four problems of Fig. 7.6, Table 7.4 the SPHERE strategy (wrist
+// orientation constraint), mean +- standard deviation; both add the published planner when it
+// ran.
 //
 // Rows are named as in the thesis. "c" is the draw counter of Alg. 7.4 (PlanStats::draws, the
 // thesis's "maximum number of samples required"); "samples" counts every hand-arm
@@ -15,10 +17,11 @@
 // PRM nodes (PlanStats::pmds_used counts nodes).
 #pragma once
 
+#include "bench_statistics.h"
+
 #include "taskgrasp/planner/approach_planner.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -52,18 +55,11 @@ struct ThesisRuns {
 /// task -> planner name -> runs.
 using ThesisRunsByTask = std::map<std::string, std::map<std::string, ThesisRuns>>;
 
-inline double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-inline double standard_deviation(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
+/// printf of one number.
+inline std::string format(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
 }
 
 /// "50.0% / 50.0% (thumb base + 2 / 3 PMDs)": the share of the PRM nodes sampled with each
@@ -74,19 +70,18 @@ inline std::string node_shares(const ThesisRuns& r) {
   if (total == 0) return "-";
   std::string shares, ks;
   for (const auto& [k, n] : r.nodes_by_pmds) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%s%.1f%%", shares.empty() ? "" : " / ", 100.0 * static_cast<double>(n) / static_cast<double>(total));
-    shares += buf;
+    shares += (shares.empty() ? "" : " / ") + format("%.1f%%", 100.0 * static_cast<double>(n) / static_cast<double>(total));
     ks += (ks.empty() ? "" : " / ") + std::to_string(k);
   }
   const bool segment = r.nodes_by_pmds.count(0) > 0;  // eps = 0: the segment's own posture (segment_posture_first)
   return shares + " (thumb base + " + ks + " PMDs" + (segment ? "; 0: the segment's own hand posture" : "") + ")";
 }
 
-/// The runs of `planner`, or null if the bench did not run it.
-inline const ThesisRuns* find(const std::map<std::string, ThesisRuns>& by_planner, const std::string& planner) {
-  const auto it = by_planner.find(planner);
-  return it == by_planner.end() ? nullptr : &it->second;
+/// The entry of `key` (a task's planners, a planner's runs), or null if the bench did not run it.
+template <typename Value>
+const Value* find(const std::map<std::string, Value>& by_name, const std::string& key) {
+  const auto it = by_name.find(key);
+  return it == by_name.end() ? nullptr : &it->second;
 }
 
 /// The runs of `preferred` if the bench ran it, else those of `fallback`; null if neither
@@ -94,28 +89,18 @@ inline const ThesisRuns* find(const std::map<std::string, ThesisRuns>& by_planne
 inline const ThesisRuns* pick(const std::map<std::string, ThesisRuns>& by_planner, const std::string& preferred,
                               const std::string& fallback, std::string* name) {
   for (const std::string& n : {preferred, fallback}) {
-    const auto it = by_planner.find(n);
-    if (it != by_planner.end()) {
+    if (const ThesisRuns* r = find(by_planner, n)) {
       *name = n;
-      return &it->second;
+      return r;
     }
   }
   return nullptr;
 }
 
-inline std::string format(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 /// The three tables, in markdown; a table whose task or planners the bench did not run is left out.
 inline std::string thesis_tables(const ThesisRunsByTask& runs) {
   std::string out;
-  const auto task = [&](const std::string& name) -> const std::map<std::string, ThesisRuns>* {
-    const auto it = runs.find(name);
-    return it == runs.end() ? nullptr : &it->second;
-  };
+  const auto task = [&](const std::string& name) { return find(runs, name); };
   const auto success = [](const ThesisRuns& r) { return format("%.0f%%", 100.0 * r.solved / std::max(1, r.runs)); };
 
   // Table 7.2: with and without PMDs, can on a table; one table for each pair the bench ran:

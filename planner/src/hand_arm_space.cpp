@@ -129,13 +129,11 @@ JointVector HandArmSpace::joint_vector(const Eigen::VectorXd& u) const {
   return x;
 }
 
-namespace {
-/// A thread's JointVector for the checks, reused so that a check allocates nothing.
-JointVector& scratch_joint_vector() {
+const JointVector& HandArmSpace::scratch_joint_vector(const Eigen::VectorXd& u) const {
   thread_local JointVector x;
+  fill_joint_vector(u, x);
   return x;
 }
-}  // namespace
 
 void HandArmSpace::fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const {
   for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = rad(u, i);
@@ -146,16 +144,12 @@ void HandArmSpace::fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) c
 
 bool HandArmSpace::valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  JointVector& x = scratch_joint_vector();
-  fill_joint_vector(u, x);
-  return !model_->in_collision(x);
+  return !model_->in_collision(scratch_joint_vector(u));
 }
 
 bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  JointVector& x = scratch_joint_vector();
-  fill_joint_vector(u, x);
-  return !model_->finger_collision(x);
+  return !model_->finger_collision(scratch_joint_vector(u));
 }
 
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {

@@ -141,6 +141,8 @@ class HandArmSpace {
   double rad(const Eigen::VectorXd& u, int i) const { return lo(i) + u(i) * (hi(i) - lo(i)); }
   /// joint_vector(u) into x, whose buffer is reused.
   void fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const;
+  /// joint_vector(u) in this thread's buffer, reused so that a check allocates nothing.
+  const JointVector& scratch_joint_vector(const Eigen::VectorXd& u) const;
   mutable long checks_ = 0;
 };
 
