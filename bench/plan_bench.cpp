@@ -21,7 +21,8 @@
 // --thesis prints Tables 7.2-7.4 in the thesis's own rows and statistics (means), beside its
 // numbers (thesis_tables.h).
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis]
+// --rrtc-range: RRTConnect's range in the unit cube (BaselineOptions::range; 0: OMPL's default).
 // --tasks takes shipped approach tasks by name (specs/tasks/approach/NAME.yaml) or the spec
 // files of any others (a path, or a name ending in .yaml): the user's own scenes.
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
@@ -216,11 +217,17 @@ std::string known_planners() {
 }
 std::string planner_label(const std::string& pl) { return lookup(kLabels, pl, pl); }
 
+/// RRTConnect's range for the baselines (BaselineOptions::range).
+constexpr double kRrtcRange = 0.02;
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 10, first_seed = 1;
   double max_time = 10.0;
+  // RRTConnect's range in the unit cube (baselines.h); 0: OMPL's default (0.87 here). The
+  // default is the best of a sweep on the six grasp goals (plan-benchmark-history.md).
+  double rrtc_range = kRrtcRange;
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
   bool markdown = false;
@@ -238,12 +245,13 @@ int main(int argc, char** argv) {
     if (a == "--seeds") seeds = std::stoi(next());
     else if (a == "--first-seed") first_seed = std::stoi(next());
     else if (a == "--max-time") max_time = std::stod(next());
+    else if (a == "--rrtc-range") rrtc_range = std::stod(next());
     else if (a == "--planners") planners = split(next());
     else if (a == "--tasks") tasks = split(next());
     else if (a == "--markdown") markdown = true;
     else if (a == "--thesis") thesis = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--planners P,...] [--tasks a,b] [--markdown] [--thesis]\n"
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners P,...] [--tasks a,b] [--markdown] [--thesis]\n"
                 << "planners: " << known_planners() << "\n";
       return 2;
     }
@@ -263,6 +271,7 @@ int main(int argc, char** argv) {
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
   // steps: path_steps() of the returned path; the straight motion's is printed after each task.
   // x_lo, x_hi: the 95% bootstrap interval of x_pmd (ratio_interval: resampled seeds).
+  std::printf("# RRTConnect range %g (unit cube; 0: OMPL's default)\n", rrtc_range);
   std::printf("%-14s %-16s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %10s %10s %7s %8s %8s %8s %8s\n", "task", "planner", "succ%", "t_med[s]", "t_p25",
               "t_p75", "t_p90", "t_max", "t_sol_med", "samples", "nodes", "checks", "all_checks", "path_pts", "steps", "x_pmd", "x_sol",
               "x_lo", "x_hi");
@@ -334,8 +343,17 @@ int main(int argc, char** argv) {
           // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
           PlannerParameters p = setup->parameters;
           if (const char* v = std::getenv("PLAN_BENCH_SET")) set_parameters(p, v);
-          r = plan_baseline(*setup->space, setup->problem, pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect,
-                            static_cast<unsigned>(s), max_time, p.smooth, p.check_factor, manhattan, p.smoothing_points, instances);
+          BaselineOptions o;
+          o.which = pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect;
+          o.seed = static_cast<unsigned>(s);
+          o.max_seconds = max_time;
+          o.smooth = p.smooth;
+          o.check_factor = p.check_factor;
+          o.manhattan = manhattan;
+          o.smoothing_points = p.smoothing_points;
+          o.instances = instances;
+          o.range = rrtc_range;
+          r = plan_baseline(*setup->space, setup->problem, o);
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
                                                    setup->problem.goal)
@@ -443,9 +461,9 @@ int main(int argc, char** argv) {
     report += '\n';
   }
   if (markdown) {
-    std::printf("\nSeeds %d-%d, %g s limit; times in s (medians; t the whole plan, t_sol to a solution); x: the\n"
+    std::printf("\nSeeds %d-%d, %g s limit, RRTConnect range %g (unit cube; 0: OMPL's default); times in s (medians; t the whole plan, t_sol to a solution); x: the\n"
                 "planner's median t over the PMD planner's (2 instances), [95%% bootstrap interval over seeds]; x_sol: the same for t_sol.\n\n%s",
-                first_seed, first_seed + seeds - 1, max_time, report.c_str());
+                first_seed, first_seed + seeds - 1, max_time, rrtc_range, report.c_str());
   }
   // --thesis: Tables 7.2-7.4 in the thesis's rows (means), beside its numbers (thesis_tables.h).
   if (thesis) std::printf("\n%s", taskgrasp::bench::thesis_tables(thesis_runs).c_str());

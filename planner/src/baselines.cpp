@@ -38,9 +38,11 @@ const char* to_string(Baseline b) { return b == Baseline::kPrm ? "ompl-prm" : "o
 namespace {
 
 /// One run; `stop` (when set by another instance) ends the search like the time limit.
-PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed, double max_seconds,
-                    bool smooth, double check_factor, bool manhattan, int smoothing_points, std::chrono::steady_clock::time_point t0,
-                    std::atomic<bool>* stop) {
+PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, const BaselineOptions& o, unsigned seed,
+                    std::chrono::steady_clock::time_point t0, std::atomic<bool>* stop) {
+  const Baseline which = o.which;
+  const double max_seconds = o.max_seconds;
+  const bool manhattan = o.manhattan;
   PlanResult res;
   space.reset_checks();
   MotionMemo memo;
@@ -58,7 +60,11 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, B
   pdef->setStartAndGoalStates(s, g);
   ob::PlannerPtr planner;
   if (which == Baseline::kPrm) planner = std::make_shared<og::PRM>(si);
-  else planner = std::make_shared<og::RRTConnect>(si);
+  else {
+    auto rrt = std::make_shared<og::RRTConnect>(si);
+    if (o.range > 0) rrt->setRange(o.range);
+    planner = rrt;
+  }
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status =
@@ -77,9 +83,9 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, B
   } else {
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     res.stats.path_nodes = static_cast<int>(path->getStateCount());
-    PathCheckOptions o;
-    o.arm_step_rad = space.steps().arm_step_rad / check_factor;
-    o.hand_step_rad = space.steps().hand_step_rad / check_factor;
+    PathCheckOptions check;
+    check.arm_step_rad = space.steps().arm_step_rad / o.check_factor;
+    check.hand_step_rad = space.steps().hand_step_rad / o.check_factor;
     // Takes path p if it passes the re-check, with its corners (Manhattan motions) found by
     // checking each motion at `points` (MotionMemo::max_points).
     const auto attempt = [&](const og::PathGeometric& p, int points) {
@@ -103,7 +109,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, B
       for (const auto& u : us) w.push_back(space.from_unit(u));
       w.front() = problem.start;
       w.back() = problem.goal;
-      const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, o);
+      const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, check);
       if (!chk.ok) {
         res.reason = std::string(to_string(which)) + ": the path fails the re-check: " + chk.problem;
         return false;
@@ -121,7 +127,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, B
     };
     // Lazy smoothing as in the PMD planner (PlannerParameters::smoothing_points), then full
     // smoothing, then the path as found.
-    if (smooth && !attempt(smoothed(smoothing_points), smoothing_points) && smoothing_points >= 0) {
+    if (o.smooth && !attempt(smoothed(o.smoothing_points), o.smoothing_points) && o.smoothing_points >= 0) {
       ++res.stats.lazy_smoothing_rejected;
       attempt(smoothed(-1), -1);
     }
@@ -135,18 +141,17 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, B
 
 }  // namespace
 
-PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth, double check_factor, bool manhattan, int smoothing_points, int instances) {
+PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, const BaselineOptions& options) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = std::chrono::steady_clock::now();
-  instances = std::max(1, instances);
+  const int instances = std::max(1, options.instances);
   std::atomic<bool> stop{false};
   std::vector<PlanResult> results = run_instances(
       instances,
       [&](int k, const std::function<void()>&) {
         const HandArmSpace own = space;  // its own check counter
-        return plan_one(own, problem, which, instance_seed(seed, k), max_seconds, smooth, check_factor, manhattan, smoothing_points,
-                        t0, instances > 1 ? &stop : nullptr);  // one: OMPL's own time limit alone
+        return plan_one(own, problem, options, instance_seed(options.seed, k), t0,
+                        instances > 1 ? &stop : nullptr);  // one: OMPL's own time limit alone
       },
       [&](int) { stop.store(true); });
   // The first to solve (by its solution time; the others were stopped, or solved later).

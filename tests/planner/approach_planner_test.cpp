@@ -422,7 +422,7 @@ TEST(ApproachPlanner, LazySmoothingFallsBackToFullSmoothingWhenItsPathCollides) 
   for (unsigned seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     rejected += coarse_then_full(*s, seed, &PlannerParameters::smoothing_points, &PlanStats::lazy_smoothing_rejected);
-    const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, seed, 120.0, true, 4.0, true, 0);
+    const PlanResult rrt = plan_baseline(*s->space, s->problem, {.seed = seed, .max_seconds = 120.0, .manhattan = true, .smoothing_points = 0});
     expect_valid_path(*s, rrt);
     baseline_rejected += rrt.stats.lazy_smoothing_rejected;
   }
@@ -444,8 +444,7 @@ TEST(Baselines, TwoRrtConnectRunsSideBySideReturnTheFirstSolution) {
   // The baseline on two threads (as the PMD planner's portfolio): the first run to solve stops
   // the other; its path is re-checked like any other.
   const auto s = setup("can_on_table");
-  const PlanResult r = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 3, 10.0, true, 4.0, false,
-                                     PlannerParameters{}.smoothing_points, 2);
+  const PlanResult r = plan_baseline(*s->space, s->problem, {.seed = 3, .instances = 2});
   expect_valid_path(*s, r, false);
   EXPECT_EQ(r.stats.instances, 2);
   EXPECT_TRUE(r.stats.winner == 0 || r.stats.winner == 1);
@@ -454,16 +453,16 @@ TEST(Baselines, TwoRrtConnectRunsSideBySideReturnTheFirstSolution) {
 
 TEST(Baselines, RrtConnectAndPrmPathsAreValid) {
   const auto s = setup("can_in_box");
-  const PlanResult rrt = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);
+  const PlanResult rrt = plan_baseline(*s->space, s->problem, {});
   expect_valid_path(*s, rrt, false);  // its straight segments move the thumb base with the fingers
-  const PlanResult rrt2 = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0);
+  const PlanResult rrt2 = plan_baseline(*s->space, s->problem, {});
   EXPECT_EQ(rrt.stats.samples, rrt2.stats.samples);  // RRTConnect is repeatable for a seed
   // Under the Manhattan motions the thumb base moves alone on the returned path, corners
   // included, and the path passes the re-check.
-  const PlanResult manhattan = plan_baseline(*s->space, s->problem, Baseline::kRrtConnect, 1, 10.0, true, 4.0, true);
+  const PlanResult manhattan = plan_baseline(*s->space, s->problem, {.manhattan = true});
   expect_valid_path(*s, manhattan);
   EXPECT_GT(manhattan.waypoints.size(), rrt.waypoints.size());
-  const PlanResult prm = plan_baseline(*s->space, s->problem, Baseline::kPrm, 1, 5.0);
+  const PlanResult prm = plan_baseline(*s->space, s->problem, {.which = Baseline::kPrm, .max_seconds = 5.0});
   if (prm.solved) {
     PathCheckOptions o;
     EXPECT_TRUE(check_path(s->arm, s->hand, *s->model, prm.waypoints, s->problem.start, s->problem.goal, o).ok);

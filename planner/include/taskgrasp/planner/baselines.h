@@ -23,12 +23,27 @@ namespace taskgrasp::planner {
 enum class Baseline { kPrm, kRrtConnect };
 const char* to_string(Baseline);
 
+/// How a baseline runs.
+struct BaselineOptions {
+  Baseline which = Baseline::kRrtConnect;
+  unsigned seed = 1;
+  double max_seconds = 10.0;
+  bool smooth = true;
+  double check_factor = 4.0;  ///< the re-check's resolution, as PlannerParameters::check_factor
+  bool manhattan = false;     ///< Manhattan motions (above)
+  int smoothing_points = PlannerParameters{}.smoothing_points;
+  int instances = 1;          ///< runs side by side (above)
+  /// RRTConnect's range, its longest extension, in the unit cube of hand_arm_space.h. 0: OMPL's
+  /// default, 0.2 of the space's longest extent (0.87 in 19 dimensions). Near a grasp, where
+  /// the hand must open before it can leave, such long steps almost always collide, and
+  /// RRTConnect keeps nothing of a step that collides (plan-benchmark-history.md).
+  double range = 0.0;
+};
+
 /// Samples: state-validity checks by the planner; PRM nodes: roadmap vertices (RRTConnect: tree
 /// vertices of both trees). The path is smoothed as the PMD planner's is: lazily first, at
 /// `smoothing_points` (PlannerParameters::smoothing_points), then in full if that fails the
 /// re-check, then not at all.
-PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, Baseline which, unsigned seed,
-                         double max_seconds, bool smooth = true, double check_factor = 4.0, bool manhattan = false,
-                         int smoothing_points = PlannerParameters{}.smoothing_points, int instances = 1);
+PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, const BaselineOptions& options);
 
 }  // namespace taskgrasp::planner
