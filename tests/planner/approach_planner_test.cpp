@@ -5,6 +5,7 @@
 #include "planner_test_support.h"
 
 #include "taskgrasp/planner/approach_task.h"
+#include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/baselines.h"
 #include "taskgrasp/planner/path_check.h"
 
@@ -121,9 +122,46 @@ TEST(WristConstraint, FramePointsAtTheTargetAndAlphaRoundTrips) {
   EXPECT_NEAR(wrist_constraint_alpha(palm, p, ref), 0.0, 1e-12);
 }
 
-/// The shipped approach tasks: the benchmark's six, then the narrow-passage variants.
-const char* const kApproachTasks[] = {"can_on_table", "cans_on_desk", "can_in_box",     "cans_on_shelf", "t_shape",
-                                      "sphere",       "t_shape_cell_1", "t_shape_cell_2", "t_shape_cell_3"};
+/// The benchmark's six approach tasks, whose goals are grasps.
+const char* const kGraspTasks[] = {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
+/// The shipped approach tasks: the six, their pre-grasp forms, then the narrow-passage variants.
+const char* const kApproachTasks[] = {"can_on_table",          "cans_on_desk",          "can_in_box",
+                                      "cans_on_shelf",         "t_shape",               "sphere",
+                                      "can_on_table_pregrasp", "cans_on_desk_pregrasp", "can_in_box_pregrasp",
+                                      "cans_on_shelf_pregrasp", "t_shape_pregrasp",     "sphere_pregrasp",
+                                      "t_shape_cell_1",        "t_shape_cell_2",        "t_shape_cell_3"};
+
+TEST(ApproachTask, GraspGoalsAreNearContactAndCaged) {
+  // Each of the six goals is a grasp "very close to realizing contact" (thesis sec. 1): the
+  // hand within 3-4 mm of the object and free, and caged: the goal's hand carried 60 mm back
+  // along the palm's -x (the same IK branch) collides, so the hand must open on the way in.
+  // The straight start-goal motion collides too.
+  for (const char* t : kGraspTasks) {
+    SCOPED_TRACE(t);
+    const auto s = setup(t);
+    taskgrasp::grammar::SceneSpec bare = s->scene;
+    bare.obstacles.clear();
+    const CollisionModel object_only(s->arm, s->hand, bare, &s->object);
+    const Configuration& goal = s->problem.goal;
+    EXPECT_FALSE(s->model->in_collision(goal));
+    const DistanceResult d = object_only.environment_distance(goal);
+    EXPECT_EQ(d.pair.second, "object");
+    EXPECT_GE(d.distance_mm, 3.0 - 1e-6);
+    EXPECT_LE(d.distance_mm, 4.0);
+    Eigen::Isometry3d back = s->arm.palm_pose(goal.arm_rad);
+    back.translation() -= 60 * back.linear().col(0);
+    bool found = false;
+    for (const IkSolution& x : ArmIk(s->arm).solve_palm(back)) {
+      if (x.branch.index() != s->goal_ik_branch) continue;
+      Configuration b = goal;
+      b.arm_rad = x.q_rad;
+      EXPECT_FALSE(check_path(s->arm, s->hand, *s->model, {goal, b}, goal, b).ok);
+      found = true;
+    }
+    EXPECT_TRUE(found) << "no IK solution on the goal's branch 60 mm back";
+    EXPECT_FALSE(check_path(s->arm, s->hand, *s->model, {s->problem.start, goal}, s->problem.start, goal).ok);
+  }
+}
 
 TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
   for (const char* t : kApproachTasks) {
@@ -137,12 +175,13 @@ TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
 }
 
 TEST(ApproachTask, GoalFromAGraspArtefact) {
-  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+  // The pre-grasp task: retreated 50 mm, its open hand clears the can (a wrap's would not).
+  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table_pregrasp.yaml");
   for (auto& st : task.stages)
     if (st.name == "plan") st.parameters.erase("goal");
   EXPECT_THROW(make_approach(task), SpecError);  // neither goal nor grasp
   // The palm pose of the task's goal, as a grasp artefact's object-in-palm pose.
-  const auto reference = setup("can_on_table");
+  const auto reference = setup("can_on_table_pregrasp");
   GraspGoal g;
   g.hand_rad = reference->problem.goal.hand_rad;
   const Eigen::Isometry3d palm_world = to_isometry(reference->scene.arm_base) * reference->arm.palm_pose(reference->problem.goal.arm_rad);
@@ -221,7 +260,8 @@ TEST(ApproachPlanner, PortfolioReturnsItsBestInstanceAsThatInstanceAloneWould) {
   // is run with no solo draws (the race alone) and with 32 (the box's are then instance 0's).
   std::set<int> winners;
   for (const auto& [task, seed] : std::vector<std::pair<std::string, unsigned>>{
-           {"cans_on_shelf", 27}, {"cans_on_shelf", 23}, {"can_in_box", 16}, {"can_in_box", 12}, {"can_in_box", 4}}) {
+           {"cans_on_shelf_pregrasp", 27}, {"cans_on_shelf_pregrasp", 23}, {"can_in_box_pregrasp", 16},
+           {"can_in_box_pregrasp", 12}, {"can_in_box_pregrasp", 4}}) {
     const auto s = setup(task);
     std::vector<PlanResult> alone;
     for (int k = 0; k < 2; ++k) {

@@ -1,17 +1,21 @@
-# Approach task (thesis ch.7, issue 4): Reach a pre-grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)
+# Approach task (thesis ch.7, issue 4): Reach a grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)
 #
-# The goal is given directly, so the plan stage runs without the solve stage: a pre-grasp with
-# the hand open (fingers at their PIP lower limit, thumb opposed at thumb.base 0) and the palm
-# pose in the object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face,
-# z towards the finger bases). It was found by a sweep like tests/planner/scene_test.cpp's
-# (the palm's grasping face towards the object from 60 deg above, cans_on_desk0); the arm's IK branch
-# is chosen by the planner (collision-free, nearest to the start). The start is the goal's arm
-# configuration turned 25 deg to the left about axis 1, with the hand closed (fingers at 50 deg, thumb base 60):
-# the straight motion to the goal sweeps the opening fingers through the scene.
+# The goal is given directly, so the plan stage runs without the solve stage. It is a grasp
+# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap with every finger
+# closed to within 3 mm of the object, so that the hand must open around the object on the way
+# in (the goal's hand carried 60 mm back along the palm's -x collides). The palm pose is in the
+# object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face, z towards the
+# finger bases). It was found by a sweep of wraps: the same wrap as can_on_table's (the desk's can stands where the table's does), among the
+# desk's other cans;
+# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the hand came
+# within 3 mm of the object (ApproachTask.GraspGoalsAreNearContactAndCaged checks the result;
+# the pre-grasp this replaced is cans_on_desk_pregrasp.yaml). The arm's IK branch is chosen by the
+# planner (collision-free, nearest to the start). The start is the goal's arm configuration
+# turned 25 deg to the left about axis 1, with the hand closed (fingers at 50 deg, thumb base 60).
 # The contact below only makes this a valid task for the compiler; the plan stage ignores it.
 kind: task
 name: approach.cans_on_desk
-description: "Reach a pre-grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)"
+description: "Reach a grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)"
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:
@@ -22,9 +26,9 @@ stages:
     seed: 1
     max_time: 10
     samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
-    start: {arm: [13.722, 10.361, 94.097, 74.917, 49.925, -113.974], hand: {thumb.base: 60, index.mcp.flexion: 50, middle.mcp.flexion: 50, ring.mcp.flexion: 50, index.pip: 50, middle.pip: 50, ring.pip: 50, thumb.mcp.flexion: 30, thumb.pip: 30}}
+    start: {arm: [43.2487, 20.8173, 101.6111, -83.1879, 72.2516, -150.1889], hand: {thumb.base: 60, index.mcp.flexion: 50, middle.mcp.flexion: 50, ring.mcp.flexion: 50, index.pip: 50, middle.pip: 50, ring.pip: 50, thumb.mcp.flexion: 30, thumb.pip: 30}}
     goal:
-      hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}
-      palm: {position: [-70.7107, 23.4265, 242.997], rpy: [45, 120, 90]}
+      hand: {index.mcp.flexion: 19, index.pip: 56, middle.mcp.flexion: 13, middle.pip: 52, ring.mcp.flexion: 10, ring.pip: 46, thumb.base: 0, thumb.mcp.flexion: 24, thumb.pip: 19}
+      palm: {position: [-121.2581, 114.0252, 112.7051], rpy: [105, 0, 30]}
 arm: arms/tx90.yaml
 scene: scenes/cans_on_desk.yaml

@@ -1,16 +1,21 @@
-# Approach task (thesis ch.7, issue 4): Reach a pre-grasp of the can on a shelf behind a T-shaped post (thesis Fig. 7.6, problem 3)
+# Approach task (thesis ch.7, issue 4): Reach a grasp of the can on a shelf behind a T-shaped post (thesis Fig. 7.6, problem 3)
 #
-# The goal is given directly, so the plan stage runs without the solve stage: a pre-grasp with
-# the hand open (fingers at their PIP lower limit, thumb opposed at thumb.base 0) and the palm
-# pose in the object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face,
-# z towards the finger bases). It was found by a sweep like tests/planner/scene_test.cpp's
-# (the palm's grasping face towards the object from 60 deg above, cans_on_shelf0); the arm's IK branch
-# is chosen by the planner (collision-free, nearest to the start). The start is the same
-# palm pose moved back along the palm's -x (400 mm, out of the shelf), the hand nearly open.
+# The goal is given directly, so the plan stage runs without the solve stage. It is a grasp
+# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap with every finger
+# closed to within 3 mm of the object, so that the hand must open around the object on the way
+# in (the goal's hand carried 60 mm back along the palm's -x collides). The palm pose is in the
+# object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face, z towards the
+# finger bases). It was found by a sweep of wraps: the can's axis at (48, 0, 165) mm in the palm frame, 70 mm above the can's foot, the palm's x
+# towards it from 15 deg off the line to the arm's base, the palm's y along the axis turned 15 deg;
+# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the hand came
+# within 3 mm of the object (ApproachTask.GraspGoalsAreNearContactAndCaged checks the result;
+# the pre-grasp this replaced is cans_on_shelf_pregrasp.yaml). The arm's IK branch is chosen by the
+# planner (collision-free, nearest to the start). The start is the goal's arm configuration
+# turned 45 deg to the left about axis 1 (out of the shelf, past its side panel), the hand nearly open.
 # The contact below only makes this a valid task for the compiler; the plan stage ignores it.
 kind: task
 name: approach.cans_on_shelf
-description: "Reach a pre-grasp of the can on a shelf behind a T-shaped post (thesis Fig. 7.6, problem 3)"
+description: "Reach a grasp of the can on a shelf behind a T-shaped post (thesis Fig. 7.6, problem 3)"
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:
@@ -21,9 +26,9 @@ stages:
     seed: 1
     max_time: 10
     samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
-    start: {arm: [-3.56902, -6.71721, 80.2703, 75.9702, 50.6066, -98.5087], hand: {thumb.base: 20, index.pip: 10, middle.pip: 10, ring.pip: 10, thumb.pip: 10}}
+    start: {arm: [63.1841, 36.3277, 77.6994, -75.0100, 86.7680, -155.9790], hand: {thumb.base: 20, index.pip: 10, middle.pip: 10, ring.pip: 10, thumb.pip: 10}}
     goal:
-      hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}
-      palm: {position: [-116.435, -24.9865, 173.001], rpy: [90, 120, 135]}
+      hand: {index.mcp.flexion: 19, index.pip: 56, middle.mcp.flexion: 13, middle.pip: 52, ring.mcp.flexion: 10, ring.pip: 46, thumb.base: 0, thumb.mcp.flexion: 24, thumb.pip: 19}
+      palm: {position: [-87.6144, 141.5238, 112.7051], rpy: [105, 0, 15]}
 arm: arms/tx90.yaml
 scene: scenes/cans_on_shelf.yaml

@@ -1,0 +1,33 @@
+# The pre-grasp form of can_in_box.yaml (the benchmark's goal until 2026-12-18): the same scene and
+# start convention, with an open-hand pre-grasp as the goal instead of a grasp. Kept for the
+# comparison in README.md ("Pre-grasp goals") and for tests that pin its seeds; not one of the six.
+#
+# Approach task (thesis ch.7, issue 4): Reach a pre-grasp of the can in an open box (thesis Fig. 7.6, problem 2)
+#
+# The goal is given directly, so the plan stage runs without the solve stage: a pre-grasp with
+# the hand open (fingers at their PIP lower limit, thumb opposed at thumb.base 0) and the palm
+# pose in the object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face,
+# z towards the finger bases). It was found by a sweep like tests/planner/scene_test.cpp's
+# (the palm's grasping face towards the object from 60 deg above, can_in_box0); the arm's IK branch
+# is chosen by the planner (collision-free, nearest to the start). The start is the same
+# palm pose moved back along the palm's -x and up, with the hand half-relaxed.
+# The contact below only makes this a valid task for the compiler; the plan stage ignores it.
+kind: task
+name: approach.can_in_box_pregrasp
+description: "Reach a pre-grasp of the can in an open box (thesis Fig. 7.6, problem 2)"
+hand: hands/sah.yaml
+object: objects/can.yaml
+contacts:
+  - {hand: thumb.tip, object: side.q1}
+stages:
+  plan:
+    strategy: linear
+    seed: 1
+    max_time: 10
+    samples: 100000          # N of Algorithm 7.4 (Table 7.1 starts at 1000; meant never to bind before max_time)
+    start: {arm: [-8.11647, 21.6063, 26.5844, -45.4212, 76.5349, 56.7887], hand: {thumb.base: 20, index.mcp.flexion: 20, middle.mcp.flexion: 20, ring.mcp.flexion: 20, index.pip: 20, middle.pip: 20, ring.pip: 20, thumb.mcp.flexion: 10, thumb.pip: 10}}
+    goal:
+      hand: {thumb.base: 0, index.pip: 5, middle.pip: 5, ring.pip: 5, thumb.pip: 5}
+      palm: {position: [-74.3645, -4.32702, 242.997], rpy: [135, 60, 75]}
+arm: arms/tx90.yaml
+scene: scenes/can_in_box.yaml
