@@ -267,7 +267,8 @@ int main(int argc, char** argv) {
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
   // the time limit for failures. t_med/p25/p75/p90/max: the whole plan, smoothing and re-check
   // included.
-  // x_pmd: this planner's t_med over the pmd planner's, in the same run; x_sol the same for
+  // x_pmd: this planner's t_med over the pmd planner's (pmd-1's when pmd does not run), in the
+  // same run; x_sol the same for
   // t_sol (the comparison of Table 7.2, whose smoothing time is a row of its own).
   // steps: path_steps() of the returned path; the straight motion's is printed after each task.
   // x_lo, x_hi: the 95% bootstrap interval of x_pmd (ratio_interval: resampled seeds).
@@ -278,9 +279,12 @@ int main(int argc, char** argv) {
   // --markdown: the same run as one table, with the thesis's times beside (Tables 7.2-7.4).
   std::string report = "| scene | thesis: PMD planner, mean |";
   std::string rule = "|---|---|";
-  const bool has_pmd = std::find(planners.begin(), planners.end(), "pmd") != planners.end();
+  // The reference of x: the PMD planner's portfolio, or its one instance when that alone runs.
+  const auto runs = [&](const char* name) { return std::find(planners.begin(), planners.end(), name) != planners.end(); };
+  const std::string reference = runs("pmd") ? "pmd" : runs("pmd-1") ? "pmd-1" : "";
+  const bool has_pmd = !reference.empty();
   for (const auto& pl : planners) {
-    if (pl == "pmd") report += " " + planner_label(pl) + ": success, t [p25, p75], max, t_sol |", rule += "---|";
+    if (pl == reference) report += " " + planner_label(pl) + ": success, t [p25, p75], max, t_sol |", rule += "---|";
     else if (has_pmd) report += " " + planner_label(pl) + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
     else report += " " + planner_label(pl) + ": success, t, t_sol |", rule += "---|";
   }
@@ -390,13 +394,13 @@ int main(int argc, char** argv) {
     // The pmd planner's medians of t and t_sol, the denominators of x_pmd and x_sol.
     const auto pmd_median = [&](auto member) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi)
-        if (planners[pi] == "pmd") return quantile(series[pi].*member, 0.5);
+        if (planners[pi] == reference) return quantile(series[pi].*member, 0.5);
       return 0.0;
     };
     const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
     const Series* pmd_series = nullptr;
     for (std::size_t pi = 0; pi < planners.size(); ++pi)
-      if (planners[pi] == "pmd") pmd_series = &series[pi];
+      if (planners[pi] == reference) pmd_series = &series[pi];
     appendf(report, "| %s | %s |", task_name.c_str(), thesis_time(task_name).c_str());
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
@@ -412,7 +416,7 @@ int main(int argc, char** argv) {
         std::snprintf(ratio_hi, sizeof ratio_hi, "%.2f", x_hi);
       }
       const double success = 100.0 * ok / seeds;
-      if (pl == "pmd")
+      if (pl == reference)
         appendf(report, " %.0f%%, %.3f [%.3f, %.3f], %.3f, %.3f |", success, quantile(times, 0.5), quantile(times, 0.25),
                 quantile(times, 0.75), quantile(times, 1.0), quantile(solution_times, 0.5));
       else if (pmd_series)
@@ -462,8 +466,9 @@ int main(int argc, char** argv) {
   }
   if (markdown) {
     std::printf("\nSeeds %d-%d, %g s limit, RRTConnect range %g (unit cube; 0: OMPL's default); times in s (medians; t the whole plan, t_sol to a solution); x: the\n"
-                "planner's median t over the PMD planner's (2 instances), [95%% bootstrap interval over seeds]; x_sol: the same for t_sol.\n\n%s",
-                first_seed, first_seed + seeds - 1, max_time, rrtc_range, report.c_str());
+                "planner's median t over the PMD planner's (%s), [95%% bootstrap interval over seeds]; x_sol: the same for t_sol.\n\n%s",
+                first_seed, first_seed + seeds - 1, max_time, rrtc_range, reference == "pmd" ? "2 instances" : "1 instance",
+                report.c_str());
   }
   // --thesis: Tables 7.2-7.4 in the thesis's rows (means), beside its numbers (thesis_tables.h).
   if (thesis) std::printf("\n%s", taskgrasp::bench::thesis_tables(thesis_runs).c_str());
