@@ -1,17 +1,19 @@
 # Approach task (thesis ch.7, issue 4): Reach a grasp of the can on a table (thesis Table 7.2), LINEAR strategy
 #
 # The goal is given directly, so the plan stage runs without the solve stage. It is a grasp
-# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap with every finger
-# closed to within 3 mm of the object, so that the hand must open around the object on the way
-# in (the goal's hand carried 60 mm back along the palm's -x collides). The palm pose is in the
-# object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face, z towards the
-# finger bases). It was found by a sweep of wraps: the can's axis at (48, 0, 165) mm in the palm frame, 70 mm above the can's foot, the palm's x towards it
+# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap, each finger closed
+# until it came within 3 mm of the object (or to its joint limit), so that the hand must open
+# around the object on the way in (the goal's hand carried 60 mm back along the palm's -x
+# collides). The palm pose is in the object frame (palm frame of specs/hands/sah.yaml: x out of
+# the grasping face, z towards the finger bases). It was found by a sweep of wraps: the can's
+# axis at (48, 0, 165) mm in the palm frame, 70 mm above the can's foot, the palm's x towards it
 # from 30 deg off the line to the arm's base, the palm's y along the axis turned 15 deg about x;
-# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the hand came
+# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the finger came
 # within 3 mm of the object (ApproachTask.GraspGoalsAreNearContactAndCaged checks the result;
-# the pre-grasp this replaced is can_on_table_pregrasp.yaml). The arm's IK branch is chosen by the
-# planner (collision-free, nearest to the start). The start is the goal's arm configuration
-# turned 25 deg to the right about axis 1, with the hand closed (fingers at 50 deg, thumb base 60).
+# the pre-grasp this replaced is can_on_table_pregrasp.yaml). The arm's IK branch is chosen by
+# the planner (collision-free, nearest to the start). The start is the goal's arm configuration
+# turned 25 deg to the right about axis 1, with the hand closed (fingers at 50 deg, thumb base
+# 60).
 # The contact below only makes this a valid task for the compiler; the plan stage ignores it.
 kind: task
 name: approach.can_on_table

@@ -1,17 +1,19 @@
 # Approach task (thesis ch.7, issue 4): Reach a grasp of the T-shaped object in a cluttered scene (thesis Fig. 7.6, problem 4)
 #
 # The goal is given directly, so the plan stage runs without the solve stage. It is a grasp
-# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap with every finger
-# closed to within 3 mm of the object, so that the hand must open around the object on the way
-# in (the goal's hand carried 60 mm back along the palm's -x collides). The palm pose is in the
-# object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face, z towards the
-# finger bases). It was found by a sweep of wraps: the crossbar's axis (the object's y) at (40, 0, 165) mm in the palm frame, the palm's x
-# towards it from 60 deg above the horizontal, the palm's y along the crossbar: the fingers close over it;
-# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the hand came
+# "very close to realizing contact" (thesis sec. 1, "Approach Path"): a wrap, each finger closed
+# until it came within 3 mm of the object (or to its joint limit), so that the hand must open
+# around the object on the way in (the goal's hand carried 60 mm back along the palm's -x
+# collides). The palm pose is in the object frame (palm frame of specs/hands/sah.yaml: x out of
+# the grasping face, z towards the finger bases). It was found by a sweep of wraps: the
+# crossbar's axis (the object's y) at (40, 0, 165) mm in the palm frame, the palm's x towards it
+# from 60 deg above the horizontal, the palm's y along the crossbar: the fingers close over it;
+# then each finger's MCP flexion and then its PIP raised in 1-deg steps until the finger came
 # within 3 mm of the object (ApproachTask.GraspGoalsAreNearContactAndCaged checks the result;
 # the pre-grasp this replaced is t_shape_pregrasp.yaml). The arm's IK branch is chosen by the
 # planner (collision-free, nearest to the start). The start is the goal's arm configuration
-# turned 25 deg to the left about axis 1, with the hand closed (fingers at 50 deg, thumb base 60).
+# turned 25 deg to the left about axis 1, with the hand closed (fingers at 50 deg, thumb base
+# 60).
 # The contact below only makes this a valid task for the compiler; the plan stage ignores it.
 kind: task
 name: approach.t_shape
