@@ -27,7 +27,9 @@ def without_times(j):
 
 with tempfile.TemporaryDirectory() as tmp:
     tmp = pathlib.Path(tmp)
-    r = plan("specs/tasks/approach/can_in_box.yaml", tmp / "a")
+    # The pre-grasp form of can_in_box: its start is written out below, and the grasp.json test
+    # further down reuses can_on_table_pregrasp's palm pose, whose open hand survives the retreat.
+    r = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "a")
     check(r.returncode == 0, f"can_in_box exits 0 (got {r.returncode}: {r.stderr})")
     j = json.loads((tmp / "a/path.json").read_text())
     check(j["status"] == "solved", "status solved")
@@ -55,10 +57,10 @@ with tempfile.TemporaryDirectory() as tmp:
     check(st["instances"] == 2 and st["winner"] in (0, 1), "a portfolio of two instances by default")
     check(j["check"]["ok"], "re-check recorded")
     # Deterministic for a seed.
-    r2 = plan("specs/tasks/approach/can_in_box.yaml", tmp / "b")
+    r2 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "b")
     j2 = json.loads((tmp / "b/path.json").read_text())
     check(r2.returncode == 0 and without_times(j) == without_times(j2), "same seed, same path.json (timings aside)")
-    r3 = plan("specs/tasks/approach/can_in_box.yaml", tmp / "c", "--seed", "7")
+    r3 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c", "--seed", "7")
     j3 = json.loads((tmp / "c/path.json").read_text())
     check(r3.returncode == 0 and j3["seed"] == 7, "--seed 7 is used")
     # Another task.
@@ -78,7 +80,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check(not (tmp / "f").exists(), "no arm: no output directory")
     # A malformed start block: exit 2 with file:line:col.
     bad = tmp / "bad.yaml"
-    text = (root / "specs/tasks/approach/can_on_table.yaml").read_text()
+    text = (root / "specs/tasks/approach/can_on_table_pregrasp.yaml").read_text()
     text = text.replace("hand: hands/sah.yaml", f"hand: {root}/specs/hands/sah.yaml")
     text = text.replace("object: objects/can.yaml", f"object: {root}/specs/objects/can.yaml")
     text = text.replace("arm: arms/tx90.yaml", f"arm: {root}/specs/arms/tx90.yaml")
