@@ -482,8 +482,9 @@ TEST(ApproachPlanner, RejectsCollidingEndpoints) {
 
 TEST(Baselines, TwoRrtConnectRunsSideBySideReturnTheFirstSolution) {
   // The baseline on two threads (as the PMD planner's portfolio): the first run to solve stops
-  // the other; its path is re-checked like any other.
-  const auto s = setup("can_on_table");
+  // the other; its path is re-checked like any other. The pre-grasp task: RRTConnect at OMPL's
+  // default range needs seconds for the grasp goal under the sanitizers, past the 10 s limit.
+  const auto s = setup("can_on_table_pregrasp");
   const PlanResult r = plan_baseline(*s->space, s->problem, {.seed = 3, .instances = 2});
   expect_valid_path(*s, r, false);
   EXPECT_EQ(r.stats.instances, 2);
@@ -492,7 +493,8 @@ TEST(Baselines, TwoRrtConnectRunsSideBySideReturnTheFirstSolution) {
 }
 
 TEST(Baselines, RrtConnectAndPrmPathsAreValid) {
-  const auto s = setup("can_in_box");
+  // The pre-grasp task, as above: each run has 10 s, also under the sanitizers.
+  const auto s = setup("can_in_box_pregrasp");
   const PlanResult rrt = plan_baseline(*s->space, s->problem, {});
   expect_valid_path(*s, rrt, false);  // its straight segments move the thumb base with the fingers
   const PlanResult rrt2 = plan_baseline(*s->space, s->problem, {});
