@@ -217,7 +217,8 @@ std::string known_planners() {
 }
 std::string planner_label(const std::string& pl) { return lookup(kLabels, pl, pl); }
 
-/// RRTConnect's range for the baselines (BaselineOptions::range).
+/// RRTConnect's range for the baselines (BaselineOptions::range, unit cube; 0: OMPL's default,
+/// 0.87 here): the better of 0.02 and 0.05 on most grasp goals (plan-benchmark-history.md).
 constexpr double kRrtcRange = 0.02;
 
 }  // namespace
@@ -225,8 +226,6 @@ constexpr double kRrtcRange = 0.02;
 int main(int argc, char** argv) {
   int seeds = 10, first_seed = 1;
   double max_time = 10.0;
-  // RRTConnect's range in the unit cube (baselines.h); 0: OMPL's default (0.87 here). The
-  // default is the best of a sweep on the six grasp goals (plan-benchmark-history.md).
   double rrtc_range = kRrtcRange;
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
@@ -391,16 +390,12 @@ int main(int argc, char** argv) {
       }
       for (const auto& line : lines) std::fputs(line.c_str(), stderr);
     }
-    // The pmd planner's medians of t and t_sol, the denominators of x_pmd and x_sol.
-    const auto pmd_median = [&](auto member) {
-      for (std::size_t pi = 0; pi < planners.size(); ++pi)
-        if (planners[pi] == reference) return quantile(series[pi].*member, 0.5);
-      return 0.0;
-    };
-    const double pmd_t = pmd_median(&Series::times), pmd_t_sol = pmd_median(&Series::solution_times);
+    // The reference planner's runs and medians of t and t_sol, the denominators of x_pmd and x_sol.
     const Series* pmd_series = nullptr;
     for (std::size_t pi = 0; pi < planners.size(); ++pi)
       if (planners[pi] == reference) pmd_series = &series[pi];
+    const double pmd_t = pmd_series ? quantile(pmd_series->times, 0.5) : 0.0;
+    const double pmd_t_sol = pmd_series ? quantile(pmd_series->solution_times, 0.5) : 0.0;
     appendf(report, "| %s | %s |", task_name.c_str(), thesis_time(task_name).c_str());
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];

@@ -40,14 +40,11 @@ namespace {
 /// One run; `stop` (when set by another instance) ends the search like the time limit.
 PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, const BaselineOptions& o, unsigned seed,
                     std::chrono::steady_clock::time_point t0, std::atomic<bool>* stop) {
-  const Baseline which = o.which;
-  const double max_seconds = o.max_seconds;
-  const bool manhattan = o.manhattan;
   PlanResult res;
   space.reset_checks();
   MotionMemo memo;
   memo.record = false;  // RRTConnect makes ~100k motions; the corners are found again below
-  auto si = space.space_information(manhattan, &memo);
+  auto si = space.space_information(o.manhattan, &memo);
   std::uint_fast32_t counter = static_cast<std::uint_fast32_t>(seed) * 2654435761u;
   si->getStateSpace()->setStateSamplerAllocator([&counter](const ob::StateSpace* s) {
     return std::make_shared<SeededSampler>(s, ++counter);
@@ -59,7 +56,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
   set_state(g.get(), xf);
   pdef->setStartAndGoalStates(s, g);
   ob::PlannerPtr planner;
-  if (which == Baseline::kPrm) planner = std::make_shared<og::PRM>(si);
+  if (o.which == Baseline::kPrm) planner = std::make_shared<og::PRM>(si);
   else {
     auto rrt = std::make_shared<og::RRTConnect>(si);
     if (o.range > 0) rrt->setRange(o.range);
@@ -68,9 +65,9 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status =
-      stop ? planner->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(max_seconds),
+      stop ? planner->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(o.max_seconds),
                                                               ob::PlannerTerminationCondition([stop] { return stop->load(); })))
-           : planner->solve(max_seconds);
+           : planner->solve(o.max_seconds);
   if (stop && status == ob::PlannerStatus::EXACT_SOLUTION) stop->store(true);  // the first to solve ends the others
   res.stats.solution_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ob::PlannerData data(si);
@@ -79,7 +76,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
   res.stats.prm_edges = static_cast<long>(data.numEdges());
   res.stats.samples = space.checks();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    res.reason = std::string(to_string(which)) + ": " + status.asString();
+    res.reason = std::string(to_string(o.which)) + ": " + status.asString();
   } else {
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     res.stats.path_nodes = static_cast<int>(path->getStateCount());
@@ -91,14 +88,14 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
     const auto attempt = [&](const og::PathGeometric& p, int points) {
       std::vector<Eigen::VectorXd> us;
       for (std::size_t i = 0; i < p.getStateCount(); ++i) us.push_back(state_vector(p.getState(static_cast<unsigned>(i)), space.dims()));
-      if (manhattan) {
+      if (o.manhattan) {
         // Each motion's corner: the order the validator found valid, found again (RRTConnect's
         // goal tree checked its motions the other way round).
         std::vector<Eigen::VectorXd> corners{us.front()};
         for (std::size_t i = 0; i + 1 < us.size(); ++i) {
           ManhattanOrder order;
           if (!space.manhattan_valid(us[i], us[i + 1], &order, points)) {
-            res.reason = std::string(to_string(which)) + ": a motion of the path has no valid Manhattan order";
+            res.reason = std::string(to_string(o.which)) + ": a motion of the path has no valid Manhattan order";
             return false;
           }
           space.append_manhattan(us[i], us[i + 1], order, corners);
@@ -111,7 +108,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
       w.back() = problem.goal;
       const PathCheck chk = check_path(space.arm(), space.hand(), space.model(), w, problem.start, problem.goal, check);
       if (!chk.ok) {
-        res.reason = std::string(to_string(which)) + ": the path fails the re-check: " + chk.problem;
+        res.reason = std::string(to_string(o.which)) + ": the path fails the re-check: " + chk.problem;
         return false;
       }
       res.solved = true;
