@@ -22,7 +22,9 @@
 // numbers (thesis_tables.h).
 //
 // Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis]
-// --rrtc-range: RRTConnect's range in the unit cube (BaselineOptions::range; 0: OMPL's default).
+// --rrtc-range: RRTConnect's range in the unit cube (BaselineOptions::range; 0: OMPL's default);
+// an RRTConnect planner named NAME@R (rrtc@0.05) takes range R instead, so that one run can
+// hold several ranges side by side.
 // --tasks takes shipped approach tasks by name (specs/tasks/approach/NAME.yaml) or the spec
 // files of any others (a path, or a name ending in .yaml): the user's own scenes.
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
@@ -46,6 +48,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <sstream>
 #include <string>
@@ -215,7 +218,32 @@ std::string known_planners() {
   for (const auto& [name, column] : kColumnNames) out += (out.empty() ? "" : ", ") + std::string(name);
   return out;
 }
-std::string planner_label(const std::string& pl) { return lookup(kLabels, pl, pl); }
+/// A planner of --planners: its name, and for the RRTConnect ones an optional "@R", the range R
+/// for that column alone (--rrtc-range for the others), so that one run compares ranges side by side.
+struct PlannerArg {
+  std::string name;
+  std::optional<double> range;
+};
+PlannerArg parse_planner(const std::string& pl) {
+  const auto at = pl.find('@');
+  if (at == std::string::npos) return {pl, std::nullopt};
+  std::size_t used = 0;
+  double r = -1.0;
+  try {
+    r = std::stod(pl.substr(at + 1), &used);
+  } catch (const std::exception&) {
+  }
+  if (used == 0 || used != pl.size() - at - 1 || r < 0) throw std::runtime_error("planner '" + pl + "': expected NAME@RANGE, a range >= 0");
+  return {pl.substr(0, at), r};
+}
+std::string planner_label(const std::string& pl) {
+  const PlannerArg a = parse_planner(pl);
+  return lookup(kLabels, a.name, a.name) + (a.range ? ", range " + pl.substr(pl.find('@') + 1) : "");
+}
+std::string column_name(const std::string& pl) {
+  const PlannerArg a = parse_planner(pl);
+  return lookup(kColumnNames, a.name, a.name) + (a.range ? "@" + pl.substr(pl.find('@') + 1) : "");
+}
 
 /// RRTConnect's range for the baselines (BaselineOptions::range, unit cube; 0: OMPL's default,
 /// 0.87 here): the better of 0.02 and 0.05 on most grasp goals (plan-benchmark-history.md).
@@ -256,8 +284,12 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto& pl : planners) {
-    if (lookup(kColumnNames, pl, "").empty()) {
-      std::cerr << "unknown planner '" << pl << "'; known: " << known_planners() << "\n";
+    try {
+      const PlannerArg a = parse_planner(pl);
+      if (lookup(kColumnNames, a.name, "").empty()) throw std::runtime_error("unknown planner '" + pl + "'; known: " + known_planners());
+      if (a.range && a.name.rfind("rrtc", 0) != 0) throw std::runtime_error("planner '" + pl + "': only RRTConnect takes a range");
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
       return 2;
     }
   }
@@ -341,13 +373,14 @@ int main(int argc, char** argv) {
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
-          const bool manhattan = pl == "prm-m" || pl == "rrtc-m" || pl == "rrtc-m-2";
-          const int instances = pl == "rrtc-2" || pl == "rrtc-m-2" ? 2 : 1;
+          const PlannerArg a = parse_planner(pl);
+          const bool manhattan = a.name == "prm-m" || a.name == "rrtc-m" || a.name == "rrtc-m-2";
+          const int instances = a.name == "rrtc-2" || a.name == "rrtc-m-2" ? 2 : 1;
           // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
           PlannerParameters p = setup->parameters;
           if (const char* v = std::getenv("PLAN_BENCH_SET")) set_parameters(p, v);
           BaselineOptions o;
-          o.which = pl == "prm" || pl == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect;
+          o.which = a.name == "prm" || a.name == "prm-m" ? Baseline::kPrm : Baseline::kRrtConnect;
           o.seed = static_cast<unsigned>(s);
           o.max_seconds = max_time;
           o.smooth = p.smooth;
@@ -355,7 +388,7 @@ int main(int argc, char** argv) {
           o.manhattan = manhattan;
           o.smoothing_points = p.smoothing_points;
           o.instances = instances;
-          o.range = rrtc_range;
+          o.range = a.range.value_or(rrtc_range);
           r = plan_baseline(*setup->space, setup->problem, o);
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
@@ -420,7 +453,7 @@ int main(int argc, char** argv) {
       else
         appendf(report, " %.0f%%, %.3f, %.3f |", success, quantile(times, 0.5), quantile(solution_times, 0.5));
       std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s %8s %8s\n", task_name.c_str(),
-                  lookup(kColumnNames, pl, pl).c_str(),
+                  column_name(pl).c_str(),
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
                   quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
@@ -439,7 +472,8 @@ int main(int argc, char** argv) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
         if (is_algorithm_7_4(pl)) continue;
-        if (manhattan_only && pl != "rrtc-m" && pl != "prm-m" && pl != "rrtc-m-2") continue;
+        const std::string name = parse_planner(pl).name;
+        if (manhattan_only && name != "rrtc-m" && name != "prm-m" && name != "rrtc-m-2") continue;
         const double t = quantile(series[pi].times, 0.5);
         if (best.second == "-" || t < best.first) best = {t, planner_label(pl)};
       }
