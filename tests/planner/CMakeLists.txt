@@ -34,6 +34,15 @@ if(TASKGRASP_BENCH)
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd-1,nopmd-1 --tasks can_on_table --thesis)
   set_tests_properties(planner.plan_bench_thesis PROPERTIES LABELS planner
                        PASS_REGULAR_EXPRESSION "\\| Time to find a solution \\[s\\] \\| 16\\.83 \\| 915\\.28 \\| [0-9.]+ \\| [0-9.]+ \\|")
+  # A range of its own for one RRTConnect column (NAME@R), and its misuse.
+  add_test(NAME planner.plan_bench_range_column
+           COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --planners pmd-1,rrtc@0.05 --tasks can_on_table --markdown)
+  set_tests_properties(planner.plan_bench_range_column PROPERTIES LABELS planner
+                       PASS_REGULAR_EXPRESSION "\\| RRTC straight, range 0\\.05: success, t, t_sol \\|")
+  add_test(NAME planner.plan_bench_range_misuse
+           COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --planners pmd-1@0.05 --tasks can_on_table)
+  set_tests_properties(planner.plan_bench_range_misuse PROPERTIES LABELS planner
+                       PASS_REGULAR_EXPRESSION "planner 'pmd-1@0\\.05': only RRTConnect takes a range")
   # A spec file given to --tasks: its errors name file:line:col.
   add_test(NAME planner.plan_bench_bad_task
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --tasks ${PROJECT_SOURCE_DIR}/tests/bad_input/box_negative.yaml)
