@@ -223,10 +223,11 @@ std::string known_planners() {
 struct PlannerArg {
   std::string name;
   std::optional<double> range;
+  std::string range_text;  ///< R as written, for the labels
 };
 PlannerArg parse_planner(const std::string& pl) {
   const auto at = pl.find('@');
-  if (at == std::string::npos) return {pl, std::nullopt};
+  if (at == std::string::npos) return {pl, std::nullopt, ""};
   std::size_t used = 0;
   double r = -1.0;
   try {
@@ -234,15 +235,17 @@ PlannerArg parse_planner(const std::string& pl) {
   } catch (const std::exception&) {
   }
   if (used == 0 || used != pl.size() - at - 1 || r < 0) throw std::runtime_error("planner '" + pl + "': expected NAME@RANGE, a range >= 0");
-  return {pl.substr(0, at), r};
+  return {pl.substr(0, at), r, pl.substr(at + 1)};
 }
+/// The baselines whose motions are the PMD planner's Manhattan ones.
+bool is_manhattan(const std::string& name) { return name == "prm-m" || name == "rrtc-m" || name == "rrtc-m-2"; }
 std::string planner_label(const std::string& pl) {
   const PlannerArg a = parse_planner(pl);
-  return lookup(kLabels, a.name, a.name) + (a.range ? ", range " + pl.substr(pl.find('@') + 1) : "");
+  return lookup(kLabels, a.name, a.name) + (a.range ? ", range " + a.range_text : "");
 }
 std::string column_name(const std::string& pl) {
   const PlannerArg a = parse_planner(pl);
-  return lookup(kColumnNames, a.name, a.name) + (a.range ? "@" + pl.substr(pl.find('@') + 1) : "");
+  return lookup(kColumnNames, a.name, a.name) + (a.range ? "@" + a.range_text : "");
 }
 
 /// RRTConnect's range for the baselines (BaselineOptions::range, unit cube; 0: OMPL's default,
@@ -374,7 +377,6 @@ int main(int argc, char** argv) {
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
           const PlannerArg a = parse_planner(pl);
-          const bool manhattan = a.name == "prm-m" || a.name == "rrtc-m" || a.name == "rrtc-m-2";
           const int instances = a.name == "rrtc-2" || a.name == "rrtc-m-2" ? 2 : 1;
           // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
           PlannerParameters p = setup->parameters;
@@ -385,7 +387,7 @@ int main(int argc, char** argv) {
           o.max_seconds = max_time;
           o.smooth = p.smooth;
           o.check_factor = p.check_factor;
-          o.manhattan = manhattan;
+          o.manhattan = is_manhattan(a.name);
           o.smoothing_points = p.smoothing_points;
           o.instances = instances;
           o.range = a.range.value_or(rrtc_range);
@@ -472,8 +474,7 @@ int main(int argc, char** argv) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
         if (is_algorithm_7_4(pl)) continue;
-        const std::string name = parse_planner(pl).name;
-        if (manhattan_only && name != "rrtc-m" && name != "prm-m" && name != "rrtc-m-2") continue;
+        if (manhattan_only && !is_manhattan(parse_planner(pl).name)) continue;
         const double t = quantile(series[pi].times, 0.5);
         if (best.second == "-" || t < best.first) best = {t, planner_label(pl)};
       }
