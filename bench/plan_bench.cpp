@@ -223,11 +223,17 @@ std::string known_planners() {
 struct PlannerArg {
   std::string name;
   std::optional<double> range;
-  std::string range_text;  ///< R as written, for the labels
+  /// "@R" (with `at`) or ", range R" as %g prints R; empty without a range of its own.
+  std::string range_suffix(const char* at) const {
+    if (!range) return "";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s%g", at, *range);
+    return buf;
+  }
 };
 PlannerArg parse_planner(const std::string& pl) {
   const auto at = pl.find('@');
-  if (at == std::string::npos) return {pl, std::nullopt, ""};
+  if (at == std::string::npos) return {pl, std::nullopt};
   std::size_t used = 0;
   double r = -1.0;
   try {
@@ -235,18 +241,12 @@ PlannerArg parse_planner(const std::string& pl) {
   } catch (const std::exception&) {
   }
   if (used == 0 || used != pl.size() - at - 1 || r < 0) throw std::runtime_error("planner '" + pl + "': expected NAME@RANGE, a range >= 0");
-  return {pl.substr(0, at), r, pl.substr(at + 1)};
+  return {pl.substr(0, at), r};
 }
 /// The baselines whose motions are the PMD planner's Manhattan ones.
 bool is_manhattan(const std::string& name) { return name == "prm-m" || name == "rrtc-m" || name == "rrtc-m-2"; }
-std::string planner_label(const std::string& pl) {
-  const PlannerArg a = parse_planner(pl);
-  return lookup(kLabels, a.name, a.name) + (a.range ? ", range " + a.range_text : "");
-}
-std::string column_name(const std::string& pl) {
-  const PlannerArg a = parse_planner(pl);
-  return lookup(kColumnNames, a.name, a.name) + (a.range ? "@" + a.range_text : "");
-}
+std::string planner_label(const PlannerArg& a) { return lookup(kLabels, a.name, a.name) + a.range_suffix(", range "); }
+std::string column_name(const PlannerArg& a) { return lookup(kColumnNames, a.name, a.name) + a.range_suffix("@"); }
 
 /// RRTConnect's range for the baselines (BaselineOptions::range, unit cube; 0: OMPL's default,
 /// 0.87 here): the better of 0.02 and 0.05 on most grasp goals (plan-benchmark-history.md).
@@ -286,11 +286,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // Each planner parsed once, in --planners order.
+  std::vector<PlannerArg> parsed;
   for (const auto& pl : planners) {
     try {
-      const PlannerArg a = parse_planner(pl);
+      PlannerArg a = parse_planner(pl);
       if (lookup(kColumnNames, a.name, "").empty()) throw std::runtime_error("unknown planner '" + pl + "'; known: " + known_planners());
       if (a.range && a.name.rfind("rrtc", 0) != 0) throw std::runtime_error("planner '" + pl + "': only RRTConnect takes a range");
+      parsed.push_back(std::move(a));
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";
       return 2;
@@ -317,10 +320,11 @@ int main(int argc, char** argv) {
   const auto runs = [&](const char* name) { return std::find(planners.begin(), planners.end(), name) != planners.end(); };
   const std::string reference = runs("pmd") ? "pmd" : runs("pmd-1") ? "pmd-1" : "";
   const bool has_pmd = !reference.empty();
-  for (const auto& pl : planners) {
-    if (pl == reference) report += " " + planner_label(pl) + ": success, t [p25, p75], max, t_sol |", rule += "---|";
-    else if (has_pmd) report += " " + planner_label(pl) + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
-    else report += " " + planner_label(pl) + ": success, t, t_sol |", rule += "---|";
+  for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+    const std::string label = planner_label(parsed[pi]);
+    if (planners[pi] == reference) report += " " + label + ": success, t [p25, p75], max, t_sol |", rule += "---|";
+    else if (has_pmd) report += " " + label + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
+    else report += " " + label + ": success, t, t_sol |", rule += "---|";
   }
   report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines |\n" + rule + "---|\n";
   for (const auto& task_arg : tasks) {
@@ -376,7 +380,7 @@ int main(int argc, char** argv) {
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
         } else {
-          const PlannerArg a = parse_planner(pl);
+          const PlannerArg& a = parsed[pi];
           const int instances = a.name == "rrtc-2" || a.name == "rrtc-m-2" ? 2 : 1;
           // The same smoothing as the pmd planner's (smoothing_points from PLAN_BENCH_SET too).
           PlannerParameters p = setup->parameters;
@@ -455,7 +459,7 @@ int main(int argc, char** argv) {
       else
         appendf(report, " %.0f%%, %.3f, %.3f |", success, quantile(times, 0.5), quantile(solution_times, 0.5));
       std::printf("%-14s %-16s %6.1f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.0f %9.0f %9.0f %10.0f %10.1f %7.0f %8s %8s %8s %8s\n", task_name.c_str(),
-                  column_name(pl).c_str(),
+                  column_name(parsed[pi]).c_str(),
                   100.0 * ok / seeds, quantile(times, 0.5), quantile(times, 0.25), quantile(times, 0.75), quantile(times, 0.9),
                   quantile(times, 1.0), quantile(solution_times, 0.5),
                   quantile(samples, 0.5),
@@ -474,9 +478,9 @@ int main(int argc, char** argv) {
       for (std::size_t pi = 0; pi < planners.size(); ++pi) {
         const std::string& pl = planners[pi];
         if (is_algorithm_7_4(pl)) continue;
-        if (manhattan_only && !is_manhattan(parse_planner(pl).name)) continue;
+        if (manhattan_only && !is_manhattan(parsed[pi].name)) continue;
         const double t = quantile(series[pi].times, 0.5);
-        if (best.second == "-" || t < best.first) best = {t, planner_label(pl)};
+        if (best.second == "-" || t < best.first) best = {t, planner_label(parsed[pi])};
       }
       return best;
     };
