@@ -5,7 +5,9 @@
      ROS-Industrial staubli_experimental (staubli_tx90_support/urdf/tx90_macro.xacro): joint_1 at
      0.478 m, shoulder offset 0.050 m, upper arm 0.425 m, lateral forearm offset 0.050 m,
      forearm 0.425 m, wrist centre to flange 0.100 m. The thesis itself gives no dimensions.
-     Collision meshes are capsule/cylinder envelopes (see the generator), not Staubli's CAD.
+     Collision meshes are capsule/cylinder envelopes (see the generator), not Staubli's CAD;
+     they self-collide beyond a wrist bend (joint_5) of +-98.5 deg and an elbow fold (joint_3)
+     of +-103.2 deg, inside the published limits below.
      Effort and velocity limits are from the same source; taskgrasp does not use them. -->
 <robot name="tx90">
   <link name="base_link">

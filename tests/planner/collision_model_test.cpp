@@ -111,7 +111,7 @@ TEST(CollisionModel, FingersAbductedIntoEachOther) {
 TEST(CollisionModel, ArmFoldedOntoItself) {
   const CollisionModel model(tx90(), sah(), scene_with({}), nullptr);
   // Upper arm horizontal, forearm folded back 145 deg: the forearm (r 60) against the upper arm
-  // (r 80) with only the 50 mm lateral offset between their axes.
+  // (r 70) with only the 50 mm lateral offset between their axes.
   const ArmAngles q{0, deg(90), deg(145), 0, 0, 0};
   EXPECT_TRUE(model.arm_self_collision(q));
   Configuration x;
@@ -121,6 +121,36 @@ TEST(CollisionModel, ArmFoldedOntoItself) {
   // The same elbow unfolded is free.
   x.arm_rad = {0, deg(90), deg(30), 0, 0, 0};
   EXPECT_FALSE(model.self_collision(x));
+}
+
+// The envelopes' own limits, which specs/arms/tools/gen_tx90.py and tx90.yaml document: the
+// arm-only self pairs first collide at a wrist bend of 98.5 deg and an elbow fold of 103.2 deg
+// (either sign, the other joints at zero; neither pair depends on them), inside the published
+// limits of the URDF.
+TEST(CollisionModel, EnvelopesBindBeforeThePublishedLimits) {
+  const ArmModel arm = tx90();
+  const CollisionModel model(arm, sah(), scene_with({}), nullptr);
+  const auto self_at = [&](std::size_t joint, double q_deg) {
+    ArmAngles q{};
+    q[joint] = deg(q_deg);
+    return model.arm_self_collision(q);
+  };
+  for (const double sign : {1.0, -1.0}) {
+    EXPECT_FALSE(self_at(4, sign * 98.4));
+    EXPECT_TRUE(self_at(4, sign * 98.6));
+    EXPECT_FALSE(self_at(2, sign * 103.1));
+    EXPECT_TRUE(self_at(2, sign * 103.3));
+  }
+  EXPECT_NEAR(arm.joints()[4].limits.hi, deg(140), 1e-9);
+  EXPECT_NEAR(arm.joints()[4].limits.lo, deg(-115), 1e-9);
+  EXPECT_NEAR(arm.joints()[2].limits.hi, deg(145), 1e-9);
+  // With the hand on the flange, bent short of the limit about every joint_6 angle, the
+  // wrist is still free: the hand does not narrow it.
+  Configuration x;
+  for (double q6 = -180; q6 < 180; q6 += 15) {
+    x.arm_rad = {0, 0, 0, 0, deg(98.0), deg(q6)};
+    EXPECT_FALSE(model.self_collision(x)) << "joint_6 " << q6;
+  }
 }
 
 TEST(CollisionModel, ObstacleAtThePalm) {

@@ -26,6 +26,14 @@ capsules and cylinders that envelope it (sizes read off the TX90 outline drawing
 on the generous side), written as closed triangle meshes in the link frame (OFF, metres). The
 polyhedra circumscribe the ideal solids (vertices pushed out by 1/cos of half the angular step),
 so they never under-approximate. Their sizes are listed in LINK_SHAPES below.
+
+Being generous, they bind before the published limits where links fold onto each other. The
+forearm's capsule (link_4) meets the flange's cylinder (link_6) at a wrist bend (joint_5) beyond
++-98.5 deg (published: -115 to 140), and the upper arm's capsule (link_2) meets the forearm's at
+an elbow fold (joint_3) beyond +-103.2 deg (published: +-145), whatever the other joints. The
+planner treats those configurations as self-collisions, so its goals and paths stay within
+these ranges; the SA hand on the flange does not narrow them further.
+CollisionModel.EnvelopesBindBeforeThePublishedLimits (tests/planner) pins both numbers.
 """
 
 import math
@@ -177,7 +185,9 @@ def main():
     out.append("     ROS-Industrial staubli_experimental (staubli_tx90_support/urdf/tx90_macro.xacro): joint_1 at")
     out.append("     0.478 m, shoulder offset 0.050 m, upper arm 0.425 m, lateral forearm offset 0.050 m,")
     out.append("     forearm 0.425 m, wrist centre to flange 0.100 m. The thesis itself gives no dimensions.")
-    out.append("     Collision meshes are capsule/cylinder envelopes (see the generator), not Staubli's CAD.")
+    out.append("     Collision meshes are capsule/cylinder envelopes (see the generator), not Staubli's CAD;")
+    out.append("     they self-collide beyond a wrist bend (joint_5) of +-98.5 deg and an elbow fold (joint_3)")
+    out.append("     of +-103.2 deg, inside the published limits below.")
     out.append("     Effort and velocity limits are from the same source; taskgrasp does not use them. -->")
     out.append('<robot name="tx90">')
     for link in links:
