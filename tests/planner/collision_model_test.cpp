@@ -144,8 +144,8 @@ TEST(CollisionModel, EnvelopesBindBeforeThePublishedLimits) {
   EXPECT_NEAR(arm.joints()[4].limits.hi, deg(140), 1e-9);
   EXPECT_NEAR(arm.joints()[4].limits.lo, deg(-115), 1e-9);
   EXPECT_NEAR(arm.joints()[2].limits.hi, deg(145), 1e-9);
-  // With the hand on the flange, bent short of the limit about every joint_6 angle, the
-  // wrist is still free: the hand does not narrow it.
+  // With the (open) hand on the flange, bent just short of that bend, at every 15 deg of
+  // joint_6: still free, so the hand does not narrow it there.
   Configuration x;
   for (double q6 = -180; q6 < 180; q6 += 15) {
     x.arm_rad = {0, 0, 0, 0, deg(98.0), deg(q6)};

@@ -32,7 +32,8 @@ forearm's capsule (link_4) meets the flange's cylinder (link_6) at a wrist bend 
 +-98.5 deg (published: -115 to 140), and the upper arm's capsule (link_2) meets the forearm's at
 an elbow fold (joint_3) beyond +-103.2 deg (published: +-145), whatever the other joints. The
 planner treats those configurations as self-collisions, so its goals and paths stay within
-these ranges; the SA hand on the flange does not narrow them further.
+these ranges. The SA hand on the flange (with the plan tasks' half-relaxed start hand, the
+rest of the arm at zero) does not narrow the wrist's range at any joint_6 angle tried.
 CollisionModel.EnvelopesBindBeforeThePublishedLimits (tests/planner) pins both numbers.
 """
 
