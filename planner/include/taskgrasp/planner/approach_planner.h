@@ -128,7 +128,15 @@ struct PlannerParameters {
   /// then collides. -1: every edge at full resolution when it is made, as in Alg. 7.3.
   /// 3 was best of {0, 1, 2, 3, 5, 7, 15} on shelf and sphere (20 seeds): 1.7x faster than -1.
   int lazy_edge_points = 3;
-  double expand_rho = 0.1;       ///< an expansion's arm half-size (normalised; LINEAR sampling, both strategies)
+  /// An expansion's arm half-size (normalised; LINEAR sampling, both strategies). 0.1 was
+  /// chosen on the pre-grasp goals; on the grasp goals, whose hand is caged by the object, x_f's
+  /// component stayed at one node for most of a sphere run at 0.1 (its expansions, around the
+  /// goal, moved the arm too far to connect back). 0.04 against 0.1, one instance, seeds
+  /// 301-340, median checks: shelf 17850 -> 5236, T-shape 107010 -> 3940 (success 92.5% ->
+  /// 100%), sphere 31306 -> 6320; table, desk and box within 12%. Smaller is worse again on the
+  /// sphere: median 0.153 s at 0.02 against 0.069 s at 0.03 (seeds 201-230), and 0.01 solved
+  /// 30% of seeds 1-30; so was a half-size drawn log-uniformly in [0.01, 0.1] (0.147 s).
+  double expand_rho = 0.04;
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
   double max_seconds = 10.0;
