@@ -135,7 +135,7 @@ struct PlannerParameters {
   /// 301-340, median checks: shelf 17850 -> 5236, T-shape 107010 -> 3940 (success 92.5% ->
   /// 100%), sphere 31306 -> 6320; table, desk and box within 12%. Smaller is worse again on the
   /// sphere: median 0.153 s at 0.02 against 0.069 s at 0.03 (seeds 201-230), and 0.01 solved
-  /// 30% of seeds 1-30; so was a half-size drawn log-uniformly in [0.01, 0.1] (0.147 s).
+  /// 30% of seeds 1-30. A half-size drawn log-uniformly in [0.01, 0.1] was worse too (0.147 s).
   double expand_rho = 0.04;
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
