@@ -37,6 +37,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
+if(NOT urdfdom_VERSION)  # Debian's urdfdom-config.cmake sets none; its pkg-config file does
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(URDFDOM_PC QUIET urdfdom)
+  set(urdfdom_VERSION "${URDFDOM_PC_VERSION}")
+endif()
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)  # only mesh IO uses CGAL
 find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)

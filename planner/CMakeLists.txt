@@ -11,6 +11,7 @@ add_library(taskgrasp_planner
   src/arm_model.cpp
   src/collision_geometry.cpp
   src/collision_model.cpp
+  src/dependencies.cpp
   src/approach_planner.cpp
   src/approach_task.cpp
   src/baselines.cpp

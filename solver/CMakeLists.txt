@@ -7,6 +7,7 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)  # COIN-OR CLP (Debian: coin
 add_library(taskgrasp_solver
   src/branch_and_prune.cpp
   src/certify.cpp
+  src/dependencies.cpp
   src/evaluator.cpp
   src/grasp_solver.cpp
   src/interval.cpp

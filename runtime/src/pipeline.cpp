@@ -1,5 +1,10 @@
 #include "taskgrasp/runtime/stage.h"
 
+#include "taskgrasp/solver/dependencies.h"
+#ifdef TASKGRASP_HAS_PLANNER
+#include "taskgrasp/planner/dependencies.h"
+#endif
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +26,10 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
       {"urdfdom", TASKGRASP_URDFDOM_VERSION},
       {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
   };
+  for (const auto& [library, version] : solver::dependency_versions()) manifest["dependencies"][library] = version;
+#ifdef TASKGRASP_HAS_PLANNER
+  for (const auto& [library, version] : planner::dependency_versions()) manifest["dependencies"][library] = version;
+#endif
   nlohmann::ordered_json timings = nlohmann::ordered_json::array();
   PipelineResult result;
   StageContext ctx{task, out, seed};

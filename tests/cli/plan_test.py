@@ -56,6 +56,10 @@ with tempfile.TemporaryDirectory() as tmp:
     check(st["prm_nodes"] > 2, "a roadmap was built (the straight motion collides)")
     check(st["instances"] == 2 and st["winner"] in (0, 1), "a portfolio of two instances by default")
     check(j["check"]["ok"], "re-check recorded")
+    # The manifest names every library that shaped the artefacts, each with a version.
+    deps = json.loads((tmp / "a/manifest.json").read_text())["dependencies"]
+    check(set(deps) >= {"eigen", "yaml-cpp", "urdfdom", "clp", "ompl", "fcl"}, f"manifest names the libraries (got {sorted(deps)})")
+    check(all(v and v[0].isdigit() for v in deps.values()), f"every library has a version (got {deps})")
     # Deterministic for a seed.
     r2 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "b")
     j2 = json.loads((tmp / "b/path.json").read_text())
