@@ -11,7 +11,6 @@ add_library(taskgrasp_planner
   src/arm_model.cpp
   src/collision_geometry.cpp
   src/collision_model.cpp
-  src/dependencies.cpp
   src/approach_planner.cpp
   src/approach_task.cpp
   src/baselines.cpp
@@ -27,4 +26,6 @@ target_link_libraries(taskgrasp_planner
   PUBLIC taskgrasp::compiler taskgrasp::grammar
   PRIVATE taskgrasp::urdf taskgrasp::mesh fcl ${OMPL_LIBRARIES} yaml-cpp Threads::Threads taskgrasp_warnings)
 target_include_directories(taskgrasp_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+# For run manifests (runtime/src/pipeline.cpp): the versions this planner is built against.
+target_compile_definitions(taskgrasp_planner INTERFACE TASKGRASP_OMPL_VERSION="${OMPL_VERSION}" TASKGRASP_FCL_VERSION="${fcl_VERSION}")
 target_compile_definitions(taskgrasp_planner PRIVATE TASKGRASP_POSTURES_DIR="${PROJECT_SOURCE_DIR}/specs/postures")

@@ -1,10 +1,5 @@
 #include "taskgrasp/runtime/stage.h"
 
-#include "taskgrasp/solver/dependencies.h"
-#ifdef TASKGRASP_HAS_PLANNER
-#include "taskgrasp/planner/dependencies.h"
-#endif
-
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -25,10 +20,11 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
       {"yaml-cpp", TASKGRASP_YAMLCPP_VERSION},
       {"urdfdom", TASKGRASP_URDFDOM_VERSION},
       {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
+      {"clp", TASKGRASP_CLP_VERSION},  // from the libraries' CMake targets (solver/, planner/CMakeLists.txt)
   };
-  for (const auto& [library, version] : solver::dependency_versions()) manifest["dependencies"][library] = version;
 #ifdef TASKGRASP_HAS_PLANNER
-  for (const auto& [library, version] : planner::dependency_versions()) manifest["dependencies"][library] = version;
+  manifest["dependencies"]["ompl"] = TASKGRASP_OMPL_VERSION;
+  manifest["dependencies"]["fcl"] = TASKGRASP_FCL_VERSION;
 #endif
   nlohmann::ordered_json timings = nlohmann::ordered_json::array();
   PipelineResult result;
