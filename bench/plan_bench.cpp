@@ -108,6 +108,8 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     else if (k == "rho_a") p.rho_a = v;
     else if (k == "growth") p.growth = v;
     else if (k == "expand_rho") p.expand_rho = v;
+    else if (k == "lift_mm") p.lift_mm = v;
+    else if (k == "lift_step_mm") p.lift_step_mm = v;
     else if (k == "rho_x_mm") p.rho_x_mm = v;
     else if (k == "rho_alpha_rad") p.rho_alpha_rad = v;
     else throw std::runtime_error("PLAN_BENCH_SET: unknown parameter '" + k + "'");
@@ -195,7 +197,7 @@ std::string thesis_time(const std::string& task) { return lookup(kThesisTimes, t
 /// Algorithm 7.4 as the thesis gives it, without this project's additions (each marked "beyond
 /// the thesis" in approach_planner.h): the hand box on the posture data's mean, no try of the
 /// segment's own posture, no bridging to the end components or expansion around them, every
-/// edge and smoothing motion checked in full when tried, one instance, up to thumb base + 5
+/// edge and smoothing motion checked in full when tried, no lift nodes, one instance, up to thumb base + 5
 /// PMDs (Table 7.2). The box sizes and growth stay this project's (rho_a in the thesis's units
 /// would spend ~20 iterations on boxes that do not leave the segment).
 void as_published(PlannerParameters& p) {
@@ -203,6 +205,7 @@ void as_published(PlannerParameters& p) {
   p.segment_posture_first = false;
   p.connect_to_ends = false;
   p.expand_ends = false;
+  p.lift_mm = 0.0;
   p.lazy_edge_points = -1;
   p.smoothing_points = -1;
   p.instances = 1;
@@ -410,9 +413,9 @@ int main(int argc, char** argv) {
                        r.stats.iterations, r.stats.hypercubes, r.stats.final_rho, r.stats.seconds,
                        r.stats.solution_seconds, r.stats.smoothing_seconds);
           for (const auto& [k, v] : r.stats.pmds_used) appendf(line, " %d:%ld", k, v);
-          appendf(line, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld", r.stats.connection_attempts,
+          appendf(line, " conn %ld thumb_rej %ld motion_rej %ld lazy_rej %ld lazy_smooth_rej %ld lift %g", r.stats.connection_attempts,
                        r.stats.thumb_range_rejections, r.stats.motion_rejections, r.stats.lazy_edges_rejected,
-                       r.stats.lazy_smoothing_rejected);
+                       r.stats.lazy_smoothing_rejected, r.stats.lift_mm);
           if (r.stats.instances > 1)
             appendf(line, " instances %d winner %d all_samples %ld all_checks %ld", r.stats.instances, r.stats.winner,
                     r.stats.all_samples, r.stats.all_collision_checks);

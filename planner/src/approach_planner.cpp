@@ -556,6 +556,94 @@ class Planner {
     return std::nullopt;
   }
 
+  /// The arm configuration (normalised) whose palm is `x`'s raised by up_mm along the world's
+  /// z, the IK solution nearest `ref`; `x`'s hand.
+  std::optional<Eigen::VectorXd> raised(const Eigen::VectorXd& x, const Eigen::VectorXd& ref, double up_mm) const {
+    const Eigen::VectorXd q0 = space_.to_rad(x);
+    ArmAngles qa{};
+    for (int i = 0; i < HandArmSpace::kArm; ++i) qa[static_cast<std::size_t>(i)] = q0(i);
+    Eigen::Isometry3d T = problem_.world_base * space_.arm().palm_pose(qa);
+    T.translation() += up_mm * Eigen::Vector3d::UnitZ();
+    std::optional<Eigen::VectorXd> best;
+    double best_dist = std::numeric_limits<double>::infinity();
+    for (const auto& s : ik_.solve_palm(problem_.world_base.inverse() * T, IkOptions{true, true})) {
+      Eigen::VectorXd q = q0;
+      for (int i = 0; i < HandArmSpace::kArm; ++i) q(i) = s.q_rad[static_cast<std::size_t>(i)];
+      const Eigen::VectorXd u = space_.from_rad(q);
+      if ((u.head(HandArmSpace::kArm).array() < 0).any() || (u.head(HandArmSpace::kArm).array() > 1).any()) continue;
+      const double dist = (u - ref).norm();
+      if (dist < best_dist) {
+        best_dist = dist;
+        best = u;
+      }
+    }
+    return best;
+  }
+
+  /// The lift nodes of PlannerParameters::lift_mm: x_i and x_f raised in lift_step_mm steps,
+  /// and at each height a transfer between them: the hand opened (flexions at their lower
+  /// limits, x_f's thumb base), the arm moved, the hand closed to x_f's. Every motion is
+  /// tested as connect() tests an edge (lazy_edge_points); the nodes join the roadmap only when
+  /// the transfer is found, so that a scene where it fails keeps the roadmap it would have had.
+  void add_lift_nodes() {
+    const int nh = space_.dims() - HandArmSpace::kArm;
+    Eigen::VectorXd open = xf_.tail(nh);
+    for (int k = 0; k < nh; ++k) {
+      const std::string& name = space_.hand_joints()[static_cast<std::size_t>(k)];
+      if (name.find("flexion") != std::string::npos || name.ends_with(".pip") || name.ends_with(".dip")) open(k) = 0.0;
+    }
+    struct Step {
+      Eigen::VectorXd u;
+      ManhattanOrder order;  ///< of the motion from the chain's previous configuration to u
+    };
+    const auto motion = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::vector<Step>& chain) {
+      ManhattanOrder order;
+      if (!space_.manhattan_valid(a, b, &order, p_.lazy_edge_points)) return false;
+      chain.push_back({b, order});
+      return true;
+    };
+    std::vector<Step> chain[2];  // x_i's raised configurations, x_f's
+    for (double up = p_.lift_step_mm; up <= p_.lift_mm + 1e-9; up += p_.lift_step_mm) {
+      for (int e = 0; e < 2; ++e) {
+        const Eigen::VectorXd& from = chain[e].empty() ? nodes_[e].u : chain[e].back().u;
+        const auto r = raised(nodes_[e].u, from, up);
+        if (!r || !motion(from, *r, chain[e])) return;
+      }
+      // The transfer: hand opened, arm moved, hand closed.
+      Eigen::VectorXd h1 = chain[0].back().u;
+      h1.tail(nh) = open;
+      Eigen::VectorXd h2 = chain[1].back().u;
+      h2.tail(nh) = open;
+      if (!space_.hand_valid(h1) || !space_.hand_valid(h2)) continue;
+      std::vector<Step> transfer;
+      if (!motion(chain[0].back().u, h1, transfer) || !motion(h1, h2, transfer) || !motion(h2, chain[1].back().u, transfer)) continue;
+      stats_->lift_mm = up;
+      // x_i, its chain, the transfer's two open-hand configurations, x_f's chain reversed, x_f.
+      int prev = 0;
+      const auto append = [&](const Eigen::VectorXd& u, ManhattanOrder order) {
+        Node n;
+        n.u = u;
+        const int id = add_node(n);
+        add_edge(prev, id, order, p_.lazy_edge_points < 0);
+        prev = id;
+      };
+      for (const Step& s : chain[0]) append(s.u, s.order);
+      append(transfer[0].u, transfer[0].order);
+      append(transfer[1].u, transfer[1].order);
+      // x_f's chain was tested upwards (from x_f); its edges keep that direction.
+      std::vector<int> ids;
+      for (const Step& s : chain[1]) {
+        Node n;
+        n.u = s.u;
+        ids.push_back(add_node(n));
+      }
+      add_edge(prev, ids.back(), transfer[2].order, p_.lazy_edge_points < 0);
+      for (std::size_t k = ids.size(); k-- > 0;)
+        add_edge(k == 0 ? 1 : ids[k - 1], ids[k], chain[1][k].order, p_.lazy_edge_points < 0);
+      return;
+    }
+  }
+
   PlanResult search(Clock::time_point t0) {
     PlanResult res;
     PlanStats& st = res.stats;
@@ -624,6 +712,10 @@ class Planner {
     {
       ManhattanOrder order;
       if (space_.manhattan_valid(xi_, xf_, &order, p_.lazy_edge_points)) add_edge(0, 1, order, p_.lazy_edge_points < 0);
+      if (try_finish()) return res;
+    }
+    if (p_.lift_mm > 0.0) {
+      add_lift_nodes();
       if (try_finish()) return res;
     }
 

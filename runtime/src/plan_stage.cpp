@@ -142,6 +142,7 @@ class PlanStage final : public Stage {
     st["hypercubes"] = r.stats.hypercubes;
     st["final_rho"] = r.stats.final_rho;
     st["expansions"] = r.stats.expansions;
+    st["lift_mm"] = r.stats.lift_mm;
     st["connection_attempts"] = r.stats.connection_attempts;
     st["thumb_range_rejections"] = r.stats.thumb_range_rejections;
     st["motion_rejections"] = r.stats.motion_rejections;

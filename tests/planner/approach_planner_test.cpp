@@ -357,6 +357,44 @@ TEST(ApproachPlanner, CanInBoxNeedsARoadmap) {
   }
 }
 
+TEST(ApproachPlanner, LiftNodesJoinTheDesksEndsBeforeAnySample) {
+  // On the desk the lift's transfer passes (the can's top cleared): x_i, its raised chain, the
+  // two open-hand configurations, x_f's chain and x_f make the path, and no hypercube is drawn.
+  const auto s = setup("cans_on_desk");
+  PlannerParameters p = s->parameters;
+  p.instances = 1;
+  const PlanResult lifted = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  expect_valid_path(*s, lifted);
+  ASSERT_GT(lifted.stats.lift_mm, 0.0);
+  EXPECT_EQ(lifted.stats.samples, 0);
+  const long levels = std::lround(lifted.stats.lift_mm / p.lift_step_mm);
+  EXPECT_EQ(lifted.stats.prm_nodes, 2 + 2 * levels + 2);
+  // Without it the same task needs the roadmap.
+  p.lift_mm = 0.0;
+  const PlanResult sampled = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  expect_valid_path(*s, sampled);
+  EXPECT_EQ(sampled.stats.lift_mm, 0.0);
+  EXPECT_GT(sampled.stats.samples, 0);
+}
+
+TEST(ApproachPlanner, AFailedLiftLeavesTheRoadmapAsWithoutIt) {
+  // In the box the open fingers meet the box's wall at every height: the lift's motions are
+  // tested, but none of its nodes joins the roadmap, so the search is the one without it.
+  const auto s = setup("can_in_box");
+  PlannerParameters p = s->parameters;
+  p.instances = 1;
+  const PlanResult with = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  p.lift_mm = 0.0;
+  const PlanResult without = plan_approach(*s->space, &*s->pmds, s->problem, p);
+  expect_valid_path(*s, with);
+  EXPECT_EQ(with.stats.lift_mm, 0.0);
+  EXPECT_EQ(with.stats.samples, without.stats.samples);
+  EXPECT_EQ(with.stats.prm_nodes, without.stats.prm_nodes);
+  EXPECT_GT(with.stats.collision_checks, without.stats.collision_checks);  // the lift's tests
+  ASSERT_EQ(with.waypoints.size(), without.waypoints.size());
+  for (std::size_t i = 0; i < with.waypoints.size(); ++i) EXPECT_EQ(with.waypoints[i].arm_rad, without.waypoints[i].arm_rad);
+}
+
 TEST(ApproachPlanner, SphereStrategyFindsValidPaths) {
   // SPHERE sampling (Alg. 7.1 through the arm's IK) on the can-in-box task; the sphere scene
   // itself is in the benchmark.

@@ -51,6 +51,10 @@
 //    Alg. 7.4 but for the few edges the full test removes later (lazy_edges_rejected).
 //    Hand postures tried by SAMPLEHAND and thumb-range steps check only the finger pairs
 //    (HandArmSpace::hand_valid): their arm is already known free.
+//  - Beyond the thesis (PlannerParameters::lift_mm, on by default): after the direct motion,
+//    x_i and x_f raised along the world's vertical in steps, with a transfer between them at
+//    each height (the hand opened, the arm moved, the hand closed), added to the roadmap as a
+//    chain of lazy edges if every motion passes; otherwise the search starts as without it.
 //  - FINDPATH: A* over the roadmap, then smoothing; the result is re-checked by check_path
 //    (path_check.h) at a finer resolution; a smoothed path that fails falls back to the
 //    roadmap path, a roadmap edge that fails is removed and the search goes on.
@@ -137,6 +141,18 @@ struct PlannerParameters {
   /// sphere: median 0.153 s at 0.02 against 0.069 s at 0.03 (seeds 201-230), and 0.01 solved
   /// 30% of seeds 1-30. A half-size drawn log-uniformly in [0.01, 0.1] was worse too (0.147 s).
   double expand_rho = 0.04;
+  /// Beyond the thesis (lift nodes, the retreat and approach along the vertical of
+  /// pick-and-place planners): after the direct motion, x_i and x_f are raised along the
+  /// world's z (the scenes' up) in lift_step_mm steps, up to lift_mm, each palm keeping its
+  /// orientation (IK, the solution nearest the previous step); at each height a transfer
+  /// between the two is tried: the hand opened (the joints named *flexion, *.pip and *.dip at
+  /// their lower limits, the others at x_f's, its thumb base too), the arm moved, the hand closed to x_f's. The nodes join the roadmap only if the
+  /// transfer is found. Seeds 201-240, one instance, median checks: table 696 -> 355, desk 1395
+  /// -> 468 (found at 20 and 140 mm); the box, the shelf, the T-shape and the sphere, where no
+  /// height lets the transfer through (the open fingers meet a wall or the arm its wrist), pay
+  /// 4-93 checks. 0: off.
+  double lift_mm = 300.0;
+  double lift_step_mm = 20.0;
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
   double max_seconds = 10.0;
@@ -183,6 +199,7 @@ struct PlanStats {
   long iterations = 0;       ///< k
   long hypercubes = 0;       ///< hypercubes visited
   long expansions = 0;       ///< of those, centred on a node of the smaller end component
+  double lift_mm = 0.0;      ///< the height of the lift nodes' transfer (PlannerParameters::lift_mm), 0 if none
   long edges_rejected_on_recheck = 0;
   long lazy_edges_rejected = 0;     ///< coarse-valid edges that collided at full resolution
   long lazy_smoothing_rejected = 0; ///< lazily smoothed paths that failed the re-check
