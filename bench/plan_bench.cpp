@@ -21,7 +21,9 @@
 // --thesis prints Tables 7.2-7.4 in the thesis's own rows and statistics (means), beside its
 // numbers (thesis_tables.h).
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis] [--no-lift]
+// --no-lift: every Algorithm 7.4 planner without its lift nodes (PlannerParameters::lift_mm 0),
+// so that the PMDs' share (Table 7.2's comparison) is measured where the lift would solve first.
 // --rrtc-range: RRTConnect's range in the unit cube (BaselineOptions::range; 0: OMPL's default);
 // an RRTConnect planner named NAME@R (rrtc@0.05) takes range R instead, so that one run can
 // hold several ranges side by side.
@@ -265,6 +267,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
   bool markdown = false;
   bool thesis = false;
+  bool no_lift = false;
   taskgrasp::bench::ThesisRunsByTask thesis_runs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -283,8 +286,9 @@ int main(int argc, char** argv) {
     else if (a == "--tasks") tasks = split(next());
     else if (a == "--markdown") markdown = true;
     else if (a == "--thesis") thesis = true;
+    else if (a == "--no-lift") no_lift = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners P,...] [--tasks a,b] [--markdown] [--thesis]\n"
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners P,...] [--tasks a,b] [--markdown] [--thesis] [--no-lift]\n"
                 << "planners: " << known_planners() << "\n";
       return 2;
     }
@@ -377,6 +381,7 @@ int main(int argc, char** argv) {
           if (pl == "pmd-eager") p.lazy_edge_points = -1;  // every edge at full resolution when made (Alg. 7.3)
           if (pl == "pmd-1" || pl == "nopmd-1") p.instances = 1;
           if (pl.ends_with("-thesis")) as_published(p);
+          if (no_lift) p.lift_mm = 0.0;
           if (const char* v = std::getenv("PLAN_BENCH_SET"); v && pl == "pmd") set_parameters(p, v);
           if (const char* v = std::getenv("PLAN_BENCH_SAMPLES")) p.samples = std::atol(v);
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
