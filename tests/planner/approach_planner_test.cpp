@@ -238,17 +238,24 @@ void expect_same_path(const PlanResult& a, const PlanResult& b) {
 }
 
 TEST(ApproachPlanner, CanOnTableLinearIsValidAndDeterministic) {
+  // With the lift nodes (which solve this task before any sample) and without them (the
+  // sampled roadmap).
   const auto s = setup("can_on_table");
-  PlannerParameters p = s->parameters;
-  p.max_seconds = 20;
-  const PlanResult a = plan_approach(*s->space, &*s->pmds, s->problem, p);
-  expect_valid_path(*s, a);
-  const PlanResult b = plan_approach(*s->space, &*s->pmds, s->problem, p);
-  ASSERT_TRUE(b.solved);
-  EXPECT_EQ(a.stats.samples, b.stats.samples);
-  EXPECT_EQ(a.stats.prm_nodes, b.stats.prm_nodes);
-  EXPECT_EQ(a.stats.collision_checks, b.stats.collision_checks);
-  expect_same_path(a, b);
+  for (const double lift : {s->parameters.lift_mm, 0.0}) {
+    SCOPED_TRACE("lift_mm " + std::to_string(lift));
+    PlannerParameters p = s->parameters;
+    p.max_seconds = 20;
+    p.lift_mm = lift;
+    const PlanResult a = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    expect_valid_path(*s, a);
+    EXPECT_EQ(a.stats.samples == 0, lift > 0.0);
+    const PlanResult b = plan_approach(*s->space, &*s->pmds, s->problem, p);
+    ASSERT_TRUE(b.solved);
+    EXPECT_EQ(a.stats.samples, b.stats.samples);
+    EXPECT_EQ(a.stats.prm_nodes, b.stats.prm_nodes);
+    EXPECT_EQ(a.stats.collision_checks, b.stats.collision_checks);
+    expect_same_path(a, b);
+  }
 }
 
 TEST(ApproachPlanner, PortfolioReturnsItsBestInstanceAsThatInstanceAloneWould) {
