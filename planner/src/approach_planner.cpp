@@ -227,41 +227,43 @@ class Planner {
     if (linear) {
       for (int i = 0; i < HandArmSpace::kArm; ++i) a(i) = std::clamp(base(i) + rho_b * unit(rng_), 0.0, 1.0);
     } else {
-      ArmAngles qd{};
-      const Eigen::VectorXd qdv = space_.to_rad([&] {
-        Eigen::VectorXd u = xf_;
-        u.head(HandArmSpace::kArm) = base;
-        return u;
-      }());
-      for (int i = 0; i < HandArmSpace::kArm; ++i) qd[static_cast<std::size_t>(i)] = qdv(i);
-      const Eigen::Isometry3d palm_d = problem_.world_base * space_.arm().palm_pose(qd);
+      const Eigen::Isometry3d palm_d = palm_world(base);
       Eigen::Vector3d o = palm_d.translation();
       for (int i = 0; i < 3; ++i) o(i) += rho_x * unit(rng_);
       const double alpha = wrist_constraint_alpha(palm_d, interest_, reference_) + rho_alpha * unit(rng_);
-      const Eigen::Isometry3d T = wrist_constraint_frame(o, alpha, interest_, reference_);
-      const auto sols = ik_.solve_palm(problem_.world_base.inverse() * T, IkOptions{true, true});
-      if (sols.empty()) {
+      const auto sol = nearest_ik(wrist_constraint_frame(o, alpha, interest_, reference_), base);
+      if (!sol) {
         st.ik_failures++;
         return std::nullopt;
       }
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& s : sols) {
-        Eigen::VectorXd q = qdv;
-        for (int i = 0; i < HandArmSpace::kArm; ++i) q(i) = s.q_rad[static_cast<std::size_t>(i)];
-        const Eigen::VectorXd u = space_.from_rad(q).head(HandArmSpace::kArm);
-        if ((u.array() < 0).any() || (u.array() > 1).any()) continue;
-        const double dist = (u - base).norm();
-        if (dist < best) {
-          best = dist;
-          a = u;
-        }
-      }
-      if (!std::isfinite(best)) {
-        st.ik_failures++;
-        return std::nullopt;
-      }
+      a = *sol;
     }
     return a;
+  }
+
+  /// The palm's pose in the world for the arm angles of `arm` (normalised; its head).
+  Eigen::Isometry3d palm_world(const Eigen::VectorXd& arm) const {
+    ArmAngles q{};
+    for (int i = 0; i < HandArmSpace::kArm; ++i) q[static_cast<std::size_t>(i)] = space_.lo(i) + arm(i) * (space_.hi(i) - space_.lo(i));
+    return problem_.world_base * space_.arm().palm_pose(q);
+  }
+
+  /// The IK solution for the palm pose T_world_palm within the joint limits (normalised arm
+  /// angles) nearest `arm` (its head); none if no solution is within them.
+  std::optional<Eigen::VectorXd> nearest_ik(const Eigen::Isometry3d& T_world_palm, const Eigen::VectorXd& arm) const {
+    std::optional<Eigen::VectorXd> best;
+    double best_dist = std::numeric_limits<double>::infinity();
+    for (const auto& s : ik_.solve_palm(problem_.world_base.inverse() * T_world_palm, IkOptions{true, true})) {
+      Eigen::VectorXd u(HandArmSpace::kArm);
+      for (int i = 0; i < HandArmSpace::kArm; ++i) u(i) = (s.q_rad[static_cast<std::size_t>(i)] - space_.lo(i)) / (space_.hi(i) - space_.lo(i));
+      if ((u.array() < 0).any() || (u.array() > 1).any()) continue;
+      const double dist = (u - arm.head(HandArmSpace::kArm)).norm();
+      if (dist < best_dist) {
+        best_dist = dist;
+        best = u;
+      }
+    }
+    return best;
   }
 
   // ---- Algorithm 7.2 ----
@@ -556,28 +558,16 @@ class Planner {
     return std::nullopt;
   }
 
-  /// The arm configuration (normalised) whose palm is `x`'s raised by up_mm along the world's
-  /// z, the IK solution nearest `ref`; `x`'s hand.
+  /// `x` with its palm raised by up_mm along the world's z (the IK solution nearest `ref`'s
+  /// arm), `x`'s hand.
   std::optional<Eigen::VectorXd> raised(const Eigen::VectorXd& x, const Eigen::VectorXd& ref, double up_mm) const {
-    const Eigen::VectorXd q0 = space_.to_rad(x);
-    ArmAngles qa{};
-    for (int i = 0; i < HandArmSpace::kArm; ++i) qa[static_cast<std::size_t>(i)] = q0(i);
-    Eigen::Isometry3d T = problem_.world_base * space_.arm().palm_pose(qa);
+    Eigen::Isometry3d T = palm_world(x);
     T.translation() += up_mm * Eigen::Vector3d::UnitZ();
-    std::optional<Eigen::VectorXd> best;
-    double best_dist = std::numeric_limits<double>::infinity();
-    for (const auto& s : ik_.solve_palm(problem_.world_base.inverse() * T, IkOptions{true, true})) {
-      Eigen::VectorXd q = q0;
-      for (int i = 0; i < HandArmSpace::kArm; ++i) q(i) = s.q_rad[static_cast<std::size_t>(i)];
-      const Eigen::VectorXd u = space_.from_rad(q);
-      if ((u.head(HandArmSpace::kArm).array() < 0).any() || (u.head(HandArmSpace::kArm).array() > 1).any()) continue;
-      const double dist = (u - ref).norm();
-      if (dist < best_dist) {
-        best_dist = dist;
-        best = u;
-      }
-    }
-    return best;
+    const auto arm = nearest_ik(T, ref);
+    if (!arm) return std::nullopt;
+    Eigen::VectorXd u = x;
+    u.head(HandArmSpace::kArm) = *arm;
+    return u;
   }
 
   /// The lift nodes of PlannerParameters::lift_mm: x_i and x_f raised in lift_step_mm steps,
@@ -672,10 +662,7 @@ class Planner {
     }
     // SPHERE's reference frame and point of interest.
     {
-      ArmAngles qf{};
-      const Eigen::VectorXd q = space_.to_rad(xf_);
-      for (int i = 0; i < HandArmSpace::kArm; ++i) qf[static_cast<std::size_t>(i)] = q(i);
-      const Eigen::Isometry3d palm_f = problem_.world_base * space_.arm().palm_pose(qf);
+      const Eigen::Isometry3d palm_f = palm_world(xf_);
       reference_ = palm_f.linear();
       interest_ = problem_.interest_point_world ? *problem_.interest_point_world
                                                 : Eigen::Vector3d(palm_f.translation() + 100.0 * palm_f.linear().col(0));
