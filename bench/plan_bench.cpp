@@ -112,6 +112,7 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     else if (k == "expand_rho") p.expand_rho = v;
     else if (k == "lift_mm") p.lift_mm = v;
     else if (k == "lift_step_mm") p.lift_step_mm = v;
+    else if (k == "lift_cage_mm") p.lift_cage_mm = v;
     else if (k == "rho_x_mm") p.rho_x_mm = v;
     else if (k == "rho_alpha_rad") p.rho_alpha_rad = v;
     else throw std::runtime_error("PLAN_BENCH_SET: unknown parameter '" + k + "'");

@@ -570,13 +570,27 @@ class Planner {
     return u;
   }
 
+  /// Is x_f's hand caged (PlannerParameters::lift_cage_mm): does its palm, carried that far
+  /// back along its -x with x_f's hand, collide (or the motion there, tested coarsely)?
+  bool goal_caged() const {
+    Eigen::Isometry3d T = palm_world(xf_);
+    T.translation() -= p_.lift_cage_mm * T.linear().col(0);
+    const auto arm = nearest_ik(T, xf_);
+    if (!arm) return true;
+    Eigen::VectorXd back = xf_;
+    back.head(HandArmSpace::kArm) = *arm;
+    return !space_.valid(back) || !space_.segment_valid(xf_, back, p_.lazy_edge_points);
+  }
+
   /// The lift nodes of PlannerParameters::lift_mm: x_i and x_f raised in lift_step_mm steps,
   /// and at each height a transfer between them: the hand opened (flexions at their lower
   /// limits, x_f's thumb base), the arm moved, the hand closed to x_f's. Every motion is
   /// tested as connect() tests an edge (lazy_edge_points); the nodes join the roadmap only when
   /// the transfer is found, so that a scene where it fails keeps the roadmap it would have had.
+  /// Only for a caged goal (goal_caged).
   void add_lift_nodes() {
     const int nh = space_.dims() - HandArmSpace::kArm;
+    if (!goal_caged()) return;
     Eigen::VectorXd open = xf_.tail(nh);
     for (int k = 0; k < nh; ++k) {
       const std::string& name = space_.hand_joints()[static_cast<std::size_t>(k)];

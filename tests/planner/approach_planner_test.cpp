@@ -384,10 +384,10 @@ TEST(ApproachPlanner, LiftNodesJoinTheDesksEndsBeforeAnySample) {
   EXPECT_GT(sampled.stats.samples, 0);
 }
 
-TEST(ApproachPlanner, AFailedLiftLeavesTheRoadmapAsWithoutIt) {
-  // In the box the open fingers meet the box's wall at every height: the lift's motions are
-  // tested, but none of its nodes joins the roadmap, so the search is the one without it.
-  const auto s = setup("can_in_box");
+/// The task planned by one instance with its lift (not found, or not tried) and without it:
+/// the same samples, roadmap and path; returns the checks the lift's tests added.
+long expect_plan_as_without_the_lift(const std::string& task) {
+  const auto s = setup(task);
   PlannerParameters p = s->parameters;
   p.instances = 1;
   const PlanResult with = plan_approach(*s->space, &*s->pmds, s->problem, p);
@@ -397,9 +397,22 @@ TEST(ApproachPlanner, AFailedLiftLeavesTheRoadmapAsWithoutIt) {
   EXPECT_EQ(with.stats.lift_mm, 0.0);
   EXPECT_EQ(with.stats.samples, without.stats.samples);
   EXPECT_EQ(with.stats.prm_nodes, without.stats.prm_nodes);
-  EXPECT_GT(with.stats.collision_checks, without.stats.collision_checks);  // the lift's tests
-  ASSERT_EQ(with.waypoints.size(), without.waypoints.size());
-  for (std::size_t i = 0; i < with.waypoints.size(); ++i) EXPECT_EQ(with.waypoints[i].arm_rad, without.waypoints[i].arm_rad);
+  expect_same_path(with, without);
+  return with.stats.collision_checks - without.stats.collision_checks;
+}
+
+TEST(ApproachPlanner, AFailedLiftLeavesTheRoadmapAsWithoutIt) {
+  // In the box the open fingers meet the box's wall at every height: the lift's motions are
+  // tested, but none of its nodes joins the roadmap, so the search is the one without it.
+  EXPECT_GT(expect_plan_as_without_the_lift("can_in_box"), 10);
+}
+
+TEST(ApproachPlanner, AnOpenGoalIsLeftToTheSamples) {
+  // The pre-grasp's open hand can back out along the palm's -x, so the goal is not caged
+  // (lift_cage_mm) and the lift is not tried, only the cage test's few checks.
+  const long added = expect_plan_as_without_the_lift("can_on_table_pregrasp");
+  EXPECT_GT(added, 0);
+  EXPECT_LE(added, 10);
 }
 
 TEST(ApproachPlanner, SphereStrategyFindsValidPaths) {
