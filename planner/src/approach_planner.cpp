@@ -571,8 +571,10 @@ class Planner {
   }
 
   /// Is x_f's hand caged (PlannerParameters::lift_cage_mm): does its palm, carried that far
-  /// back along its -x with x_f's hand, collide (or the motion there, tested coarsely)?
+  /// back along its -x with x_f's hand, collide (or the motion there, tested coarsely)? Every
+  /// goal is when lift_cage_mm is 0.
   bool goal_caged() const {
+    if (p_.lift_cage_mm <= 0.0) return true;
     Eigen::Isometry3d T = palm_world(xf_);
     T.translation() -= p_.lift_cage_mm * T.linear().col(0);
     const auto arm = nearest_ik(T, xf_);

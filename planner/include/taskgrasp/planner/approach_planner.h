@@ -159,7 +159,8 @@ struct PlannerParameters {
   /// pre-grasp) is left to the samples, which cost less there: with the lift, seeds 201-240,
   /// the pre-grasp tasks' median checks went from 304 to 398 (table), 582 to 653 (desk), 594 to
   /// 766 (box) and 362 to 520 (T-shape); with this test they are 308, 586, 598 and 366 (the
-  /// test's own checks), and the six grasp goals, all caged, are lifted as before.
+  /// test's own checks), and the six grasp goals, all caged, are lifted as before. 0: every
+  /// goal counts as caged (no test).
   double lift_cage_mm = 20.0;
   ArmStrategy strategy = ArmStrategy::kLinear;
   unsigned seed = 1;
