@@ -243,9 +243,7 @@ class Planner {
 
   /// The palm's pose in the world for the arm angles of `arm` (normalised; its head).
   Eigen::Isometry3d palm_world(const Eigen::VectorXd& arm) const {
-    ArmAngles q{};
-    for (int i = 0; i < HandArmSpace::kArm; ++i) q[static_cast<std::size_t>(i)] = space_.lo(i) + arm(i) * (space_.hi(i) - space_.lo(i));
-    return problem_.world_base * space_.arm().palm_pose(q);
+    return problem_.world_base * space_.arm().palm_pose(space_.arm_rad(arm));
   }
 
   /// The IK solution for the palm pose T_world_palm within the joint limits (normalised arm
@@ -254,8 +252,7 @@ class Planner {
     std::optional<Eigen::VectorXd> best;
     double best_dist = std::numeric_limits<double>::infinity();
     for (const auto& s : ik_.solve_palm(problem_.world_base.inverse() * T_world_palm, IkOptions{true, true})) {
-      Eigen::VectorXd u(HandArmSpace::kArm);
-      for (int i = 0; i < HandArmSpace::kArm; ++i) u(i) = (s.q_rad[static_cast<std::size_t>(i)] - space_.lo(i)) / (space_.hi(i) - space_.lo(i));
+      const Eigen::VectorXd u = space_.arm_unit(s.q_rad);
       if ((u.array() < 0).any() || (u.array() > 1).any()) continue;
       const double dist = (u - arm.head(HandArmSpace::kArm)).norm();
       if (dist < best_dist) {
@@ -558,14 +555,14 @@ class Planner {
     return std::nullopt;
   }
 
-  /// `x` with its palm raised by up_mm along the world's z (the IK solution nearest `ref`'s
-  /// arm), `x`'s hand.
-  std::optional<Eigen::VectorXd> raised(const Eigen::VectorXd& x, const Eigen::VectorXd& ref, double up_mm) const {
-    Eigen::Isometry3d T = palm_world(x);
+  /// `from` with its arm moved so that the palm is at `palm` (world) raised by up_mm along
+  /// the world's z: the IK solution nearest `from`'s arm.
+  std::optional<Eigen::VectorXd> raised(const Eigen::Isometry3d& palm, const Eigen::VectorXd& from, double up_mm) const {
+    Eigen::Isometry3d T = palm;
     T.translation() += up_mm * Eigen::Vector3d::UnitZ();
-    const auto arm = nearest_ik(T, ref);
+    const auto arm = nearest_ik(T, from);
     if (!arm) return std::nullopt;
-    Eigen::VectorXd u = x;
+    Eigen::VectorXd u = from;
     u.head(HandArmSpace::kArm) = *arm;
     return u;
   }
@@ -591,13 +588,9 @@ class Planner {
   /// the transfer is found, so that a scene where it fails keeps the roadmap it would have had.
   /// Only for a caged goal (goal_caged).
   void add_lift_nodes() {
-    const int nh = space_.dims() - HandArmSpace::kArm;
     if (!goal_caged()) return;
-    Eigen::VectorXd open = xf_.tail(nh);
-    for (int k = 0; k < nh; ++k) {
-      const std::string& name = space_.hand_joints()[static_cast<std::size_t>(k)];
-      if (name.find("flexion") != std::string::npos || name.ends_with(".pip") || name.ends_with(".dip")) open(k) = 0.0;
-    }
+    const int nh = space_.dims() - HandArmSpace::kArm;
+    const Eigen::VectorXd open = space_.opened(xf_).tail(nh);
     struct Step {
       Eigen::VectorXd u;
       ManhattanOrder order;  ///< of the motion from the chain's previous configuration to u
@@ -609,10 +602,11 @@ class Planner {
       return true;
     };
     std::vector<Step> chain[2];  // x_i's raised configurations, x_f's
+    const Eigen::Isometry3d palm[2] = {palm_world(xi_), palm_world(xf_)};
     for (double up = p_.lift_step_mm; up <= p_.lift_mm + 1e-9; up += p_.lift_step_mm) {
       for (int e = 0; e < 2; ++e) {
         const Eigen::VectorXd& from = chain[e].empty() ? nodes_[e].u : chain[e].back().u;
-        const auto r = raised(nodes_[e].u, from, up);
+        const auto r = raised(palm[e], from, up);
         if (!r || !motion(from, *r, chain[e])) return;
       }
       // The transfer: hand opened, arm moved, hand closed.

@@ -79,6 +79,8 @@ HandArmSpace::HandArmSpace(const ArmModel& arm, const grammar::HandSpec& hand, c
           hi_.push_back(a.limited ? a.limits.hi : std::numbers::pi);
         }
     if (name == "thumb.base") thumb_ = static_cast<int>(lo_.size()) - 1;
+    if (name.find("flexion") != std::string::npos || name.ends_with(".pip") || name.ends_with(".dip"))
+      flexions_.push_back(static_cast<int>(lo_.size()) - 1);
     const auto& names = model.hand_angle_names();
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) throw std::invalid_argument("HandArmSpace: hand angle '" + name + "' is not in the collision model");
@@ -103,6 +105,24 @@ Eigen::VectorXd HandArmSpace::from_rad(const Eigen::VectorXd& q) const {
   Eigen::VectorXd u(dims());
   for (int i = 0; i < dims(); ++i) u(i) = (q(i) - lo(i)) / (hi(i) - lo(i));
   return u;
+}
+
+ArmAngles HandArmSpace::arm_rad(const Eigen::VectorXd& u) const {
+  ArmAngles q{};
+  for (int i = 0; i < kArm; ++i) q[static_cast<std::size_t>(i)] = rad(u, i);
+  return q;
+}
+
+Eigen::VectorXd HandArmSpace::arm_unit(const ArmAngles& q) const {
+  Eigen::VectorXd u(kArm);
+  for (int i = 0; i < kArm; ++i) u(i) = (q[static_cast<std::size_t>(i)] - lo(i)) / (hi(i) - lo(i));
+  return u;
+}
+
+Eigen::VectorXd HandArmSpace::opened(const Eigen::VectorXd& u) const {
+  Eigen::VectorXd v = u;
+  for (const int i : flexions_) v(i) = 0.0;
+  return v;
 }
 
 Eigen::VectorXd HandArmSpace::to_unit(const Configuration& x) const {
@@ -136,7 +156,7 @@ const JointVector& HandArmSpace::scratch_joint_vector(const Eigen::VectorXd& u) 
 }
 
 void HandArmSpace::fill_joint_vector(const Eigen::VectorXd& u, JointVector& x) const {
-  for (int i = 0; i < kArm; ++i) x.arm_rad[static_cast<std::size_t>(i)] = rad(u, i);
+  x.arm_rad = arm_rad(u);
   x.hand_rad.assign(model_->hand_angle_names().size(), 0.0);
   for (std::size_t k = 0; k < model_slot_.size(); ++k)
     x.hand_rad[static_cast<std::size_t>(model_slot_[k])] = rad(u, kArm + static_cast<int>(k));
@@ -154,9 +174,7 @@ bool HandArmSpace::hand_valid(const Eigen::VectorXd& u) const {
 
 bool HandArmSpace::arm_valid(const Eigen::VectorXd& u) const {
   ++checks_;
-  ArmAngles a{};
-  for (int i = 0; i < kArm; ++i) a[static_cast<std::size_t>(i)] = rad(u, i);
-  return !model_->arm_collision(a);
+  return !model_->arm_collision(arm_rad(u));
 }
 
 bool HandArmSpace::segment_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int max_points) const {

@@ -146,9 +146,9 @@ struct PlannerParameters {
   /// pick-and-place planners): after the direct motion, x_i and x_f are raised along the
   /// world's z (the scenes' up) in lift_step_mm steps, up to lift_mm, each palm keeping its
   /// orientation (IK, the solution nearest the previous step); at each height a transfer
-  /// between the two is tried: the hand opened (the joints named *flexion, *.pip and *.dip at
-  /// their lower limits, the others at x_f's, its thumb base too), the arm moved, the hand closed to x_f's. The nodes join the roadmap only if the
-  /// transfer is found. Seeds 201-240, one instance, median checks: table 696 -> 355, desk 1395
+  /// between the two is tried: the hand opened (HandArmSpace::opened of x_f's: its flexions at
+  /// their lower limits, its abductions and thumb base kept), the arm moved, the hand closed to
+  /// x_f's. The nodes join the roadmap only if the transfer is found. Seeds 201-240, one instance, median checks: table 696 -> 355, desk 1395
   /// -> 468 (found at 20 and 140 mm); the box, the shelf, the T-shape and the sphere, where no
   /// height lets the transfer through (the open fingers meet a wall or the arm its wrist), pay
   /// 4-93 checks. 0: off.

@@ -83,6 +83,12 @@ class HandArmSpace {
   /// Joint values (rad) in coordinate order.
   Eigen::VectorXd to_rad(const Eigen::VectorXd& u) const;
   Eigen::VectorXd from_rad(const Eigen::VectorXd& q) const;
+  /// The arm's part alone: u's first kArm coordinates in rad, and back (kArm coordinates).
+  ArmAngles arm_rad(const Eigen::VectorXd& u) const;
+  Eigen::VectorXd arm_unit(const ArmAngles& q) const;
+  /// u with its hand opened: the flexion angles (named *flexion, *.pip, *.dip, the SA hand's
+  /// convention) at their lower limits, the others (abductions, the thumb base) as in u.
+  Eigen::VectorXd opened(const Eigen::VectorXd& u) const;
 
   bool valid(const Eigen::VectorXd& u) const;
   bool arm_valid(const Eigen::VectorXd& u) const;  ///< the arm links and the palm (CollisionModel::arm_collision)
@@ -136,6 +142,7 @@ class HandArmSpace {
   std::vector<std::string> hand_joints_;
   std::vector<double> lo_, hi_;
   int thumb_ = -1;
+  std::vector<int> flexions_;  ///< coordinates that opened() sets to their lower limits
   std::vector<int> model_slot_;  ///< per hand coordinate, its index in the model's hand angles
   /// Coordinate i of u in rad (to_rad's entry i).
   double rad(const Eigen::VectorXd& u, int i) const { return lo(i) + u(i) * (hi(i) - lo(i)); }
