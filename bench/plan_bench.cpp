@@ -160,6 +160,24 @@ double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& mo
   return quantile(passes, 0.5) / 2.0;
 }
 
+/// Seconds to re-check `path` as the PMD planner and the baselines re-check a path before they
+/// return it (PlannerParameters::check_factor times finer than the planner's steps, the
+/// planner's two threads): what any plan returning this path pays after finding it. Median of
+/// 3 timed passes.
+double recheck_seconds(const ApproachSetup& setup, const std::vector<Configuration>& path) {
+  PathCheckOptions o;
+  o.arm_step_rad = setup.parameters.steps.arm_step_rad / setup.parameters.check_factor;
+  o.hand_step_rad = setup.parameters.steps.hand_step_rad / setup.parameters.check_factor;
+  std::vector<double> passes;
+  for (int r = 0; r < 3; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PathCheck chk = check_path(setup.arm, setup.hand, *setup.model, path, setup.problem.start, setup.problem.goal, o);
+    passes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (!chk.ok) std::abort();  // a returned path passed this check already
+  }
+  return quantile(passes, 0.5);
+}
+
 /// Looks `key` up in a table of (key, value) pairs; `fallback` when it is not there.
 template <std::size_t N>
 std::string lookup(const std::pair<const char*, const char*> (&table)[N], const std::string& key, const std::string& fallback) {
@@ -334,7 +352,7 @@ int main(int argc, char** argv) {
     else if (has_pmd) report += " " + label + ": success, t, t_sol | x [95%] / x_sol |", rule += "---|---|";
     else report += " " + label + ": success, t, t_sol |", rule += "---|";
   }
-  report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines |\n" + rule + "---|\n";
+  report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines; re-checking the cheapest returned path of each seed (median), x it leaves |\n" + rule + "---|\n";
   for (const auto& task_arg : tasks) {
     // A shipped task by name, or any approach task's spec file (a path, or a name ending in .yaml).
     const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
@@ -364,15 +382,19 @@ int main(int argc, char** argv) {
     // The verbose lines are printed in the planners' order all the same.
     struct Series {
       std::vector<double> times, solution_times, samples, nodes, checks, all_checks, points, steps;
+      std::vector<double> rechecks;  ///< seconds to re-check each returned path as the planners do
       int ok = 0;
     };
     std::vector<Series> series(planners.size());
+    // Per seed, the cheapest re-check of any planner's returned path (the path floor).
+    std::vector<double> cheapest_rechecks;
     for (int s = first_seed; s < first_seed + seeds; ++s) {
       std::vector<std::string> lines(planners.size());
+      double cheapest = -1.0;
       for (std::size_t turn = 0; turn < planners.size(); ++turn) {
         const std::size_t pi = (turn + static_cast<std::size_t>(s - first_seed)) % planners.size();
         const std::string& pl = planners[pi];
-        auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
+        auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, ok] = series[pi];
         PlanResult r;
         if (is_algorithm_7_4(pl)) {
           PlannerParameters p = setup->parameters;
@@ -434,9 +456,14 @@ int main(int argc, char** argv) {
         checks.push_back(static_cast<double>(r.stats.collision_checks));
         all_checks.push_back(static_cast<double>(r.stats.all_collision_checks));
         points.push_back(static_cast<double>(r.waypoints.size()));
-        if (solved) steps.push_back(path_steps(*setup->space, r.waypoints));
+        if (solved) {
+          steps.push_back(path_steps(*setup->space, r.waypoints));
+          rechecks.push_back(recheck_seconds(*setup, r.waypoints));
+          if (cheapest < 0 || rechecks.back() < cheapest) cheapest = rechecks.back();
+        }
       }
       for (const auto& line : lines) std::fputs(line.c_str(), stderr);
+      if (cheapest >= 0) cheapest_rechecks.push_back(cheapest);
     }
     // The reference planner's runs and medians of t and t_sol, the denominators of x_pmd and x_sol.
     const Series* pmd_series = nullptr;
@@ -447,7 +474,7 @@ int main(int argc, char** argv) {
     appendf(report, "| %s | %s |", task_name.c_str(), thesis_time(task_name).c_str());
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
-      const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, ok] = series[pi];
+      const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, ok] = series[pi];
       char ratio[32] = "-", ratio_sol[32] = "-", ratio_lo[32] = "-", ratio_hi[32] = "-";  // no pmd run to compare with
       const double x = pmd_t > 0 ? quantile(times, 0.5) / pmd_t : 0.0;
       const double x_sol = pmd_t_sol > 0 ? quantile(solution_times, 0.5) / pmd_t_sol : 0.0;
@@ -500,10 +527,27 @@ int main(int argc, char** argv) {
     if (fast_s_name != "-") std::printf("; that leaves x at most about %.1f over %s", fast_s / floor_s, fast_s_name.c_str());
     if (fast_m_name != "-") std::printf(", %.1f over %s", fast_m / floor_m, fast_m_name.c_str());
     std::printf("\n");
+    // The path floor: the re-check of the paths actually returned (measured, not estimated).
+    // Per seed the cheapest of the planners' paths; no plan that returns a path like these can
+    // take less, whatever its search costs.
+    const double floor_p = quantile(cheapest_rechecks, 0.5);
+    std::printf("# %s: re-checking the returned paths takes a median of", task_name.c_str());
+    for (std::size_t pi = 0; pi < planners.size(); ++pi)
+      std::printf("%s %.2f ms (%s)", pi ? "," : "", 1e3 * quantile(series[pi].rechecks, 0.5), planner_label(parsed[pi]).c_str());
+    std::printf("; the cheapest path of each seed %.2f ms", 1e3 * floor_p);
+    if (fast_s_name != "-" && floor_p > 0) std::printf(", which leaves x at most about %.1f over %s", fast_s / floor_p, fast_s_name.c_str());
+    if (pmd_series) {
+      std::vector<double> after;
+      for (std::size_t k = 0; k < pmd_series->times.size(); ++k) after.push_back(pmd_series->times[k] - pmd_series->solution_times[k]);
+      std::printf("; %s spends a median %.2f ms after its solution (smoothing and re-check)", reference.c_str(), 1e3 * quantile(after, 0.5));
+    }
+    std::printf("\n");
     appendf(report, " %.2f ms", 1e3 * floor_s);
     if (fast_s_name != "-") appendf(report, ", %.0fx", fast_s / floor_s);
     appendf(report, "; %.2f ms", 1e3 * floor_m);
     if (fast_m_name != "-") appendf(report, ", %.0fx", fast_m / floor_m);
+    appendf(report, "; %.2f ms", 1e3 * floor_p);
+    if (fast_s_name != "-" && floor_p > 0) appendf(report, ", %.1fx", fast_s / floor_p);
     report += " |";
     report += '\n';
   }

@@ -23,12 +23,13 @@ target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/s
 target_compile_definitions(planner_tests PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(planner_tests TEST_PREFIX planner. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS planner)
 
-# The plan benchmark still runs and prints its report: two seeds of the table task.
+# The plan benchmark still runs and prints its report: two seeds of the table task, the
+# floors at the end (the straight motion's, its Manhattan form's, the returned paths').
 if(TASKGRASP_BENCH)
   add_test(NAME planner.plan_bench_smoke
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd,rrtc --tasks can_on_table --markdown)
   set_tests_properties(planner.plan_bench_smoke PROPERTIES LABELS planner
-                       PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x; [0-9.]+ ms \\|")
+                       PASS_REGULAR_EXPRESSION "\\| can_on_table \\| 16\\.83 s \\(classical 915\\.28 s\\), Table 7\\.2 \\| 100%.*ms, [0-9]+x; [0-9.]+ ms; [0-9.]+ ms, [0-9.]+x \\|")
   # --thesis: Table 7.2's rows, the planner with and without PMDs beside the thesis's.
   add_test(NAME planner.plan_bench_thesis
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 2 --planners pmd-1,nopmd-1 --tasks can_on_table --thesis)
