@@ -583,7 +583,9 @@ class Planner {
 
   /// The lift nodes of PlannerParameters::lift_mm: x_i and x_f raised in lift_step_mm steps,
   /// and at each height a transfer between them: the hand opened (flexions at their lower
-  /// limits, x_f's thumb base), the arm moved, the hand closed to x_f's. Every motion is
+  /// limits, x_f's thumb base), the arm moved, the hand closed to x_f's. Each raised
+  /// configuration is checked as a sample is (the open-hand ones, whose arm is a raised
+  /// one's, by their hand's pairs); every motion is
   /// tested as connect() tests an edge (lazy_edge_points); the nodes join the roadmap only when
   /// the transfer is found, so that a scene where it fails keeps the roadmap it would have had.
   /// Only for a caged goal (goal_caged).
@@ -606,8 +608,9 @@ class Planner {
     for (double up = p_.lift_step_mm; up <= p_.lift_mm + 1e-9; up += p_.lift_step_mm) {
       for (int e = 0; e < 2; ++e) {
         const Eigen::VectorXd& from = chain[e].empty() ? nodes_[e].u : chain[e].back().u;
+        // The motion's test checks its interior only: the raised configuration is a node.
         const auto r = raised(palm[e], from, up);
-        if (!r || !motion(from, *r, chain[e])) return;
+        if (!r || !space_.valid(*r) || !motion(from, *r, chain[e])) return;
       }
       // The transfer: hand opened, arm moved, hand closed.
       Eigen::VectorXd h1 = chain[0].back().u;
