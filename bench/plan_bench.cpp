@@ -94,7 +94,14 @@ void set_parameters(PlannerParameters& p, const std::string& list) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw std::runtime_error("PLAN_BENCH_SET: expected name=value, got '" + item + "'");
     const std::string k = item.substr(0, eq);
-    const double v = std::stod(item.substr(eq + 1));
+    double v = 0.0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(item.substr(eq + 1), &used);
+      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing characters");
+    } catch (const std::logic_error&) {
+      throw std::runtime_error("PLAN_BENCH_SET: '" + item + "': the value is not a number");
+    }
     if (k == "n_a") p.n_a = static_cast<int>(v);
     else if (k == "instances") p.instances = static_cast<int>(v);
     else if (k == "solo_draws") p.solo_draws = static_cast<long>(v);
@@ -161,19 +168,20 @@ double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& mo
 }
 
 /// Seconds to re-check `path` as the PMD planner and the baselines re-check a path before they
-/// return it (PlannerParameters::check_factor times finer than the planner's steps, the
-/// planner's two threads): what any plan returning this path pays after finding it. Median of
-/// 3 timed passes.
-double recheck_seconds(const ApproachSetup& setup, const std::vector<Configuration>& path) {
+/// return it with parameters `p` (check_factor times finer than p's steps, the planner's two
+/// threads): what any plan returning this path pays after finding it. Median of 3 timed
+/// passes; none if the path fails (it passed this very check in the planner, so that would be
+/// a planner's bug, reported rather than timed).
+std::optional<double> recheck_seconds(const ApproachSetup& setup, const PlannerParameters& p, const std::vector<Configuration>& path) {
   PathCheckOptions o;
-  o.arm_step_rad = setup.parameters.steps.arm_step_rad / setup.parameters.check_factor;
-  o.hand_step_rad = setup.parameters.steps.hand_step_rad / setup.parameters.check_factor;
+  o.arm_step_rad = p.steps.arm_step_rad / p.check_factor;
+  o.hand_step_rad = p.steps.hand_step_rad / p.check_factor;
   std::vector<double> passes;
   for (int r = 0; r < 3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     const PathCheck chk = check_path(setup.arm, setup.hand, *setup.model, path, setup.problem.start, setup.problem.goal, o);
     passes.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (!chk.ok) std::abort();  // a returned path passed this check already
+    if (!chk.ok) return std::nullopt;
   }
   return quantile(passes, 0.5);
 }
@@ -325,6 +333,16 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // PLAN_BENCH_SET is applied run by run; a mistake in it is reported before any run.
+  if (const char* v = std::getenv("PLAN_BENCH_SET")) {
+    try {
+      PlannerParameters check;
+      set_parameters(check, v);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
+  }
   grammar::LoadOptions options;
   options.urdf_importer = compiler::import_urdf_hand;
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
@@ -382,7 +400,8 @@ int main(int argc, char** argv) {
     // The verbose lines are printed in the planners' order all the same.
     struct Series {
       std::vector<double> times, solution_times, samples, nodes, checks, all_checks, points, steps;
-      std::vector<double> rechecks;  ///< seconds to re-check each returned path as the planners do
+      std::vector<double> rechecks;        ///< seconds to re-check each returned path as the planners do
+      std::vector<double> after_solution;  ///< t - t_sol of each solved run
       int ok = 0;
     };
     std::vector<Series> series(planners.size());
@@ -394,8 +413,9 @@ int main(int argc, char** argv) {
       for (std::size_t turn = 0; turn < planners.size(); ++turn) {
         const std::size_t pi = (turn + static_cast<std::size_t>(s - first_seed)) % planners.size();
         const std::string& pl = planners[pi];
-        auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, ok] = series[pi];
+        auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, after_solution, ok] = series[pi];
         PlanResult r;
+        PlannerParameters used = setup->parameters;  // the run's, for its path's re-check
         if (is_algorithm_7_4(pl)) {
           PlannerParameters p = setup->parameters;
           p.seed = static_cast<unsigned>(s);
@@ -410,6 +430,7 @@ int main(int argc, char** argv) {
           if (const char* v = std::getenv("PLAN_BENCH_STRATEGY")) p.strategy = std::string(v) == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
           if (!p.use_pmds) p.samples *= 10, p.n_a = 20, p.n_h = 20;  // Table 7.1's values without PMDs
           r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
+          used = p;
         } else {
           const PlannerArg& a = parsed[pi];
           const int instances = a.name == "rrtc-2" || a.name == "rrtc-m-2" ? 2 : 1;
@@ -427,6 +448,7 @@ int main(int argc, char** argv) {
           o.instances = instances;
           o.range = a.range.value_or(rrtc_range);
           r = plan_baseline(*setup->space, setup->problem, o);
+          used = p;
         }
         const bool solved = r.solved && check_path(setup->arm, setup->hand, *setup->model, r.waypoints, setup->problem.start,
                                                    setup->problem.goal)
@@ -458,8 +480,13 @@ int main(int argc, char** argv) {
         points.push_back(static_cast<double>(r.waypoints.size()));
         if (solved) {
           steps.push_back(path_steps(*setup->space, r.waypoints));
-          rechecks.push_back(recheck_seconds(*setup, r.waypoints));
-          if (cheapest < 0 || rechecks.back() < cheapest) cheapest = rechecks.back();
+          after_solution.push_back(r.stats.seconds - r.stats.solution_seconds);
+          if (const auto t = recheck_seconds(*setup, used, r.waypoints)) {
+            rechecks.push_back(*t);
+            if (cheapest < 0 || *t < cheapest) cheapest = *t;
+          } else {
+            std::fprintf(stderr, "%s %s seed %d: the returned path fails the planner's own re-check\n", task_name.c_str(), pl.c_str(), s);
+          }
         }
       }
       for (const auto& line : lines) std::fputs(line.c_str(), stderr);
@@ -474,7 +501,7 @@ int main(int argc, char** argv) {
     appendf(report, "| %s | %s |", task_name.c_str(), thesis_time(task_name).c_str());
     for (std::size_t pi = 0; pi < planners.size(); ++pi) {
       const std::string& pl = planners[pi];
-      const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, ok] = series[pi];
+      const auto& [times, solution_times, samples, nodes, checks, all_checks, points, steps, rechecks, after_solution, ok] = series[pi];
       char ratio[32] = "-", ratio_sol[32] = "-", ratio_lo[32] = "-", ratio_hi[32] = "-";  // no pmd run to compare with
       const double x = pmd_t > 0 ? quantile(times, 0.5) / pmd_t : 0.0;
       const double x_sol = pmd_t_sol > 0 ? quantile(solution_times, 0.5) / pmd_t_sol : 0.0;
@@ -536,11 +563,9 @@ int main(int argc, char** argv) {
       std::printf("%s %.2f ms (%s)", pi ? "," : "", 1e3 * quantile(series[pi].rechecks, 0.5), planner_label(parsed[pi]).c_str());
     std::printf("; the cheapest path of each seed %.2f ms", 1e3 * floor_p);
     if (fast_s_name != "-" && floor_p > 0) std::printf(", which leaves x at most about %.1f over %s", fast_s / floor_p, fast_s_name.c_str());
-    if (pmd_series) {
-      std::vector<double> after;
-      for (std::size_t k = 0; k < pmd_series->times.size(); ++k) after.push_back(pmd_series->times[k] - pmd_series->solution_times[k]);
-      std::printf("; %s spends a median %.2f ms after its solution (smoothing and re-check)", reference.c_str(), 1e3 * quantile(after, 0.5));
-    }
+    if (pmd_series)
+      std::printf("; %s spends a median %.2f ms after its solution (smoothing and re-check)", reference.c_str(),
+                  1e3 * quantile(pmd_series->after_solution, 0.5));
     std::printf("\n");
     appendf(report, " %.2f ms", 1e3 * floor_s);
     if (fast_s_name != "-") appendf(report, ", %.0fx", fast_s / floor_s);

@@ -44,6 +44,10 @@ if(TASKGRASP_BENCH)
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --planners pmd-1@0.05 --tasks can_on_table)
   set_tests_properties(planner.plan_bench_range_misuse PROPERTIES LABELS planner
                        PASS_REGULAR_EXPRESSION "planner 'pmd-1@0\\.05': only RRTConnect takes a range")
+  # A mistake in PLAN_BENCH_SET is reported before any run, not thrown out of one.
+  add_test(NAME planner.plan_bench_set_misuse COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --tasks can_on_table)
+  set_tests_properties(planner.plan_bench_set_misuse PROPERTIES LABELS planner ENVIRONMENT "PLAN_BENCH_SET=lift_mm=3x"
+                       PASS_REGULAR_EXPRESSION "^PLAN_BENCH_SET: 'lift_mm=3x': the value is not a number\n$")
   # A spec file given to --tasks: its errors name file:line:col.
   add_test(NAME planner.plan_bench_bad_task
            COMMAND $<TARGET_FILE:taskgrasp_plan_bench> --seeds 1 --tasks ${PROJECT_SOURCE_DIR}/tests/bad_input/box_negative.yaml)
