@@ -173,9 +173,7 @@ double recheck_floor_seconds(const HandArmSpace& space, const CollisionModel& mo
 /// passes; none if the path fails (it passed this very check in the planner, so that would be
 /// a planner's bug, reported rather than timed).
 std::optional<double> recheck_seconds(const ApproachSetup& setup, const PlannerParameters& p, const std::vector<Configuration>& path) {
-  PathCheckOptions o;
-  o.arm_step_rad = p.steps.arm_step_rad / p.check_factor;
-  o.hand_step_rad = p.steps.hand_step_rad / p.check_factor;
+  const PathCheckOptions o = recheck_options(p.steps, p.check_factor);
   std::vector<double> passes;
   for (int r = 0; r < 3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();

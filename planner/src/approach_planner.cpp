@@ -426,11 +426,8 @@ class Planner {
   }
 
   PathCheck recheck(const std::vector<Configuration>& path) const {
-    PathCheckOptions o;
-    o.arm_step_rad = p_.steps.arm_step_rad / p_.check_factor;
-    o.hand_step_rad = p_.steps.hand_step_rad / p_.check_factor;
-    o.endpoint_tolerance_rad = 1e-9;
-    return check_path(space_.arm(), space_.hand(), space_.model(), path, problem_.start, problem_.goal, o);
+    return check_path(space_.arm(), space_.hand(), space_.model(), path, problem_.start, problem_.goal,
+                      recheck_options(p_.steps, p_.check_factor));
   }
 
   /// Lazy edges: checks the A* path's coarse-only edges at full resolution, from e.a to e.b as
@@ -555,12 +552,10 @@ class Planner {
     return std::nullopt;
   }
 
-  /// `from` with its arm moved so that the palm is at `palm` (world) raised by up_mm along
-  /// the world's z: the IK solution nearest `from`'s arm.
-  std::optional<Eigen::VectorXd> raised(const Eigen::Isometry3d& palm, const Eigen::VectorXd& from, double up_mm) const {
-    Eigen::Isometry3d T = palm;
-    T.translation() += up_mm * Eigen::Vector3d::UnitZ();
-    const auto arm = nearest_ik(T, from);
+  /// `from` with its arm moved so that the palm is at T_world_palm: the IK solution nearest
+  /// `from`'s arm; none if no solution is within the joint limits.
+  std::optional<Eigen::VectorXd> with_palm_at(const Eigen::Isometry3d& T_world_palm, const Eigen::VectorXd& from) const {
+    const auto arm = nearest_ik(T_world_palm, from);
     if (!arm) return std::nullopt;
     Eigen::VectorXd u = from;
     u.head(HandArmSpace::kArm) = *arm;
@@ -574,11 +569,8 @@ class Planner {
     if (p_.lift_cage_mm <= 0.0) return true;
     Eigen::Isometry3d T = palm_world(xf_);
     T.translation() -= p_.lift_cage_mm * T.linear().col(0);
-    const auto arm = nearest_ik(T, xf_);
-    if (!arm) return true;
-    Eigen::VectorXd back = xf_;
-    back.head(HandArmSpace::kArm) = *arm;
-    return !space_.valid(back) || !space_.segment_valid(xf_, back, p_.lazy_edge_points);
+    const auto back = with_palm_at(T, xf_);
+    return !back || !space_.valid(*back) || !space_.segment_valid(xf_, *back, p_.lazy_edge_points);
   }
 
   /// The lift nodes of PlannerParameters::lift_mm: x_i and x_f raised in lift_step_mm steps,
@@ -609,7 +601,9 @@ class Planner {
       for (int e = 0; e < 2; ++e) {
         const Eigen::VectorXd& from = chain[e].empty() ? nodes_[e].u : chain[e].back().u;
         // The motion's test checks its interior only: the raised configuration is a node.
-        const auto r = raised(palm[e], from, up);
+        Eigen::Isometry3d T = palm[e];
+        T.translation() += up * Eigen::Vector3d::UnitZ();
+        const auto r = with_palm_at(T, from);
         if (!r || !space_.valid(*r) || !motion(from, *r, chain[e])) return;
       }
       // The transfer: hand opened, arm moved, hand closed.
@@ -622,27 +616,26 @@ class Planner {
       if (!motion(chain[0].back().u, h1, transfer) || !motion(h1, h2, transfer) || !motion(h2, chain[1].back().u, transfer)) continue;
       stats_->lift_mm = up;
       // x_i, its chain, the transfer's two open-hand configurations, x_f's chain reversed, x_f.
-      int prev = 0;
-      const auto append = [&](const Eigen::VectorXd& u, ManhattanOrder order) {
+      const bool full = p_.lazy_edge_points < 0;
+      const auto node = [&](const Eigen::VectorXd& u) {
         Node n;
         n.u = u;
-        const int id = add_node(n);
-        add_edge(prev, id, order, p_.lazy_edge_points < 0);
+        return add_node(n);
+      };
+      int prev = 0;
+      const auto append = [&](const Step& s) {
+        const int id = node(s.u);
+        add_edge(prev, id, s.order, full);
         prev = id;
       };
-      for (const Step& s : chain[0]) append(s.u, s.order);
-      append(transfer[0].u, transfer[0].order);
-      append(transfer[1].u, transfer[1].order);
+      for (const Step& s : chain[0]) append(s);
+      append(transfer[0]);
+      append(transfer[1]);
       // x_f's chain was tested upwards (from x_f); its edges keep that direction.
       std::vector<int> ids;
-      for (const Step& s : chain[1]) {
-        Node n;
-        n.u = s.u;
-        ids.push_back(add_node(n));
-      }
-      add_edge(prev, ids.back(), transfer[2].order, p_.lazy_edge_points < 0);
-      for (std::size_t k = ids.size(); k-- > 0;)
-        add_edge(k == 0 ? 1 : ids[k - 1], ids[k], chain[1][k].order, p_.lazy_edge_points < 0);
+      for (const Step& s : chain[1]) ids.push_back(node(s.u));
+      add_edge(prev, ids.back(), transfer[2].order, full);
+      for (std::size_t k = ids.size(); k-- > 0;) add_edge(k == 0 ? 1 : ids[k - 1], ids[k], chain[1][k].order, full);
       return;
     }
   }

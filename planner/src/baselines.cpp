@@ -80,9 +80,7 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
   } else {
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     res.stats.path_nodes = static_cast<int>(path->getStateCount());
-    PathCheckOptions check;
-    check.arm_step_rad = space.steps().arm_step_rad / o.check_factor;
-    check.hand_step_rad = space.steps().hand_step_rad / o.check_factor;
+    const PathCheckOptions check = recheck_options(space.steps(), o.check_factor);
     // Takes path p if it passes the re-check, with its corners (Manhattan motions) found by
     // checking each motion at `points` (MotionMemo::max_points).
     const auto attempt = [&](const og::PathGeometric& p, int points) {

@@ -107,6 +107,13 @@ Eigen::VectorXd HandArmSpace::from_rad(const Eigen::VectorXd& q) const {
   return u;
 }
 
+PathCheckOptions recheck_options(const StepOptions& steps, double check_factor) {
+  PathCheckOptions o;
+  o.arm_step_rad = steps.arm_step_rad / check_factor;
+  o.hand_step_rad = steps.hand_step_rad / check_factor;
+  return o;
+}
+
 ArmAngles HandArmSpace::arm_rad(const Eigen::VectorXd& u) const {
   ArmAngles q{};
   for (int i = 0; i < kArm; ++i) q[static_cast<std::size_t>(i)] = rad(u, i);

@@ -20,6 +20,7 @@
 #include "taskgrasp/planner/arm_model.h"
 #include "taskgrasp/planner/collision_model.h"
 #include "taskgrasp/planner/configuration.h"
+#include "taskgrasp/planner/path_check.h"
 
 #include <Eigen/Dense>
 
@@ -37,6 +38,10 @@ struct StepOptions {
   double arm_step_rad = 0.01;   ///< ~10 mm at 1 m reach
   double hand_step_rad = 0.02;  ///< ~2 mm at a 100 mm finger
 };
+
+/// The re-check every planner here applies to a path before returning it: check_path at steps
+/// check_factor times finer than the planner's own.
+PathCheckOptions recheck_options(const StepOptions& steps, double check_factor);
 
 enum class ManhattanOrder { kStraight, kFingersFirst, kThumbFirst };
 
