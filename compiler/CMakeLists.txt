@@ -1,5 +1,6 @@
 # taskgrasp::compiler — spec -> equation-system IR (thesis ch.3) and planner configuration.
 add_library(taskgrasp_compiler
+  src/artefact_path.cpp
   src/compile_task.cpp
   src/configuration.cpp
   src/ir_diff.cpp

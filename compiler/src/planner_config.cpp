@@ -1,5 +1,6 @@
 #include "taskgrasp/compiler/planner_config.h"
 
+#include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/expression.h"
 
@@ -29,7 +30,8 @@ void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose&
 }
 }  // namespace
 
-std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash) {
+std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash,
+                         const std::filesystem::path& artefact_dir) {
   std::ostringstream o;
   o << "# taskgrasp planner configuration (thesis ch.7); defaults from Table 7.1\n";
   o << "task: " << quote(task.name) << "\n";
@@ -38,7 +40,7 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   for (const auto& n : angle_names(task.hand)) o << "    - " << quote(n) << "\n";
   o << "object: " << quote(task.object.name) << "\n";
   if (task.arm) {
-    o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(task.arm->urdf_path) << "\n  base_link: "
+    o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(artefact_path(task.arm->urdf_path, artefact_dir)) << "\n  base_link: "
       << quote(task.arm->base_link) << "\n  flange_link: " << quote(task.arm->flange_link) << "\n  hand_mount:\n";
     pose(o, "    ", task.arm->hand_mount);
   } else {

@@ -1,6 +1,7 @@
 // The compile stage: writes the two forms of the equation system, the planner configuration
 // and a machine-readable summary (nv, ne, d and counts per equation family).
 #include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/runtime/stage.h"
 
 #include <nlohmann/json.hpp>
@@ -31,7 +32,7 @@ class CompileStage final : public Stage {
     const CompiledTask& t = ctx.task;
     ctx.out.write("system.eqs", compiler::print_system(t.original));
     ctx.out.write("system.canonical.eqs", compiler::print_system(t.canonical));
-    ctx.out.write("planner.yaml", t.planner_yaml);
+    ctx.out.write("planner.yaml", compiler::planner_yaml(t.task(), t.loaded.content_hash, ctx.out.target()));
     nlohmann::ordered_json j;
     j["task"] = t.task().name;
     j["spec_hash"] = t.loaded.content_hash;

@@ -1,7 +1,6 @@
 #include "taskgrasp/runtime/compiled_task.h"
 
 #include "taskgrasp/compiler/mesh_io.h"
-#include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/compiler/transforms.h"
 #include "taskgrasp/compiler/urdf_import.h"
 
@@ -17,7 +16,7 @@ grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> inc
 }
 
 CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options) {
-  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, {}, 0};
+  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, 0};
   if (!std::holds_alternative<grammar::TaskSpec>(out.loaded.spec))
     throw grammar::SpecError({out.loaded.files.front(), 1, 1},
                              "expected a task document, found kind '" + grammar::kind_of(out.loaded.spec) + "'");
@@ -44,7 +43,6 @@ CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar:
   out.links = built.links;
   out.original = co.eliminate_positions ? compiler::eliminate_positions(built.system) : std::move(built.system);
   out.canonical = compiler::to_canonical(out.original);
-  out.planner_yaml = compiler::planner_yaml(task, out.loaded.content_hash);
   return out;
 }
 

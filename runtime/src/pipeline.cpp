@@ -12,7 +12,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   nlohmann::ordered_json manifest;
   manifest["tool"] = "taskgrasp";
   manifest["version"] = tool_version();
-  manifest["spec"] = task.loaded.files.empty() ? "" : task.loaded.files.front();
+  manifest["spec"] = task.loaded.files.empty() ? "" : out.path_to(task.loaded.files.front());
   manifest["spec_hash"] = task.loaded.content_hash;
   manifest["seed"] = seed;
   manifest["dependencies"] = {

@@ -83,7 +83,7 @@ class PlanStage final : public Stage {
     j["strategy"] = p.strategy == planner::ArmStrategy::kSphere ? "sphere" : "linear";
     j["seed"] = p.seed;
     j["goal_source"] = setup->goal_source;
-    j["postures"] = setup->postures_file;
+    j["postures"] = ctx.out.path_to(setup->postures_file);
     // Joint names: the arm's, then every hand angle (followers from their couplings).
     std::vector<std::string> names;
     for (const auto& aj : setup->arm.joints()) names.push_back(aj.name);

@@ -1,5 +1,7 @@
 #include "taskgrasp/runtime/run_directory.h"
 
+#include "taskgrasp/compiler/artefact_path.h"
+
 #include <algorithm>
 #include <fstream>
 #include <random>
@@ -8,8 +10,19 @@
 namespace taskgrasp::runtime {
 namespace fs = std::filesystem;
 
-RunDirectory::RunDirectory(fs::path target, bool force) : target_(std::move(target)) {
+namespace {
+// Without a trailing separator: "out/x/" names the directory out/x, whose parent is out.
+fs::path without_trailing_separator(fs::path p) {
+  p = p.lexically_normal();
+  while (!p.empty() && !p.has_filename() && p.has_relative_path()) p = p.parent_path();
+  return p;
+}
+}  // namespace
+
+RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_trailing_separator(std::move(target))) {
   if (target_.empty()) throw UsageError("no output directory given");
+  target_abs_ = without_trailing_separator(fs::weakly_canonical(fs::absolute(target_)));
+  if (!target_abs_.has_relative_path()) throw UsageError("refusing to use " + target_.string() + " as an output directory");
   if (fs::exists(target_)) {
     if (!fs::is_directory(target_)) throw UsageError(target_.string() + " exists and is not a directory");
     const bool ours = fs::exists(target_ / "manifest.json") || fs::exists(target_ / "summary.json");
@@ -19,10 +32,10 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(std::move(targ
     if (!empty && !force)
       throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
   }
-  const fs::path parent = fs::absolute(target_).parent_path();
+  const fs::path parent = target_abs_.parent_path();
   fs::create_directories(parent);
   std::random_device rd;
-  staging_ = parent / ("." + target_.filename().string() + ".staging-" + std::to_string(rd()));
+  staging_ = parent / ("." + target_abs_.filename().string() + ".staging-" + std::to_string(rd()));
   fs::create_directories(staging_);
 }
 
@@ -49,10 +62,24 @@ std::string RunDirectory::read(const std::string& name) const {
   return ss.str();
 }
 
+std::string RunDirectory::path_to(const fs::path& file) const { return compiler::artefact_path(file, target_abs_); }
+
 void RunDirectory::commit() {
-  if (fs::exists(target_)) fs::remove_all(target_);  // checked in the constructor: ours, and --force
-  fs::rename(staging_, target_);
+  // An earlier run (checked in the constructor: ours, and --force) is moved aside first and
+  // removed only once the new one is in place, so a failed rename loses neither.
+  fs::path earlier;
+  if (fs::exists(target_abs_)) {
+    earlier = fs::path(staging_.string() + ".earlier");
+    fs::rename(target_abs_, earlier);
+  }
+  try {
+    fs::rename(staging_, target_abs_);
+  } catch (...) {
+    if (!earlier.empty()) fs::rename(earlier, target_abs_);
+    throw;
+  }
   committed_ = true;
+  if (!earlier.empty()) fs::remove_all(earlier);
 }
 
 }  // namespace taskgrasp::runtime

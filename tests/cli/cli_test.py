@@ -11,7 +11,7 @@ import tempfile
 
 import jsonschema
 
-from harness import check, exe, finish, root, run_verb
+from harness import check, exe, finish, root, run_verb, same_run, two_checkouts
 
 schema = json.loads((root / "grammar/schema/grasp.schema.json").read_text())
 
@@ -61,5 +61,15 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 2, f"bad input exits 2 (got {r.returncode})")
     check("bad.yaml:3:" in r.stderr, f"bad input names file:line:col ({r.stderr.strip()})")
     check(not (tmp / "nothing").exists(), "no artefacts on bad input")
+
+    # Two checkouts in different places write the same run directory: the files an artefact
+    # names (the spec, the arm's URDF) are relative to the run directory, not absolute.
+    a, b = two_checkouts(tmp / "co", "examples/default.yaml", "run")
+    same_run(a, b, "run examples/default.yaml")
+    manifest = json.loads((a / "manifest.json").read_text())
+    check(manifest["spec"] == "../../examples/default.yaml", f"the manifest names the spec from the run ({manifest['spec']})")
+    # A trailing separator on -o is the same directory (shells complete directories with one).
+    r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
+    check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")
 
 finish("cli tests")

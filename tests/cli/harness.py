@@ -2,6 +2,8 @@
 directory from argv, a non-fatal check that collects failures, a runner for one verb, and the
 exit that reports them."""
 import pathlib
+import re
+import shutil
 import subprocess
 import sys
 
@@ -19,6 +21,30 @@ def run_verb(verb, spec, out, *extra):
     """`taskgrasp VERB SPEC -o OUT --force EXTRA...`, SPEC relative to the source directory."""
     return subprocess.run([exe, verb, str(root / spec), "-o", str(out), "--force", *extra],
                           capture_output=True, text=True)
+
+
+def two_checkouts(tmp, spec, verb, *extra):
+    """Copies the spec tree to two checkouts at different places (at the same depth: the
+    bundled posture set is this build's own, named relative to each run) and runs
+    `VERB SPEC -o out/r` in each from its own directory. Returns both run directories."""
+    runs = []
+    for name in ("alpha", "omega"):
+        co = tmp / name / "checkout"
+        for d in ("specs", "examples"):
+            shutil.copytree(root / d, co / d)
+        r = subprocess.run([exe, verb, spec, "-o", "out/r", *extra], cwd=co, capture_output=True, text=True)
+        check(r.returncode == 0, f"{verb} {spec} in {co} exits 0 (got {r.returncode}: {r.stderr})")
+        runs.append(co / "out/r")
+    return runs
+
+
+def same_run(a, b, what):
+    """Every file of run directory a equals b's, but for the values of keys ending in seconds."""
+    strip = lambda t: re.sub(r'("[a-z_]*seconds": )[0-9.e+-]+', r"\1T", t)
+    names = sorted(p.name for p in a.iterdir())
+    check(names == sorted(p.name for p in b.iterdir()), f"{what}: the same files ({names})")
+    for n in names:
+        check(strip((a / n).read_text()) == strip((b / n).read_text()), f"{what}: {n} is the same on both checkouts")
 
 
 def finish(name):

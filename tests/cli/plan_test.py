@@ -11,7 +11,7 @@ import pathlib
 import subprocess
 import tempfile
 
-from harness import check, exe, finish, root, run_verb
+from harness import check, exe, finish, root, run_verb, same_run, two_checkouts
 
 
 def plan(spec, out, *extra):
@@ -124,5 +124,13 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and not (tmp / "i").exists(), f"--grasp of an infeasible grasp: exit 2 ({r.returncode})")
+
+    # Two checkouts in different places plan the same run directory (path.json names its
+    # posture set, planner.yaml the arm's URDF, both relative to the run).
+    a, b = two_checkouts(tmp / "co", "specs/tasks/approach/can_on_table.yaml", "run")
+    same_run(a, b, "run can_on_table")
+    check("/" + str(tmp) not in (a / "planner.yaml").read_text(), "planner.yaml names no absolute path")
+    urdf = [l.split('"')[1] for l in (a / "planner.yaml").read_text().splitlines() if l.strip().startswith("urdf:")][0]
+    check((a / urdf).resolve() == (a.parent.parent / "specs/arms/tx90.urdf").resolve(), f"the URDF is found from the run ({urdf})")
 
 finish("plan_test")

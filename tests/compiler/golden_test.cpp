@@ -2,6 +2,7 @@
 // tests/golden/<task>.eqs in review. Regenerate with TASKGRASP_UPDATE_GOLDEN=1 after checking
 // that the change is intended.
 #include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/compiler/transforms.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "test_support.h"
@@ -52,7 +53,8 @@ TEST_P(Golden, CompilingTwiceGivesTheSameText) {
   const auto a = runtime::compile_task_file(path, runtime::default_load_options());
   const auto b = runtime::compile_task_file(path, runtime::default_load_options());
   EXPECT_EQ(compiler::print_system(a.canonical), compiler::print_system(b.canonical));
-  EXPECT_EQ(a.planner_yaml, b.planner_yaml);
+  EXPECT_EQ(compiler::planner_yaml(a.task(), a.loaded.content_hash, "out/x"),
+            compiler::planner_yaml(b.task(), b.loaded.content_hash, "out/x"));
 }
 
 INSTANTIATE_TEST_SUITE_P(ThesisTable32, Golden, ::testing::ValuesIn(kTasks), [](const auto& test_info) {

@@ -7,6 +7,7 @@
 
 #include "taskgrasp/grammar/spec.h"
 
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -15,7 +16,9 @@ namespace taskgrasp::compiler {
 /// Table 7.1 defaults, by parameter name.
 const std::map<std::string, std::string>& planner_defaults();
 
-/// The planner configuration as deterministic YAML text.
-std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash);
+/// The planner configuration as deterministic YAML text, for a file in `artefact_dir`: the
+/// files it names (the arm's URDF) are relative to that directory (artefact_path.h).
+std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash,
+                         const std::filesystem::path& artefact_dir);
 
 }  // namespace taskgrasp::compiler

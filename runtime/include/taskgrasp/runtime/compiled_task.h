@@ -1,7 +1,6 @@
 // The compiled task: the immutable model every stage reads (Pinocchio's Model, not its Data).
 //
-// Built once from a loaded spec: the original and canonical equation systems of thesis ch.3
-// and the planner configuration. Stages never modify it; each run's state lives in the stage.
+// Built once from a loaded spec: the original and canonical equation systems of thesis ch.3. Stages never modify it; each run's state lives in the stage.
 #pragma once
 
 #include "taskgrasp/compiler/compile_task.h"
@@ -17,7 +16,6 @@ struct CompiledTask {
   const grammar::TaskSpec& task() const { return std::get<grammar::TaskSpec>(loaded.spec); }
   compiler::System original;
   compiler::System canonical;
-  std::string planner_yaml;
   std::vector<std::string> links;  ///< hand links in the system
   int mesh_triangles = 0;          ///< triangles in all collision meshes (each one was read)
 };

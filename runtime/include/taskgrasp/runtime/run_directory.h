@@ -3,7 +3,8 @@
 // Files are written into a hidden staging directory next to the target and moved into place
 // only by commit(), so a failed run leaves no partial artefacts. An existing target is replaced
 // only if it is itself a taskgrasp run directory (it has manifest.json or summary.json) and the
-// user passed --force; anything else there is never touched.
+// user passed --force; anything else there is never touched. Files that artefacts name are
+// written relative to the target (path_to), so a run reads the same on every checkout.
 #pragma once
 
 #include <filesystem>
@@ -14,7 +15,8 @@ namespace taskgrasp::runtime {
 
 class RunDirectory {
  public:
-  /// Checks that `target` may be written; throws UsageError otherwise.
+  /// Checks that `target` may be written; throws UsageError otherwise. `out/x/` and `out/x`
+  /// are the same target.
   RunDirectory(std::filesystem::path target, bool force);
   ~RunDirectory();  ///< removes the staging directory if commit() was not called
   RunDirectory(const RunDirectory&) = delete;
@@ -25,11 +27,15 @@ class RunDirectory {
   std::string read(const std::string& name) const;
   /// Moves every written file into the target directory.
   void commit();
+  /// The target as the user named it, without a trailing separator.
   const std::filesystem::path& target() const { return target_; }
+  /// How an artefact in this directory names `file` (compiler/artefact_path.h).
+  std::string path_to(const std::filesystem::path& file) const;
   const std::vector<std::string>& written() const { return written_; }
 
  private:
   std::filesystem::path target_;
+  std::filesystem::path target_abs_;  ///< absolute, normal, what is created and replaced
   std::filesystem::path staging_;
   std::vector<std::string> written_;
   bool committed_ = false;

@@ -1,0 +1,94 @@
+// Run directories: all or nothing, never over the user's files, and naming other files
+// relative to themselves so that the same run reads the same on every checkout.
+#include "taskgrasp/compiler/artefact_path.h"
+#include "taskgrasp/runtime/run_directory.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+namespace taskgrasp {
+namespace {
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() : path(fs::temp_directory_path() / ("tg_run_directory_" + std::to_string(std::random_device{}()))) {
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(ArtefactPath, IsRelativeToTheArtefactsDirectory) {
+  EXPECT_EQ(compiler::artefact_path("/repo/specs/arms/tx90.urdf", "/repo/out/box"), "../../specs/arms/tx90.urdf");
+  EXPECT_EQ(compiler::artefact_path("/repo/specs/arms/tx90.urdf", "/repo/out/box/"), "../../specs/arms/tx90.urdf");
+  EXPECT_EQ(compiler::artefact_path("/repo/out/box/grasp.json", "/repo/out/box"), "grasp.json");
+  EXPECT_EQ(compiler::artefact_path("/a/./b/../c.yaml", "/a/x"), "../c.yaml");
+}
+
+TEST(ArtefactPath, IsTheSameForTwoCheckoutsInDifferentPlaces) {
+  EXPECT_EQ(compiler::artefact_path("/home/a/repo/specs/x.yaml", "/home/a/repo/out/r"),
+            compiler::artefact_path("/builds/ci/7/repo/specs/x.yaml", "/builds/ci/7/repo/out/r"));
+}
+
+TEST(RunDirectory, ATrailingSeparatorNamesTheSameDirectory) {
+  TempDir tmp;
+  for (int round = 0; round < 2; ++round) {  // the second replaces the first
+    runtime::RunDirectory out((tmp.path / "x").string() + "/", /*force=*/true);
+    EXPECT_EQ(out.target(), tmp.path / "x");
+    out.write("summary.json", std::to_string(round));
+    out.commit();
+    EXPECT_EQ(slurp(tmp.path / "x/summary.json"), std::to_string(round));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()), 1) << "no staging left behind";
+}
+
+TEST(RunDirectory, NamesFilesRelativeToTheTarget) {
+  TempDir tmp;
+  fs::create_directories(tmp.path / "specs");
+  std::ofstream(tmp.path / "specs/t.yaml") << "x";
+  const runtime::RunDirectory out(tmp.path / "out/r", false);
+  EXPECT_EQ(out.path_to(tmp.path / "specs/t.yaml"), "../../specs/t.yaml");
+}
+
+TEST(RunDirectory, AnUncommittedRunLeavesNothingAndKeepsTheEarlierOne) {
+  TempDir tmp;
+  {
+    runtime::RunDirectory out(tmp.path / "r", false);
+    out.write("summary.json", "earlier");
+    out.commit();
+  }
+  {
+    runtime::RunDirectory out(tmp.path / "r", true);
+    out.write("summary.json", "later");
+  }  // not committed: a failed run
+  EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "earlier");
+  EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()), 1);
+}
+
+TEST(RunDirectory, RefusesTheUsersDirectoriesAndAnEarlierRunWithoutForce) {
+  TempDir tmp;
+  fs::create_directories(tmp.path / "mine");
+  std::ofstream(tmp.path / "mine/notes.txt") << "keep";
+  EXPECT_THROW(runtime::RunDirectory(tmp.path / "mine", true), runtime::UsageError);
+  EXPECT_EQ(slurp(tmp.path / "mine/notes.txt"), "keep");
+  {
+    runtime::RunDirectory out(tmp.path / "r", false);
+    out.write("summary.json", "{}");
+    out.commit();
+  }
+  EXPECT_THROW(runtime::RunDirectory(tmp.path / "r", false), runtime::UsageError);
+  EXPECT_THROW(runtime::RunDirectory("/", true), runtime::UsageError);
+}
+
+}  // namespace
+}  // namespace taskgrasp
