@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -51,12 +52,26 @@ compiler::System system_of(const std::string& path, const grammar::LoadOptions& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const CLI::Validator positive(
+      [](std::string& v) {
+        try {
+          std::size_t used = 0;
+          const double x = std::stod(v, &used);
+          if (used == v.size() && x > 0) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a positive number, not '" + v + "'";
+      },
+      "POSITIVE");
   CLI::App app{"taskgrasp " + runtime::tool_version() +
                ": compiles grasp-task specs into polynomial equation systems (Rosales 2012) and runs the solver pipeline"};
   app.require_subcommand(1);
+  app.fallthrough();  // -I after the verb, too: `taskgrasp validate -I specs my_task.yaml`
   app.set_version_flag("--version", runtime::tool_version());
   std::vector<std::string> include_dirs;
-  app.add_option("-I,--include", include_dirs, "extra directory to search for referenced specs")->check(CLI::ExistingDirectory);
+  app.add_option("-I,--include", include_dirs, "extra directory to search for referenced specs (repeatable)")
+      ->check(CLI::ExistingDirectory)
+      ->allow_extra_args(false);  // one directory per -I: `-I specs task.yaml` leaves task.yaml to the verb
 
   std::vector<std::string> validate_specs;
   auto* validate = app.add_subcommand("validate", "check spec files and report every problem as file:line:col");
@@ -64,7 +79,7 @@ int main(int argc, char** argv) {
 
   std::string spec, out_dir;
   bool force = false;
-  unsigned seed = 1;
+  std::optional<unsigned> seed;  // given: overrides every stage block's seed
   auto* compile = app.add_subcommand("compile", "compile a task into DIR/system.eqs, system.canonical.eqs, planner.yaml, summary.json");
   compile->add_option("SPEC", spec, "task spec")->required();
   compile->add_option("-o,--output", out_dir, "output directory")->required();
@@ -74,29 +89,31 @@ int main(int argc, char** argv) {
   run->add_option("SPEC", spec, "task spec")->required();
   run->add_option("-o,--output", out_dir, "run directory")->required();
   run->add_flag("--force", force, "replace an earlier run in the output directory");
-  run->add_option("--seed", seed, "random seed for the stages")->capture_default_str();
+  run->add_option("--seed", seed, "random seed of every stage (default: each stage block's, else 1)");
 
   runtime::SolveLimits limits;
   auto* solve = app.add_subcommand("solve", "find a kinematically feasible grasp (thesis §3.3) into DIR/grasp.json, or prove none exists");
   solve->add_option("SPEC", spec, "task spec")->required();
   solve->add_option("-o,--output", out_dir, "output directory")->required();
   solve->add_flag("--force", force, "replace an earlier run in the output directory");
-  solve->add_option("--max-time", limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 60");
-  solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)");
-  solve->add_option("--seed", seed, "random seed")->capture_default_str();
-  solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer");
-  run->add_option("--max-time", limits.max_seconds, "solve stage: seconds before giving up");
-  run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up");
-  run->add_option("--threads", limits.threads, "solve stage: worker threads");
+  solve->add_option("--max-time", limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 60")
+      ->check(positive);
+  solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)")->check(positive);
+  solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)");
+  solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer")
+      ->check(positive);
+  run->add_option("--max-time", limits.max_seconds, "solve stage: seconds before giving up")->check(positive);
+  run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up")->check(positive);
+  run->add_option("--threads", limits.threads, "solve stage: worker threads")->check(positive);
 
   runtime::PlanLimits plan_limits;
-  long plan_seed = -1;
   auto* plan = app.add_subcommand("plan", "plan an approach path for the hand on the arm (thesis ch.7) into DIR/path.json");
   plan->add_option("SPEC", spec, "approach task spec (arm, scene, stages.plan)")->required();
   plan->add_option("-o,--output", out_dir, "output directory")->required();
   plan->add_flag("--force", force, "replace an earlier run in the output directory");
-  plan->add_option("--max-time", plan_limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 10");
-  plan->add_option("--seed", plan_seed, "random seed (default: the spec's, else 1); same seed, same path");
+  plan->add_option("--max-time", plan_limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 10")
+      ->check(positive);
+  plan->add_option("--seed", seed, "random seed (default: the spec's, else 1); same seed, same path");
   plan->add_option("--grasp", plan_limits.grasp_file, "grasp.json to take the goal from (when the plan block has no goal)")
       ->check(CLI::ExistingFile);
 
@@ -133,7 +150,6 @@ int main(int argc, char** argv) {
     }
     if (*plan) {
 #ifdef TASKGRASP_HAS_PLANNER
-      plan_limits.seed = plan_seed;
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
       print_warnings(task.loaded);
@@ -141,7 +157,7 @@ int main(int argc, char** argv) {
         throw runtime::UsageError(spec + ": the plan verb needs a task with `arm:` and `scene:`");
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       stages.push_back(runtime::make_plan_stage(plan_limits));
-      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, plan_seed >= 0 ? static_cast<unsigned>(plan_seed) : 1u);
+      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
       for (const auto& line : r.summaries) std::cout << line << "\n";

@@ -7,14 +7,23 @@
 
 namespace taskgrasp::runtime {
 
+unsigned stage_seed(const StageContext& context, const grammar::StageSpec* block) {
+  if (context.seed) return *context.seed;
+  if (block) {
+    const auto it = block->parameters.find("seed");
+    if (it != block->parameters.end()) return static_cast<unsigned>(std::stoul(it->second));  // checked by the grammar
+  }
+  return 1;
+}
+
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
-                            unsigned seed) {
+                            std::optional<unsigned> seed) {
   nlohmann::ordered_json manifest;
   manifest["tool"] = "taskgrasp";
   manifest["version"] = tool_version();
   manifest["spec"] = task.loaded.files.empty() ? "" : out.path_to(task.loaded.files.front());
   manifest["spec_hash"] = task.loaded.content_hash;
-  manifest["seed"] = seed;
+  manifest["seed"] = seed ? nlohmann::ordered_json(*seed) : nlohmann::ordered_json();  // null: each stage's own
   manifest["dependencies"] = {
       {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION)},
       {"yaml-cpp", TASKGRASP_YAMLCPP_VERSION},
@@ -34,8 +43,11 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     const StageOutcome o = stage->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     static const char* names[] = {"ok", "infeasible", "limit"};
-    timings.push_back({{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}, {"seconds", seconds},
-                       {"outputs", stage->outputs()}});
+    nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
+    if (o.seed) entry["seed"] = *o.seed;
+    entry["seconds"] = seconds;
+    entry["outputs"] = stage->outputs();
+    timings.push_back(entry);
     if (o.status != StageStatus::kOk) {
       result.status = o.status;
       result.message = o.message;

@@ -71,8 +71,7 @@ class PlanStage final : public Stage {
     }
     const auto setup = planner::make_approach(task, grasp);
     planner::PlannerParameters p = setup->parameters;
-    if (limits_.seed >= 0) p.seed = static_cast<unsigned>(limits_.seed);
-    else if (!spec || !spec->parameters.count("seed")) p.seed = ctx.seed;
+    p.seed = stage_seed(ctx, spec);
     if (limits_.max_seconds > 0) p.max_seconds = limits_.max_seconds;
     const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
 
@@ -175,6 +174,7 @@ class PlanStage final : public Stage {
                     r.stats.samples);
     }
     out.message = line;
+    out.seed = p.seed;
     return out;
   }
 

@@ -43,7 +43,7 @@ class SolveStage final : public Stage {
       const std::string& v = spec->parameters.at("lp");
       o.use_lp = !(v == "false" || v == "no" || v == "off");
     }
-    o.seed = ctx.seed;
+    o.seed = stage_seed(ctx, spec);
 
     const bool tty = isatty(fileno(stderr));
     auto progress = [&](const solver::SearchStats& s, int depth) {
@@ -116,6 +116,7 @@ class SolveStage final : public Stage {
         break;
     }
     ctx.out.write("grasp.json", grasp_json(t.task(), report));
+    out.seed = o.seed;
     return out;
   }
 

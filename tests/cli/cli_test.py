@@ -68,6 +68,12 @@ with tempfile.TemporaryDirectory() as tmp:
     same_run(a, b, "run examples/default.yaml")
     manifest = json.loads((a / "manifest.json").read_text())
     check(manifest["spec"] == "../../examples/default.yaml", f"the manifest names the spec from the run ({manifest['spec']})")
+    # -I before or after the verb, one directory per -I.
+    own = tmp / "own_task.yaml"
+    own.write_text((root / "examples/default.yaml").read_text().replace("../specs/", ""))  # hands/sah.yaml, via -I
+    for args in (["-I", str(root / "specs"), "validate", str(own)], ["validate", "-I", str(root / "specs"), str(own)]):
+        r = subprocess.run([exe, *args], capture_output=True, text=True)
+        check(r.returncode == 0 and "ok (task)" in r.stdout, f"{args[:2]}: the spec is found ({r.returncode}: {r.stderr.strip()})")
     # A trailing separator on -o is the same directory (shells complete directories with one).
     r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
     check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")

@@ -67,6 +67,19 @@ with tempfile.TemporaryDirectory() as tmp:
     r3 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c", "--seed", "7")
     j3 = json.loads((tmp / "c/path.json").read_text())
     check(r3.returncode == 0 and j3["seed"] == 7, "--seed 7 is used")
+    m3 = json.loads((tmp / "c/manifest.json").read_text())
+    check(m3["seed"] == 7 and m3["stages"][0]["seed"] == 7, f"the manifest records seed 7 ({m3['seed']}, {m3['stages'][0]})")
+    # run --seed reaches the plan stage (over the block's seed: 1) and gives plan --seed's path.
+    r4 = run_verb("run", "specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c2", "--seed", "7")
+    j4 = json.loads((tmp / "c2/path.json").read_text())
+    check(r4.returncode == 0 and j4["seed"] == 7 and without_times(j4) == without_times(j3), "run --seed 7 plans plan --seed 7's path")
+    # Without --seed, the block's seed; the manifest's own seed is null (each stage has its own).
+    m = json.loads((tmp / "a/manifest.json").read_text())
+    check(m["seed"] is None and m["stages"][0]["seed"] == 1, f"no --seed: the block's seed 1 ({m['seed']}, {m['stages'][0]})")
+    # Command-line limits that mean nothing are refused before anything is written.
+    for bad_arg in (["--max-time", "0"], ["--max-time", "-1"], ["--seed", "-1"]):
+        r = plan("specs/tasks/approach/can_on_table.yaml", tmp / "bad_arg", *bad_arg)
+        check(r.returncode == 2 and not (tmp / "bad_arg").exists(), f"{bad_arg}: exit 2, nothing written ({r.returncode}: {r.stderr.strip()})")
     # Another task.
     r = plan("specs/tasks/approach/can_on_table.yaml", tmp / "d")
     check(r.returncode == 0, f"can_on_table exits 0 ({r.stderr})")

@@ -9,6 +9,7 @@
 #include "taskgrasp/runtime/run_directory.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,14 +23,18 @@ enum class StageStatus {
 
 struct StageOutcome {
   StageStatus status = StageStatus::kOk;
-  std::string message;  ///< one line for the user: the result, or why there is none
+  std::string message;          ///< one line for the user: the result, or why there is none
+  std::optional<unsigned> seed;  ///< the seed the stage used, for stages that draw numbers
 };
 
 struct StageContext {
   const CompiledTask& task;
   RunDirectory& out;
-  unsigned seed = 1;
+  std::optional<unsigned> seed;  ///< the command line's --seed: overrides every stage block's
 };
+
+/// A stage's seed: the command line's, else its block's `seed`, else 1.
+unsigned stage_seed(const StageContext& context, const grammar::StageSpec* block);
 
 class Stage {
  public:
@@ -60,7 +65,6 @@ std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
 /// Command-line settings of the plan stage.
 struct PlanLimits {
   double max_seconds = 0.0;  ///< 0: the spec's max_time (or 10 s)
-  long seed = -1;            ///< -1: the spec's seed, else the run's
   std::string grasp_file;    ///< a grasp.json for the goal (else the run's own, if any)
 };
 
@@ -83,8 +87,9 @@ struct PipelineResult {
 };
 
 /// Runs `stages` in order into `out`, then writes manifest.json (spec hash, tool and dependency
-/// versions, seed, per-stage timings). Stops at the first stage that is not kOk.
+/// versions, the command line's seed, per-stage status, seed, timing and outputs). Stops at the
+/// first stage that is not kOk. `seed` is the command line's --seed, if given.
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
-                            unsigned seed);
+                            std::optional<unsigned> seed);
 
 }  // namespace taskgrasp::runtime
