@@ -57,6 +57,17 @@ std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
   return s;
 }
 
+std::vector<std::string> artefact_names() {
+  std::vector<std::string> names = {"manifest.json"};
+  std::vector<std::unique_ptr<Stage>> stages = available_stages();
+#ifdef TASKGRASP_HAS_PLANNER
+  stages.push_back(make_plan_stage());
+#endif
+  for (const auto& s : stages)
+    for (const auto& n : s->outputs()) names.push_back(n);
+  return names;
+}
+
 bool has_plan_stage(const grammar::TaskSpec& task) {
 #ifdef TASKGRASP_HAS_PLANNER
   return task.arm && task.scene && task.stage("plan");

@@ -1,6 +1,7 @@
 #include "taskgrasp/runtime/run_directory.h"
 
 #include "taskgrasp/compiler/artefact_path.h"
+#include "taskgrasp/runtime/stage.h"
 
 #include <algorithm>
 #include <fstream>
@@ -31,6 +32,20 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
       throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory; refusing to write into it");
     if (!empty && !force)
       throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
+    // --force replaces what taskgrasp wrote, never a file the user added to the run.
+    std::vector<std::string> foreign;
+    const std::vector<std::string> ours_names = artefact_names();
+    for (const auto& e : fs::directory_iterator(target_)) {
+      const std::string n = e.path().filename().string();
+      if (!e.is_regular_file() || std::find(ours_names.begin(), ours_names.end(), n) == ours_names.end()) foreign.push_back(n);
+    }
+    std::sort(foreign.begin(), foreign.end());
+    if (!foreign.empty()) {
+      std::string list;
+      for (const auto& n : foreign) list += (list.empty() ? "" : ", ") + n;
+      throw UsageError(target_.string() + " holds files taskgrasp did not write (" + list +
+                       "); move them away or choose another output directory");
+    }
   }
   const fs::path parent = target_abs_.parent_path();
   fs::create_directories(parent);

@@ -90,5 +90,27 @@ TEST(RunDirectory, RefusesTheUsersDirectoriesAndAnEarlierRunWithoutForce) {
   EXPECT_THROW(runtime::RunDirectory("/", true), runtime::UsageError);
 }
 
+TEST(RunDirectory, ForceNeverRemovesAFileTheUserAddedToARun) {
+  TempDir tmp;
+  {
+    runtime::RunDirectory out(tmp.path / "r", false);
+    out.write("manifest.json", "{}");
+    out.write("path.json", "{}");
+    out.commit();
+  }
+  std::ofstream(tmp.path / "r/notes.txt") << "mine";
+  try {
+    runtime::RunDirectory again(tmp.path / "r", true);
+    ADD_FAILURE() << "replaced a run holding the user's notes.txt";
+  } catch (const runtime::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
+                                         " holds files taskgrasp did not write (notes.txt); move them away or choose another "
+                                         "output directory");
+  }
+  EXPECT_EQ(slurp(tmp.path / "r/notes.txt"), "mine");
+  fs::remove(tmp.path / "r/notes.txt");
+  EXPECT_NO_THROW(runtime::RunDirectory(tmp.path / "r", true));  // its own artefacts only: replaceable
+}
+
 }  // namespace
 }  // namespace taskgrasp

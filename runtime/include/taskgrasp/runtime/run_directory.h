@@ -3,7 +3,8 @@
 // Files are written into a hidden staging directory next to the target and moved into place
 // only by commit(), so a failed run leaves no partial artefacts. An existing target is replaced
 // only if it is itself a taskgrasp run directory (it has manifest.json or summary.json) and the
-// user passed --force; anything else there is never touched. Files that artefacts name are
+// user passed --force, and holds nothing but taskgrasp's artefacts; anything else there is
+// never touched. Files that artefacts name are
 // written relative to the target (path_to), so a run reads the same on every checkout.
 #pragma once
 

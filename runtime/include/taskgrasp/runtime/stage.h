@@ -73,6 +73,10 @@ struct PlanLimits {
 /// Exists only when taskgrasp is built with the planner (TASKGRASP_PLANNER).
 std::unique_ptr<Stage> make_plan_stage(PlanLimits limits = {});
 
+/// Every file a run directory may hold: manifest.json and each stage's outputs. --force
+/// replaces a run directory only when it holds nothing else.
+std::vector<std::string> artefact_names();
+
 /// True when the planner is built in and the task has an arm, a scene and a plan block.
 bool has_plan_stage(const grammar::TaskSpec& task);
 
