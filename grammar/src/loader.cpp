@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <set>
@@ -486,8 +488,9 @@ SceneSpec read_scene(const Value& v, ReadContext& ctx) {
   read_common(r, s.name, nullptr);
   if (const Value* obs = r.get("obstacles"))
     for (const auto& g : require_sequence(*obs, "obstacles").items) s.obstacles.push_back(read_geometry(g, ctx, false));
-  if (const Value* p = r.get("object_pose")) s.object_pose = read_pose(*p, ctx, "object_pose");
   if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
+  // Required: left out, the object would sit silently at the world origin, inside the arm's base.
+  s.object_pose = read_pose(r.require("object_pose"), ctx, "object_pose");
   return s;
 }
 
@@ -612,6 +615,96 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
   (void)ctx;
 }
 
+// An angle for a message, in degrees: "560 deg".
+std::string degrees(double rad) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g deg", rad * 180.0 / std::numbers::pi);
+  return b;
+}
+
+// The hand angles of a plan block's start or goal (thesis ch.7): independent angles by name,
+// each within its limits; a coupling's follower is recomputed, so naming one only warns.
+std::map<std::string, double> read_plan_hand(const Value& v, const HandSpec& hand, ReadContext& ctx, const std::string& what) {
+  if (!v.is_map()) throw SpecError(v.where, what + " must be a map of angle names to angles, not " + v.kind_name());
+  std::map<std::string, Range> limits;
+  std::vector<std::string> names;
+  for (const auto& j : hand.joints)
+    for (const auto& a : j.angles) {
+      limits[a.name] = a.limits;
+      names.push_back(a.name);
+    }
+  std::map<std::string, std::string> leader_of;
+  for (const auto& c : hand.couplings) leader_of[c.follower] = c.leader;
+  std::map<std::string, double> out;
+  for (const auto& e : v.entries) {
+    const auto it = limits.find(e.key);
+    if (it == limits.end()) throw SpecError(e.key_where, "hand '" + hand.name + "' has no angle '" + e.key + "'" + hint(e.key, names));
+    if (const auto f = leader_of.find(e.key); f != leader_of.end()) {
+      ctx.sink.warn(e.key_where, e.key + " follows " + f->second + " (a coupling of hand '" + hand.name + "'); the value written here is ignored");
+      continue;
+    }
+    const double x = read_angle(e.value, ctx, what + "." + e.key);
+    const Range r = it->second;
+    if (x < r.lo - 1e-9 || x > r.hi + 1e-9)
+      throw SpecError(e.value.where, what + "." + e.key + " is " + degrees(x) + ", outside its limits [" + degrees(r.lo) + ", " + degrees(r.hi) + "]");
+    out[e.key] = x;
+  }
+  return out;
+}
+
+PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r, const HandSpec& hand, ReadContext& ctx,
+                                              const std::string& what) {
+  PlanConfigurationSpec c;
+  c.where = v.where;
+  if (const Value* a = r.get("arm")) {
+    c.arm_where = a->where;
+    if (!a->is_sequence() || a->items.size() != 6)
+      throw SpecError(a->where, what + ".arm must list the arm's 6 joint angles, not " +
+                                    (a->is_sequence() ? std::to_string(a->items.size()) : std::string(a->kind_name())));
+    for (const auto& q : a->items) c.arm_rad.push_back(read_angle(q, ctx, what + ".arm"));
+  }
+  if (const Value* h = r.get("hand")) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
+  return c;
+}
+
+// `start`, `goal` and `postures` of the plan block, typed and checked against the task's hand.
+PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
+  PlanBlockSpec b;
+  if (const Value* sv = block.find("start"); sv && !sv->is_null()) {
+    MapReader r(*sv, "plan.start", keys_of("plan.start"));
+    b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
+  }
+  if (const Value* gv = block.find("goal"); gv && !gv->is_null()) {
+    MapReader r(*gv, "plan.goal", keys_of("plan.goal"));
+    PlanGoalSpec g;
+    g.where = gv->where;
+    g.configuration = read_plan_configuration(*gv, r, hand, ctx, "plan.goal");
+    if (const Value* pv = r.get("palm")) {
+      if (r.get("arm")) throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one");
+      g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
+      g.palm_where = pv->where;
+    }
+    if (r.get("hand") && !r.get("arm") && !r.get("palm"))
+      throw SpecError(r.get("hand")->where, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)");
+    if (const Value* x = r.get("retreat")) g.retreat_mm = read_length(*x, ctx, "plan.goal.retreat");
+    if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
+    b.goal = g;
+  }
+  if (const Value* pv = block.find("postures"); pv && !pv->is_null()) {
+    const std::string text = read_string(*pv, "plan.postures");
+    std::filesystem::path f(text);
+    if (f.is_relative()) f = std::filesystem::path(pv->where.file).parent_path() / f;
+    f = f.lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f, ec))
+      throw SpecError(pv->where, "no posture file '" + text + "'" +
+                                     (std::filesystem::path(text).is_relative() ? " beside this file (a relative path is relative to it)" : ""));
+    b.postures_file = f.string();
+    b.postures_where = pv->where;
+  }
+  return b;
+}
+
 TaskSpec read_task(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a task", keys_of("task"));
   TaskSpec t;
@@ -700,7 +793,9 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         for (const auto& e : sv->entries) {
           check_stage_value(name, e.key, e.value, ctx);
           s.parameters[e.key] = canonical_text(e.value);
+          s.parameter_where[e.key] = e.value.where;
         }
+        if (s.name == "plan") s.plan = read_plan_block(*sv, t.hand, ctx);
       }
       t.stages.push_back(s);
     }

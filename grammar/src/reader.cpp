@@ -168,6 +168,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table()
                         "configuration", "max_time"}},
       {"stage.plan", {"rho_a", "neighbours", "samples", "n_a", "n_h", "strategy", "seed", "max_time", "pmds",
                       "instances", "postures", "start", "goal"}},
+      {"plan.start", {"arm", "hand"}},
+      {"plan.goal", {"arm", "hand", "palm", "retreat", "interest_point"}},
   };
   return table;
 }

@@ -2,10 +2,9 @@
 
 #include "taskgrasp/planner/arm_ik.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <numbers>
@@ -19,69 +18,36 @@ namespace taskgrasp::planner {
 namespace {
 
 using grammar::SpecError;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
-YAML::Node parse(const std::string& text, const grammar::SourceLocation& where, const std::string& what) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(where, "plan." + what + ": " + e.what());
-  }
-}
-
-double number(const YAML::Node& n, const grammar::SourceLocation& where, const std::string& what) {
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw SpecError(where, "plan." + what + " must be a number");
-  }
-}
-
-Eigen::Vector3d vec3(const YAML::Node& n, const grammar::SourceLocation& where, const std::string& what) {
-  if (!n.IsSequence() || n.size() != 3) throw SpecError(where, "plan." + what + " must be [x, y, z]");
-  return {number(n[0], where, what), number(n[1], where, what), number(n[2], where, what)};
-}
-
-std::map<std::string, double> hand_angles(const YAML::Node& n, const grammar::HandSpec& hand,
-                                          const grammar::SourceLocation& where, const std::string& what) {
-  std::map<std::string, double> out;
-  const auto names = independent_angles(hand);
+// The hand's independent angles: the block's, the others 0 clamped to their limits.
+std::map<std::string, double> hand_angles(const std::map<std::string, double>& given, const grammar::HandSpec& hand) {
   std::map<std::string, grammar::Range> limits;
   for (const auto& j : hand.joints)
     for (const auto& a : j.angles) limits[a.name] = a.limits;
-  for (const auto& name : names) out[name] = std::clamp(0.0, limits[name].lo, limits[name].hi);
-  if (!n || n.IsNull()) return out;
-  if (!n.IsMap()) throw SpecError(where, "plan." + what + ".hand must be a map of angle names to degrees");
-  for (const auto& e : n) {
-    const std::string k = e.first.as<std::string>();
-    if (!limits.count(k)) throw SpecError(where, "plan." + what + ".hand: hand '" + hand.name + "' has no angle '" + k + "'");
-    if (std::find(names.begin(), names.end(), k) == names.end()) continue;  // a follower
-    const double v = number(e.second, where, what + ".hand." + k) * kDeg;
-    const grammar::Range r = limits[k];
-    if (v < r.lo - 1e-9 || v > r.hi + 1e-9)
-      throw SpecError(where, "plan." + what + ".hand." + k + " is outside its limits");
-    out[k] = v;
+  std::map<std::string, double> out;
+  for (const auto& name : independent_angles(hand)) {
+    const auto it = given.find(name);
+    out[name] = it != given.end() ? it->second : std::clamp(0.0, limits[name].lo, limits[name].hi);
   }
   return out;
 }
 
-ArmAngles arm_angles(const YAML::Node& n, const ArmModel& arm, const grammar::SourceLocation& where, const std::string& what) {
-  if (!n.IsSequence() || n.size() != kArmJoints) throw SpecError(where, "plan." + what + ".arm must list 6 joint angles (deg)");
+ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& arm, const std::string& what) {
   ArmAngles q{};
-  for (std::size_t k = 0; k < kArmJoints; ++k) q[k] = number(n[k], where, what + ".arm") * kDeg;
-  if (!arm.within_limits(q, 1e-9)) throw SpecError(where, "plan." + what + ".arm is outside the arm's joint limits");
-  return q;
-}
-
-Eigen::Isometry3d pose(const YAML::Node& n, const grammar::SourceLocation& where, const std::string& what) {
-  if (!n.IsMap()) throw SpecError(where, "plan." + what + " must be {position: [..], rpy: [..]}");
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  if (n["position"]) t.translation() = vec3(n["position"], where, what + ".position");
-  if (n["rpy"]) {
-    const Eigen::Vector3d r = vec3(n["rpy"], where, what + ".rpy") * kDeg;
-    t.linear() = grammar::rotation_from_rpy(r.x(), r.y(), r.z());
+  for (std::size_t k = 0; k < kArmJoints; ++k) q[k] = c.arm_rad[k];  // 6, checked by the grammar
+  if (!arm.within_limits(q, 1e-9)) {
+    std::string which;
+    for (std::size_t k = 0; k < kArmJoints; ++k)
+      if (const grammar::Range r = arm.joints()[k].limits; q[k] < r.lo - 1e-9 || q[k] > r.hi + 1e-9) {
+        char b[96];
+        std::snprintf(b, sizeof b, ": %s is %.6g deg, its limits [%.6g, %.6g] deg", arm.joints()[k].name.c_str(), q[k] * 180 / std::numbers::pi,
+                      r.lo * 180 / std::numbers::pi, r.hi * 180 / std::numbers::pi);
+        which = b;
+        break;
+      }
+    throw SpecError(c.arm_where, what + ".arm is outside the arm's joint limits" + which);
   }
-  return t;
+  return q;
 }
 
 std::string param(const grammar::StageSpec* s, const std::string& k) {
@@ -121,61 +87,57 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   p.max_seconds = num("max_time", p.max_seconds);
   p.strategy = param(plan, "strategy") == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
 
-  // Postures: relative to the task file, else the shipped set.
-  std::string postures = param(plan, "postures");
-  if (postures.empty()) {
-    postures = default_postures_file();
-  } else if (!std::filesystem::path(postures).is_absolute()) {
-    postures = (std::filesystem::path(task.source_file).parent_path() / postures).lexically_normal().string();
-  }
-  s->postures_file = postures;
-  s->pmds = principal_motion_directions(read_postures_csv(postures, s->hand));
+  static const grammar::PlanBlockSpec kNoBlock;
+  const grammar::PlanBlockSpec& block = plan && plan->plan ? *plan->plan : kNoBlock;
+
+  // Postures: the block's (resolved by the grammar), else the shipped set.
+  s->postures_file = block.postures_file.empty() ? default_postures_file() : block.postures_file;
+  s->pmds = principal_motion_directions(read_postures_csv(s->postures_file, s->hand));  // its errors name the CSV's line
 
   // Start.
-  const YAML::Node start = parse(param(plan, "start").empty() ? "{}" : param(plan, "start"), where, "start");
-  if (start["arm"]) s->problem.start.arm_rad = arm_angles(start["arm"], s->arm, where, "start");
-  s->problem.start.hand_rad = hand_angles(start["hand"], s->hand, where, "start");
-
+  const grammar::SourceLocation start_where = plan ? plan->where_of("start") : where;
+  if (block.start) {
+    if (!block.start->arm_rad.empty()) s->problem.start.arm_rad = arm_angles(*block.start, s->arm, "plan.start");
+    s->problem.start.hand_rad = hand_angles(block.start->hand_rad, s->hand);
+  } else {
+    s->problem.start.hand_rad = hand_angles({}, s->hand);
+  }
   if (const auto pairs = s->model->colliding_pairs(s->problem.start); !pairs.empty())
-    throw SpecError(where, "plan.start is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
+    throw SpecError(start_where, "plan.start is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
 
   // Goal.
-  const std::string goal_text = param(plan, "goal");
-  const YAML::Node goal = parse(goal_text.empty() ? "{}" : goal_text, where, "goal");
-  for (const auto& e : goal) {
-    static const std::set<std::string> keys = {"arm", "hand", "palm", "retreat", "interest_point"};
-    if (!keys.count(e.first.as<std::string>()))
-      throw SpecError(where, "plan.goal: unknown key '" + e.first.as<std::string>() + "' (arm, hand, palm, retreat, interest_point)");
-  }
-  if (goal["interest_point"]) s->problem.interest_point_world = vec3(goal["interest_point"], where, "goal.interest_point");
-  const double retreat = goal["retreat"] ? number(goal["retreat"], where, "goal.retreat") : (goal_text.empty() ? 50.0 : 0.0);
+  const grammar::PlanGoalSpec* goal = block.goal ? &*block.goal : nullptr;
+  const grammar::SourceLocation goal_where = goal ? (goal->palm_in_object ? goal->palm_where : goal->where) : where;
+  if (goal && goal->interest_point_world_mm) s->problem.interest_point_world = *goal->interest_point_world_mm;
   std::optional<Eigen::Isometry3d> palm_in_object;
-  if (goal["arm"]) {
-    if (goal["palm"]) throw SpecError(where, "plan.goal gives both `arm` and `palm`");
-    s->problem.goal.arm_rad = arm_angles(goal["arm"], s->arm, where, "goal");
-    s->problem.goal.hand_rad = hand_angles(goal["hand"], s->hand, where, "goal");
+  double retreat = 0.0;
+  if (goal && !goal->configuration.arm_rad.empty()) {
+    s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");
+    s->problem.goal.hand_rad = hand_angles(goal->configuration.hand_rad, s->hand);
     s->goal_source = "joints";
-  } else if (goal["palm"]) {
-    palm_in_object = pose(goal["palm"], where, "goal.palm");
-    s->problem.goal.hand_rad = hand_angles(goal["hand"], s->hand, where, "goal");
+  } else if (goal && goal->palm_in_object) {
+    palm_in_object = to_isometry(*goal->palm_in_object);
+    s->problem.goal.hand_rad = hand_angles(goal->configuration.hand_rad, s->hand);
     s->goal_source = "palm pose";
   } else if (grasp) {
     palm_in_object = grasp->object_in_palm.inverse();
-    s->problem.goal.hand_rad = hand_angles(YAML::Node(), s->hand, where, "goal");
+    s->problem.goal.hand_rad = hand_angles({}, s->hand);
     for (auto& [k, v] : s->problem.goal.hand_rad) {
       const auto it = grasp->hand_rad.find(k);
       if (it != grasp->hand_rad.end()) v = it->second;
     }
     s->goal_source = "grasp.json";
+    retreat = 50.0;  // so that the fingers clear the object
   } else {
     throw SpecError(where, "the plan stage needs a `goal:` (hand angles and a palm pose or arm angles) or a grasp.json");
   }
+  if (goal && goal->retreat_mm) retreat = *goal->retreat_mm;
   if (palm_in_object) {
     Eigen::Isometry3d palm_world = to_isometry(s->scene.object_pose) * *palm_in_object;
     palm_world.translation() -= retreat * palm_world.linear().col(0);
     const ArmIk ik(s->arm);
     const auto sols = ik.solve_palm(s->problem.world_base.inverse() * palm_world, IkOptions{true, true});
-    if (sols.empty()) throw SpecError(where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)");
+    if (sols.empty()) throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)");
     const Eigen::VectorXd xi = s->space->to_unit(s->problem.start);
     double best = std::numeric_limits<double>::infinity();
     for (const auto& sol : sols) {
@@ -195,7 +157,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
         x.arm_rad = sols.front().q_rad;
         return s->model->colliding_pairs(x);
       }();
-      throw SpecError(where, "plan.goal: every IK solution of the palm pose is in collision" +
+      throw SpecError(goal_where, "plan.goal: every IK solution of the palm pose is in collision" +
                                  (pairs.empty() ? std::string() : " (e.g. " + pairs.front().first + " / " + pairs.front().second + ")"));
     }
   }

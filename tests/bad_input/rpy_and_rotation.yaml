@@ -1,6 +1,7 @@
 kind: scene
 name: table
 units: {length: mm, angle: deg}
+object_pose: {position: [700, 0, 500]}
 arm_base:
   position: [0, 0, 0]
   rpy: [0, 0, 90]

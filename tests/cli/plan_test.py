@@ -107,6 +107,15 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "plan", str(bad), "-o", str(tmp / "g")], capture_output=True, text=True)
     check(r.returncode == 2 and "bad.yaml:" in r.stderr and "error:" in r.stderr, f"bad start: exit 2 with a location ({r.stderr})")
     check(not (tmp / "g").exists(), "bad start: no output directory")
+    # validate checks the plan block's angles against the hand, at the value (the arm's limits
+    # are its URDF's, checked by the plan stage as above).
+    typo = tmp / "typo.yaml"
+    typo.write_text(text.replace("start: {arm: [1000, ", "start: {arm: [").replace("hand: {thumb.base: 60, index.mcp.flexion:", "hand: {thumb.base: 60, index.mcp.flexon:"))
+    line = next(i for i, l in enumerate(typo.read_text().splitlines(), 1) if "index.mcp.flexon" in l)
+    col = typo.read_text().splitlines()[line - 1].index("index.mcp.flexon") + 1
+    r = subprocess.run([exe, "validate", str(typo)], capture_output=True, text=True)
+    check(r.returncode == 2 and f"typo.yaml:{line}:{col}: error: hand 'sah' has no angle 'index.mcp.flexon' (did you mean 'index.mcp.flexion'?)" in r.stderr,
+          f"validate: a misspelt start angle at its key ({r.stderr.strip()})")
 
     # The goal from a grasp artefact (--grasp): the task without a goal, the grasp's object pose
     # in the palm frame the inverse of can_on_table's palm pose in the object frame.

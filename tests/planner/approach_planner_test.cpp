@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <set>
@@ -25,6 +27,43 @@ using taskgrasp::grammar::TaskSpec;
 
 std::unique_ptr<ApproachSetup> setup(const std::string& task) {
   return make_approach(load<TaskSpec>("specs/tasks/approach/" + task + ".yaml"));
+}
+
+/// The approach task's file with plan-block keys replaced (an empty value removes the key),
+/// loaded as the file itself would be: what a user who edits it gets.
+TaskSpec edited(const std::string& task, const std::map<std::string, std::string>& keys) {
+  const std::string path = source_path("specs/tasks/approach/" + task + ".yaml");
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    bool drop = false;
+    for (const auto& [k, v] : keys) drop |= lines[i].rfind("    " + k + ":", 0) == 0;
+    if (drop) {
+      while (i + 1 < lines.size() && lines[i + 1].rfind("      ", 0) == 0) ++i;  // the key's nested lines
+      continue;
+    }
+    if (lines[i].rfind("arm:", 0) == 0)  // the plan block ends here
+      for (const auto& [k, v] : keys)
+        if (!v.empty()) out.push_back("    " + k + ": " + v);
+    out.push_back(lines[i]);
+  }
+  std::string text;
+  for (const auto& l : out) text += l + "\n";
+  taskgrasp::grammar::LoadOptions options;
+  options.urdf_importer = taskgrasp::compiler::import_urdf_hand;
+  return std::get<TaskSpec>(taskgrasp::grammar::load_spec_text(text, path, options).spec);
+}
+
+/// The error an edited task gives, loading or setting up its approach; "no error" if none.
+std::string error_of(const std::string& task, const std::map<std::string, std::string>& keys) {
+  try {
+    make_approach(edited(task, keys));
+  } catch (const SpecError& e) {
+    return e.report();
+  }
+  return "no error";
 }
 
 /// The test's own re-check, independent of the planner's: 8x finer than the planner's steps.
@@ -176,9 +215,7 @@ TEST(ApproachTask, GoalFromPalmPoseIsReachableAndFree) {
 
 TEST(ApproachTask, GoalFromAGraspArtefact) {
   // The pre-grasp task: retreated 50 mm, its open hand clears the can (a wrap's would not).
-  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table_pregrasp.yaml");
-  for (auto& st : task.stages)
-    if (st.name == "plan") st.parameters.erase("goal");
+  const TaskSpec task = edited("can_on_table_pregrasp", {{"goal", ""}});
   EXPECT_THROW(make_approach(task), SpecError);  // neither goal nor grasp
   // The palm pose of the task's goal, as a grasp artefact's object-in-palm pose.
   const auto reference = setup("can_on_table_pregrasp");
@@ -186,16 +223,12 @@ TEST(ApproachTask, GoalFromAGraspArtefact) {
   g.hand_rad = reference->problem.goal.hand_rad;
   const Eigen::Isometry3d palm_world = to_isometry(reference->scene.arm_base) * reference->arm.palm_pose(reference->problem.goal.arm_rad);
   g.object_in_palm = palm_world.inverse() * to_isometry(reference->scene.object_pose);
-  for (auto& st : task.stages)
-    if (st.name == "plan") st.parameters["goal"] = "{retreat: 0}";
   {
-    const auto exact = make_approach(task, g);  // the grasp with `retreat: 0`: the same goal
+    const auto exact = make_approach(edited("can_on_table_pregrasp", {{"goal", "{retreat: 0}"}}), g);  // the grasp itself
     EXPECT_EQ(exact->goal_source, "grasp.json");
     const Eigen::Isometry3d at = to_isometry(exact->scene.arm_base) * exact->arm.palm_pose(exact->problem.goal.arm_rad);
     EXPECT_LT((at.translation() - palm_world.translation()).norm(), 1e-6);
   }
-  for (auto& st : task.stages)
-    if (st.name == "plan") st.parameters.erase("goal");
   const auto s = make_approach(task, g);
   EXPECT_EQ(s->goal_source, "grasp.json");
   // Retreated 50 mm along the palm's -x.
@@ -204,29 +237,54 @@ TEST(ApproachTask, GoalFromAGraspArtefact) {
   EXPECT_LT((got.linear() - palm_world.linear()).norm(), 1e-9);
 }
 
-TEST(ApproachTask, BadBlocksAreSpecErrors) {
-  TaskSpec task = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
-  const auto with = [&](const std::string& key, const std::string& value) {
-    TaskSpec t = task;
-    for (auto& st : t.stages)
-      if (st.name == "plan") st.parameters[key] = value;
-    try {
-      make_approach(t);
-    } catch (const SpecError& e) {
-      return e.report();
-    }
-    return std::string("no error");
+TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
+  const std::string file = source_path("specs/tasks/approach/can_on_table.yaml");
+  const std::string arm6 = "[0, 0, 0, 0, 0, 0]";
+  // Edited keys move to the end of the block, in the order goal, postures, start: `start` at line
+  // 35 after the goal's three lines, `goal` at 33 after `start`, 32 when both are edited.
+  const auto at = [&](int line, int col, const std::string& message) {
+    return file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + message;
   };
-  EXPECT_NE(with("start", "{arm: [0, 0, 0]}").find("must list 6 joint angles"), std::string::npos);
-  EXPECT_NE(with("start", "{arm: [0, 0, 0, 0, 0, 0], hand: {pinky: 3}}").find("has no angle 'pinky'"), std::string::npos);
-  EXPECT_NE(with("start", "{arm: [0, 0, 0, 0, 0, 0], hand: {thumb.base: 120}}").find("outside its limits"), std::string::npos);
-  EXPECT_NE(with("goal", "{hand: {}, palm: {position: [5000, 0, 0]}}").find("out of the arm's reach"), std::string::npos);
-  EXPECT_NE(with("goal", "{hand: {}, palm: {position: [0, 0, 0]}}").find("in collision"), std::string::npos);
-  EXPECT_NE(with("goal", "{hand: {}, bogus: 1}").find("unknown key 'bogus'"), std::string::npos);
-  EXPECT_NE(with("postures", "missing.csv").find("cannot read posture file"), std::string::npos);
-  TaskSpec no_arm = task;
+  // Found by the grammar (so `taskgrasp validate` reports them too), each at its value.
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{arm: [0, 0, 0]}"}}),
+            at(35, 18, "plan.start.arm must list the arm's 6 joint angles, not 3"));
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{arm: " + arm6 + ", hand: {index.mcp.flexon: 3}}"}}),
+            at(35, 45, "hand 'sah' has no angle 'index.mcp.flexon' (did you mean 'index.mcp.flexion'?)"));
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{hand: {thumb.base: 120}}"}}),
+            at(35, 32, "plan.start.hand.thumb.base is 120 deg, outside its limits [0 deg, 90 deg]"));
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{hand: {index.pip: \"0.5 rad\"}}"}, {"goal", "{hand: {}, plam: {}}"}}),
+            at(32, 22, "unknown key 'plam' in plan.goal (did you mean 'palm'?)"));
+  EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {}, palm: {rpy: [1, 2]}}"}}), at(33, 34, "rpy must be [roll, pitch, yaw]"));
+  EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {index.pip: 20}}"}}),
+            at(33, 18, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)"));
+  EXPECT_EQ(error_of("can_on_table", {{"goal", "{arm: " + arm6 + ", palm: {}}"}}),
+            at(33, 43, "plan.goal gives both `arm` and `palm`; give one"));
+  EXPECT_EQ(error_of("can_on_table", {{"postures", "missing.csv"}}),
+            at(36, 15, "no posture file 'missing.csv' beside this file (a relative path is relative to it)"));
+  // Found by the plan stage (the arm's URDF limits, its reach, collisions), at the value too.
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{arm: [0, 0, 0, 0, 200, 0]}"}}),
+            at(35, 18, "plan.start.arm is outside the arm's joint limits: joint_5 is 200 deg, its limits [-115, 140] deg"));
+  EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {}, palm: {position: [5000, 0, 0]}}"}}),
+            at(33, 28, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)"));
+  EXPECT_NE(error_of("can_on_table", {{"goal", "{hand: {}, palm: {position: [0, 0, 0]}}"}})
+                .find(":33:28: error: plan.goal: every IK solution of the palm pose is in collision"),
+            std::string::npos);
+  TaskSpec no_arm = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
   no_arm.arm.reset();
   EXPECT_THROW(make_approach(no_arm), SpecError);
+}
+
+TEST(ApproachTask, PlanBlockValuesTakeTheFilesUnitsAndUnitStrings) {
+  // 0.5 rad written as a unit string is the same angle as 28.6479... deg in the file's units.
+  const TaskSpec a = edited("can_on_table", {{"start", "{hand: {index.pip: \"0.5 rad\"}}"}});
+  const TaskSpec b = edited("can_on_table", {{"start", "{hand: {index.pip: 28.64788975654116}}"}});
+  const auto& sa = a.stage("plan")->plan->start->hand_rad;
+  ASSERT_TRUE(sa.count("index.pip"));
+  EXPECT_DOUBLE_EQ(sa.at("index.pip"), 0.5);
+  EXPECT_NEAR(b.stage("plan")->plan->start->hand_rad.at("index.pip"), 0.5, 1e-15);
+  // A follower (index.dip follows index.pip) is recomputed: naming it warns and is ignored.
+  const TaskSpec c = edited("can_on_table", {{"start", "{hand: {index.dip: 10}}"}});
+  EXPECT_FALSE(c.stage("plan")->plan->start->hand_rad.count("index.dip"));
 }
 
 void expect_same_path(const PlanResult& a, const PlanResult& b) {

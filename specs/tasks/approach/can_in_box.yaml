@@ -18,6 +18,7 @@
 kind: task
 name: approach.can_in_box
 description: "Reach a grasp of the can in an open box (thesis Fig. 7.6, problem 2)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

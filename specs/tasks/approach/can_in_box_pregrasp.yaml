@@ -15,6 +15,7 @@
 kind: task
 name: approach.can_in_box_pregrasp
 description: "Reach a pre-grasp of the can in an open box (thesis Fig. 7.6, problem 2)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -18,6 +18,7 @@
 kind: task
 name: approach.can_on_table
 description: "Reach a grasp of the can on a table (thesis Table 7.2), LINEAR strategy"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -17,6 +17,7 @@
 kind: task
 name: approach.cans_on_desk
 description: "Reach a grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -16,6 +16,7 @@
 kind: task
 name: approach.cans_on_desk_pregrasp
 description: "Reach a pre-grasp of the can among four others on a desk (thesis Fig. 7.6, problem 1)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -18,6 +18,7 @@
 kind: task
 name: approach.cans_on_shelf
 description: "Reach a grasp of the can on a shelf behind a T-shaped post (thesis Fig. 7.6, problem 3)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -15,6 +15,7 @@
 kind: task
 name: approach.sphere_pregrasp
 description: "Move among posts to a preshape for the can with the wrist orientation constraint (thesis Table 7.4), SPHERE strategy"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/can.yaml
 contacts:

@@ -18,6 +18,7 @@
 kind: task
 name: approach.t_shape
 description: "Reach a grasp of the T-shaped object in a cluttered scene (thesis Fig. 7.6, problem 4)"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/t_shape.yaml
 contacts:

@@ -8,6 +8,7 @@
 kind: task
 name: approach.t_shape_cell_3
 description: "Reach a pre-grasp of the T-shaped object at the mouth of a narrow cell (variant of thesis Fig. 7.6, problem 4), pre-grasp 3 of 3"
+units: {length: mm, angle: deg}   # the plan block: joint angles in degrees, the palm in millimetres
 hand: hands/sah.yaml
 object: objects/t_shape.yaml
 contacts:

@@ -164,11 +164,50 @@ struct QualitySpec {
   std::vector<QualityCriterionSpec> criteria;
 };
 
+/// A hand-arm configuration written in a plan block (thesis ch.7): the arm's six joint angles
+/// and hand angles by name, in radians, in the file's units. Hand angles are the hand's
+/// independent ones, each within its limits (followers of a coupling are recomputed, so
+/// naming one is a warning); those not named are 0 clamped to their limits.
+struct PlanConfigurationSpec {
+  std::vector<double> arm_rad;  ///< empty: not given; else 6, checked against the arm's limits by the plan stage
+  SourceLocation arm_where;
+  std::map<std::string, double> hand_rad;
+  SourceLocation where;
+};
+
+/// The goal of a plan block: arm angles, or the palm's pose in the object frame (reached by the
+/// arm's IK), with hand angles; optionally a retreat along the palm's -x and, for the SPHERE
+/// strategy, the interest point P (world frame).
+struct PlanGoalSpec {
+  PlanConfigurationSpec configuration;
+  std::optional<Pose> palm_in_object;  ///< mm
+  SourceLocation palm_where;
+  std::optional<double> retreat_mm;
+  std::optional<Eigen::Vector3d> interest_point_world_mm;
+  SourceLocation where;
+};
+
+/// The plan stage's structured parameters, read and checked with the rest of the spec.
+struct PlanBlockSpec {
+  std::optional<PlanConfigurationSpec> start;
+  std::optional<PlanGoalSpec> goal;  ///< absent: the goal comes from a grasp artefact
+  std::string postures_file;         ///< absolute, resolved from the file it is written in; empty: the bundled set
+  SourceLocation postures_where;
+};
+
 /// A stage's parameters: scalars as written (after unit conversion) plus nested text.
 struct StageSpec {
   std::string name;  ///< "solve", "optimize", "comply", "plan"
   std::map<std::string, std::string> parameters;  ///< canonical text of each value
+  std::map<std::string, SourceLocation> parameter_where;  ///< where each value is written
+  std::optional<PlanBlockSpec> plan;  ///< the plan stage only
   SourceLocation where;
+
+  /// Where parameter `key` is written, else the block.
+  const SourceLocation& where_of(const std::string& key) const {
+    const auto it = parameter_where.find(key);
+    return it == parameter_where.end() ? where : it->second;
+  }
 };
 
 struct TaskSpec {

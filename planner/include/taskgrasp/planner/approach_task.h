@@ -1,8 +1,8 @@
 // An approach task: the plan stage's problem built from a task spec (arm, scene, hand, object
 // and the `stages.plan` block), thesis ch.7.
 //
-// The plan block's `start` and `goal` are maps (angles in degrees, lengths in millimetres,
-// whatever the task's `units:`; the grammar keeps stage values as text, so they are read here):
+// The plan block's `start` and `goal` are read and checked by the grammar (grammar::PlanBlockSpec,
+// in the task's units; docs/spec-language.md); here they become the planner's problem:
 //   start: {arm: [q1, ..., q6], hand: {thumb.base: 10, index.mcp.flexion: 5, ...}}
 //   goal:  {hand: {...}, palm: {position: [x, y, z], rpy: [r, p, y]}}   # palm frame in the object frame
 //      or  {arm: [q1, ..., q6], hand: {...}}                             # joint angles directly
@@ -52,9 +52,9 @@ struct ApproachSetup {
 /// Where the shipped posture set is (specs/postures/sah_free_motion.csv of the source tree).
 std::string default_postures_file();
 
-/// Builds the approach problem. Throws grammar::SpecError (at the plan block) for a task
-/// without arm or scene, a malformed start or goal, an unreachable or colliding goal, and a
-/// bad posture file; `grasp` is used when the block has no goal.
+/// Builds the approach problem. Throws grammar::SpecError, at the value concerned, for a task
+/// without arm or scene, arm angles outside the URDF's limits, an unreachable or colliding
+/// goal, a colliding start and a bad posture file; `grasp` is used when the block has no goal.
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp = {});
 
 }  // namespace taskgrasp::planner
