@@ -1,6 +1,9 @@
 #include "taskgrasp/compiler/ir_diff.h"
 
 #include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/grammar/expression.h"
+
+#include <algorithm>
 
 #include <map>
 #include <sstream>
@@ -23,7 +26,16 @@ std::map<std::string, std::string> equation_lines(const System& s) {
   return out;
 }
 
-std::string range_text(const Interval& r) { return "[" + std::to_string(r.lo) + ", " + std::to_string(r.hi) + "]"; }
+// Shortest round-trip form: a range that moved by 1e-9 must not print as unchanged.
+std::string range_text(const Interval& r) { return "[" + grammar::format_number(r.lo) + ", " + grammar::format_number(r.hi) + "]"; }
+
+std::vector<std::string> split_lines(const std::string& text, bool (*ignore)(const std::string&)) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!ignore || !ignore(l)) out.push_back(l);
+  return out;
+}
 
 }  // namespace
 
@@ -73,6 +85,30 @@ SystemDiff diff_systems(const System& before, const System& after) {
       d.lines.push_back("+ " + eb.at(e.tag));
       ++d.added;
     }
+  return d;
+}
+
+SystemDiff diff_lines(const std::string& label, const std::string& before, const std::string& after,
+                      bool (*ignore)(const std::string& line)) {
+  const std::vector<std::string> a = split_lines(before, ignore), b = split_lines(after, ignore);
+  // lcs[i][j]: longest common subsequence of a[i..] and b[j..].
+  std::vector<std::vector<int>> lcs(a.size() + 1, std::vector<int>(b.size() + 1, 0));
+  for (std::size_t i = a.size(); i-- > 0;)
+    for (std::size_t j = b.size(); j-- > 0;)
+      lcs[i][j] = a[i] == b[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  SystemDiff d;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (i < a.size() && j < b.size() && a[i] == b[j]) {
+      ++i, ++j;
+    } else if (j == b.size() || (i < a.size() && lcs[i + 1][j] >= lcs[i][j + 1])) {
+      d.lines.push_back("- " + label + ": " + a[i++]);
+      ++d.removed;
+    } else {
+      d.lines.push_back("+ " + label + ": " + b[j++]);
+      ++d.added;
+    }
+  }
   return d;
 }
 

@@ -28,6 +28,27 @@ void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose&
     o << indent << "  - [" << format_number(p.rotation(i, 0)) << ", " << format_number(p.rotation(i, 1)) << ", "
       << format_number(p.rotation(i, 2)) << "]\n";
 }
+std::string vec(const Eigen::Vector3d& v, int n = 3) {
+  std::string out = "[";
+  for (int i = 0; i < n; ++i) out += (i ? ", " : "") + grammar::format_number(v[i]);
+  return out + "]";
+}
+
+std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem::path& artefact_dir) {
+  using Shape = grammar::GeometrySpec::Shape;
+  std::string shape;
+  switch (g.shape) {
+    case Shape::kBox: shape = "box_mm: " + vec(g.size_mm); break;
+    case Shape::kCylinder: shape = "cylinder_mm: {radius: " + grammar::format_number(g.size_mm.x()) + ", length: " + grammar::format_number(g.size_mm.y()) + "}"; break;
+    case Shape::kCapsule: shape = "capsule_mm: {radius: " + grammar::format_number(g.size_mm.x()) + ", length: " + grammar::format_number(g.size_mm.y()) + "}"; break;
+    case Shape::kSphere: shape = "sphere_mm: {radius: " + grammar::format_number(g.size_mm.x()) + "}"; break;
+    case Shape::kMesh: shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", scale: " + grammar::format_number(g.mesh_scale); break;
+    case Shape::kPatches: shape = "patches: true"; break;
+  }
+  std::string rot;
+  for (int i = 0; i < 3; ++i) rot += std::string(i ? ", " : "") + vec(g.pose.rotation.row(i).transpose());
+  return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: [" + rot + "]}";
+}
 }  // namespace
 
 std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash,
@@ -47,8 +68,13 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
     o << "arm: null\n";
   }
   if (task.scene) {
-    o << "scene:\n  name: " << quote(task.scene->name) << "\n  obstacles: " << task.scene->obstacles.size() << "\n  object_pose:\n";
+    o << "scene:\n  name: " << quote(task.scene->name) << "\n  object_pose:\n";
     pose(o, "    ", task.scene->object_pose);
+    o << "  arm_base:\n";
+    pose(o, "    ", task.scene->arm_base);
+    // One line per obstacle, world frame, so that moving one is a one-line diff.
+    o << "  obstacles:" << (task.scene->obstacles.empty() ? " []" : "") << "\n";
+    for (const auto& g : task.scene->obstacles) o << "    - " << obstacle_line(g, artefact_dir) << "\n";
   } else {
     o << "scene: null\n";
   }

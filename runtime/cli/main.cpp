@@ -3,6 +3,7 @@
 // 4 limit reached without an answer) and prints errors once, here.
 #include "taskgrasp/compiler/ir_diff.h"
 #include "taskgrasp/compiler/ir_text.h"
+#include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/run_directory.h"
 #include "taskgrasp/runtime/stage.h"
@@ -42,12 +43,30 @@ int exit_for(runtime::StageStatus s) {
   return kInternal;
 }
 
-compiler::System system_of(const std::string& path, const grammar::LoadOptions& opts, bool canonical) {
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".eqs") return compiler::parse_system(read_file(path), path);
+bool is_eqs(const std::string& path) { return path.size() > 4 && path.substr(path.size() - 4) == ".eqs"; }
+
+// One side of `taskgrasp diff`: an equation system, and for a task its planner configuration.
+struct DiffSide {
+  compiler::System system;
+  std::string planner_yaml;  ///< empty for an .eqs file
+};
+
+DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bool canonical) {
+  if (is_eqs(path)) return {compiler::parse_system(read_file(path), path), ""};
+  const auto loaded = grammar::load_spec_file(path, opts);
+  if (!std::holds_alternative<grammar::TaskSpec>(loaded.spec))
+    throw runtime::UsageError("diff compares two tasks or two .eqs files; " + path + " is a " + grammar::kind_of(loaded.spec) +
+                              " (diff two tasks that use it)");
   runtime::CompiledTask t = runtime::compile_task_file(path, opts);
   print_warnings(t.loaded);
-  return canonical ? t.canonical : t.original;
+  // Paths in it relative to the working directory, the same for both sides.
+  std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, fs::current_path());
+  return {canonical ? t.canonical : t.original, std::move(yaml)};
 }
+
+// The planner configuration's provenance line (the spec's hash) and its task name (the
+// system diff's header has it) are not part of what a diff reports.
+bool provenance_line(const std::string& line) { return line.rfind("spec: ", 0) == 0 || line.rfind("task: ", 0) == 0; }
 
 }  // namespace
 
@@ -119,9 +138,9 @@ int main(int argc, char** argv) {
 
   std::string diff_a, diff_b;
   bool canonical = false;
-  auto* diff = app.add_subcommand("diff", "semantic diff of two specs or two .eqs files; exit 0 when equal, 1 when different");
-  diff->add_option("A", diff_a, "spec or .eqs file")->required();
-  diff->add_option("B", diff_b, "spec or .eqs file")->required();
+  auto* diff = app.add_subcommand("diff", "semantic diff of two tasks (equations, then planner configuration) or two .eqs files; exit 0 when equal, 1 when different");
+  diff->add_option("A", diff_a, "task spec or .eqs file")->required();
+  diff->add_option("B", diff_b, "task spec or .eqs file")->required();
   diff->add_flag("--canonical", canonical, "compare the canonical forms (specs only)");
 
   try {
@@ -184,9 +203,14 @@ int main(int argc, char** argv) {
       return exit_for(r.status);
     }
     if (*diff) {
-      const compiler::System a = system_of(diff_a, opts, canonical);
-      const compiler::System b = system_of(diff_b, opts, canonical);
-      const compiler::SystemDiff d = compiler::diff_systems(a, b);
+      if (is_eqs(diff_a) != is_eqs(diff_b)) throw runtime::UsageError("diff compares two tasks or two .eqs files, not one of each");
+      const DiffSide a = diff_side(diff_a, opts, canonical);
+      const DiffSide b = diff_side(diff_b, opts, canonical);
+      compiler::SystemDiff d = compiler::diff_systems(a.system, b.system);
+      const compiler::SystemDiff p = compiler::diff_lines("planner.yaml", a.planner_yaml, b.planner_yaml, provenance_line);
+      d.lines.insert(d.lines.end(), p.lines.begin(), p.lines.end());
+      d.added += p.added;
+      d.removed += p.removed;
       for (const auto& l : d.lines) std::cout << l << "\n";
       if (!d.equal())
         std::cout << d.added << " added, " << d.removed << " removed, " << d.changed << " changed\n";

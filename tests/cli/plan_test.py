@@ -8,6 +8,7 @@ Usage: plan_test.py TASKGRASP_BINARY SOURCE_DIR
 import json
 import math
 import pathlib
+import shutil
 import subprocess
 import tempfile
 
@@ -146,6 +147,28 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and not (tmp / "i").exists(), f"--grasp of an infeasible grasp: exit 2 ({r.returncode})")
+
+    # diff sees the plan block and the scene, not only the equations: a seed, a moved obstacle.
+    co = tmp / "co_diff"
+    shutil.copytree(root / "specs", co / "specs")
+    task = co / "specs/tasks/approach/can_in_box.yaml"
+    seeded = task.with_name("seeded.yaml")
+    seeded.write_text(task.read_text().replace("    seed: 1\n", "    seed: 7\n"))
+    r = subprocess.run([exe, "diff", str(task), str(seeded)], capture_output=True, text=True)
+    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml:   seed: 1", "+ planner.yaml:   seed: 7"],
+          f"diff reports the plan block's seed ({r.returncode}: {r.stdout})")
+    scene = co / "specs/scenes/can_in_box.yaml"
+    before = task.read_text()
+    r0 = subprocess.run([exe, "diff", str(task), str(task)], capture_output=True, text=True)
+    check(r0.returncode == 0 and r0.stdout == "", f"a task against itself: equal ({r0.stdout})")
+    moved = co / "specs/tasks/approach/moved.yaml"
+    scene.with_name("moved_box.yaml").write_text(scene.read_text().replace("position: [805, 0, 556]", "position: [815, 0, 556]"))
+    moved.write_text(before.replace("scene: scenes/can_in_box.yaml", "scene: scenes/moved_box.yaml"))
+    r = subprocess.run([exe, "diff", str(task), str(moved)], capture_output=True, text=True)
+    check(r.returncode == 1 and "+ planner.yaml:     - {box_mm: [10, 220, 110], position_mm: [815, 0, 556]" in r.stdout,
+          f"diff reports a moved obstacle ({r.returncode}: {r.stdout})")
+    r = subprocess.run([exe, "diff", str(scene), str(scene.with_name("moved_box.yaml"))], capture_output=True, text=True)
+    check(r.returncode == 2 and "diff compares two tasks or two .eqs files" in r.stderr, f"diff of two scenes: exit 2 and why ({r.stderr})")
 
     # Two checkouts in different places plan the same run directory (path.json names its
     # posture set, planner.yaml the arm's URDF, both relative to the run).

@@ -76,5 +76,28 @@ TEST(Diff, EqualSystemsHaveAnEmptyDiff) {
   EXPECT_EQ(d.added + d.removed, 0);
 }
 
+TEST(Diff, ARangeThatMovesByLittleStillPrintsAChange) {
+  const Pair p = tasks_differing_by_one_contact("ring.tip");
+  const auto a = compiler::build_system(p.with, {}).system;
+  auto b = a;
+  b.variables[0].range.hi += 1e-9;
+  const auto d = compiler::diff_systems(a, b);
+  ASSERT_EQ(d.lines.size(), 1u);
+  // "~ var NAME: [lo, hi] -> [lo, hi']": the two ranges print differently.
+  const std::string& l = d.lines[0];
+  const auto arrow = l.find(" -> ");
+  ASSERT_NE(arrow, std::string::npos) << l;
+  EXPECT_NE(l.substr(l.rfind('[', arrow), arrow - l.rfind('[', arrow)), l.substr(arrow + 4)) << l;
+}
+
+TEST(Diff, LinesKeepWhatIsCommonAndReportTheRestInOrder) {
+  const auto d = compiler::diff_lines("planner.yaml", "a\nb\nc\nspec: 1\nd\n", "a\nc\nx\nspec: 2\nd\ny\n",
+                                      [](const std::string& l) { return l.rfind("spec: ", 0) == 0; });
+  EXPECT_EQ(d.lines, (std::vector<std::string>{"- planner.yaml: b", "+ planner.yaml: x", "+ planner.yaml: y"}));
+  EXPECT_EQ(d.removed, 1);
+  EXPECT_EQ(d.added, 2);
+  EXPECT_TRUE(compiler::diff_lines("f", "same\n", "same\n").equal());
+}
+
 }  // namespace
 }  // namespace taskgrasp

@@ -1,6 +1,7 @@
 // Semantic diff of two equation systems: which variables and equations were added, removed or
 // changed (by name and tag, not by line position), and which ranges moved. The spec hash and the
-// tool version are provenance, not semantics, and are ignored.
+// tool version are provenance, not semantics, and are ignored. A line diff for the artefacts
+// that are plain text (the planner configuration).
 #pragma once
 
 #include "taskgrasp/compiler/system.h"
@@ -17,5 +18,11 @@ struct SystemDiff {
 };
 
 SystemDiff diff_systems(const System& before, const System& after);
+
+/// Line diff of two texts (a longest common subsequence of lines): "- LABEL: line" for each
+/// line only `before` has, "+ LABEL: line" for each only `after` has, in order; lines for
+/// which `ignore` is true are left out first. Counted as removed and added.
+SystemDiff diff_lines(const std::string& label, const std::string& before, const std::string& after,
+                      bool (*ignore)(const std::string& line) = nullptr);
 
 }  // namespace taskgrasp::compiler
