@@ -1,5 +1,7 @@
 #include "taskgrasp/planner/approach_planner.h"
 
+#include "taskgrasp/grammar/expression.h"
+
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/path_check.h"
 #include "ompl_state.h"
@@ -16,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <numbers>
@@ -25,6 +28,14 @@
 
 namespace taskgrasp::planner {
 namespace {
+
+// How far along the start-goal segment the roadmap got, for a failure's reason: the part
+// joined to the start reaches d_i, the part joined to the goal reaches back to d_f.
+std::string progress(double d_i, double d_f) {
+  char b[128];
+  std::snprintf(b, sizeof b, "; the roadmap joins the start up to %.0f%% of the way and the goal from %.0f%%", 100 * d_i, 100 * d_f);
+  return b;
+}
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -756,7 +767,7 @@ class Planner {
           return res;
         }
         if (elapsed(t0) > p_.max_seconds) {
-          res.reason = "time limit reached (d_i = " + std::to_string(di) + ", d_f = " + std::to_string(df) + ")";
+          res.reason = "time limit of " + grammar::format_number(p_.max_seconds) + " s reached" + progress(di, df);
           return res;
         }
         if (d < di - 1e-12 || d > df + 1e-12) continue;  // UPDATESEQUENCE
@@ -819,8 +830,7 @@ class Planner {
         df = 1.0;
       }
     }
-    res.reason = "sample limit N = " + std::to_string(p_.samples) + " reached (components met up to d_i = " +
-                 std::to_string(di) + " and from d_f = " + std::to_string(df) + ")";
+    res.reason = "sample limit N = " + std::to_string(p_.samples) + " reached" + progress(di, df);
     return res;
   }
 

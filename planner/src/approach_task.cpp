@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <numbers>
-#include <set>
 
 #ifndef TASKGRASP_POSTURES_DIR
 #define TASKGRASP_POSTURES_DIR "specs/postures"

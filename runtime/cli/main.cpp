@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)");
   solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer")
       ->check(positive);
-  run->add_option("--max-time", limits.max_seconds, "solve stage: seconds before giving up")->check(positive);
+  run->add_option("--max-time", limits.max_seconds, "seconds before each stage (solve, plan) gives up")->check(positive);
   run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up")->check(positive);
   run->add_option("--threads", limits.threads, "solve stage: worker threads")->check(positive);
 
@@ -193,7 +193,11 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
       else if (*solve) stages.push_back(runtime::make_solve_stage(limits));
-      else stages = runtime::available_stages(task.task(), limits);
+      else {
+        runtime::PlanLimits run_plan_limits;
+        run_plan_limits.max_seconds = limits.max_seconds;
+        stages = runtime::available_stages(task.task(), limits, run_plan_limits);
+      }
       const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
