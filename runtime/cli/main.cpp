@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);  // one directory per -I: `-I specs task.yaml` leaves task.yaml to the verb
 
   std::vector<std::string> validate_specs;
-  auto* validate = app.add_subcommand("validate", "check spec files and report every problem as file:line:col");
+  auto* validate = app.add_subcommand("validate", "check spec files; reports the first problem in each as file:line:col");
   validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task)")->required();
 
   std::string spec, out_dir;
@@ -208,6 +208,8 @@ int main(int argc, char** argv) {
     }
     if (*diff) {
       if (is_eqs(diff_a) != is_eqs(diff_b)) throw runtime::UsageError("diff compares two tasks or two .eqs files, not one of each");
+      if (canonical && is_eqs(diff_a))
+        throw runtime::UsageError("--canonical chooses which system of two tasks to compare; .eqs files are compared as they are");
       const DiffSide a = diff_side(diff_a, opts, canonical);
       const DiffSide b = diff_side(diff_b, opts, canonical);
       compiler::SystemDiff d = compiler::diff_systems(a.system, b.system);

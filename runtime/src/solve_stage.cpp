@@ -91,13 +91,21 @@ class SolveStage final : public Stage {
           out.message = line;
         }
         report.config = &*res.config;
-        report.certificate = res.certificate.proven ? res.certificate.method : "residual";
+        // kind: krawczyk (every equation in the proof), krawczyk-reduced (a square subsystem
+        // proven, the dropped equations only shown tight on the box), residual (not proven).
+        const auto& cert = res.certificate;
+        report.certificate = !cert.proven ? "residual" : cert.dropped.empty() ? "krawczyk" : "krawczyk-reduced";
         report.certificate_detail =
-            res.certificate.proven
-                ? "a true solution of the square subsystem (d = " + std::to_string(res.certificate.dimension) +
+            cert.proven
+                ? "a true solution of the square subsystem (d = " + std::to_string(cert.dimension) +
                       " variables fixed at the reported values) exists, unique, within relative radius " +
-                      grammar::format_number(res.certificate.box_radius) + " of the reported point"
-                : "verified on the original equations and joint limits to 1e-8; Krawczyk not proven: " + res.certificate.reason;
+                      grammar::format_number(cert.box_radius) + " of the reported point" +
+                      (cert.dropped.empty()
+                           ? std::string()
+                           : "; " + std::to_string(cert.dropped.size()) +
+                                 " redundant equations are not in the proof, their residual enclosures over its box within " +
+                                 grammar::format_number(cert.dropped_residual) + " of their scale")
+                : "verified on the original equations and joint limits to 1e-8; Krawczyk not proven: " + cert.reason;
         break;
       }
       case solver::SearchStatus::kExhausted:

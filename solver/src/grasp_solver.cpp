@@ -155,6 +155,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
       if (original.variables[static_cast<std::size_t>(i)].range.width() > 0) split.push_back(i);
     SearchOptions so = options.search;
     so.max_seconds = std::max(0.0, options.search.max_seconds - std::chrono::duration<double>(clock::now() - t0).count());
+    so.max_boxes = options.search.max_boxes - 1;  // the root's propagation above was the first box
     SearchResult res = branch_and_prune(root, sets, local, split, so, progress);
     res.stats.contractions["hc4"] += out.stats.contractions["hc4"];
     res.stats.boxes += 1;

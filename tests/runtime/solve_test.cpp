@@ -137,6 +137,7 @@ TEST(SolveInfeasible, ALimitIsNeverReportedAsInfeasible) {
   o.search.max_boxes = 5;
   const auto r = solver::solve_grasp(p.task, p.original, p.canonical, o);
   EXPECT_EQ(r.status, solver::SearchStatus::kLimit) << r.reason;
+  EXPECT_EQ(r.stats.boxes, 5) << "max_boxes counts every box, the root's propagation included";
 }
 
 TEST(SolveDeterminism, SameSeedSameAnswerForOneAndTwoThreads) {
