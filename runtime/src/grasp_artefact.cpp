@@ -85,10 +85,14 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
     for (const auto& c : task.contacts) {
       const auto g = contact_geometry(task, cfg, poses, c);
       const auto prm = cfg.contact_params.at(c.name());
+      const double s_full = c.object_s.lo + prm[2] * (c.object_s.hi - c.object_s.lo);
+      const double t_full = c.object_t.lo + prm[3] * (c.object_t.hi - c.object_t.lo);
       contacts.push_back({{"hand_patch", c.hand_patch},
                           {"object_patch", c.object_patch},
                           {"hand_params", json::array({prm[0], prm[1]})},
                           {"object_params", json::array({prm[2], prm[3]})},
+                          {"object_region", {{"s", json::array({c.object_s.lo, c.object_s.hi})}, {"t", json::array({c.object_t.lo, c.object_t.hi})}}},
+                          {"object_patch_params", json::array({s_full, t_full})},
                           {"point", vec(0.5 * (g.point_hand + g.point_object))},
                           {"hand_normal", vec(g.normal_hand)},
                           {"object_normal", vec(g.normal_object)},
@@ -96,23 +100,27 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
                           {"misalignment", g.normal_hand.norm() > 0 && g.normal_object.norm() > 0 ? 1.0 + g.normal_hand.dot(g.normal_object) : 0.0}});
     }
     j["contacts"] = contacts;
-    json patches = json::object();
-    auto add_patch = [&](const grammar::PatchSpec& p, const std::string& link, const grammar::BezierPatch& bp) {
+    // Each patch once per side, whole (a hand and an object patch may share a name; two
+    // contacts may use one object patch over different regions, each in its own contact).
+    json hand_patches = json::object(), object_patches = json::object();
+    auto patch_json = [&](const grammar::BezierPatch& bp) {
       json grid = json::array();
       for (int a = 0; a <= bp.degree_u(); ++a) {
         json row = json::array();
         for (int b = 0; b <= bp.degree_v(); ++b) row.push_back(vec(bp.control_point(a, b)));
         grid.push_back(row);
       }
-      patches[p.name] = {{"link", link}, {"degree", json::array({bp.degree_u(), bp.degree_v()})}, {"control_points", grid}};
+      return json{{"degree", json::array({bp.degree_u(), bp.degree_v()})}, {"control_points", grid}};
     };
     for (const auto& c : task.contacts) {
       const auto& hp = patch_named(task.hand.patches, c.hand_patch);
-      add_patch(hp, hp.link, hp.patch);
-      const auto& op = patch_named(task.object.patches, c.object_patch);
-      add_patch(op, "object", op.patch.restricted(c.object_s.lo, c.object_s.hi, c.object_t.lo, c.object_t.hi));
+      json h = patch_json(hp.patch);
+      h["link"] = hp.link;
+      hand_patches[hp.name] = h;
+      object_patches[c.object_patch] = patch_json(patch_named(task.object.patches, c.object_patch).patch);
     }
-    j["patches"] = patches;
+    j["hand_patches"] = hand_patches;
+    j["object_patches"] = object_patches;
     const GraspCheck chk = check_grasp(task, cfg);
     j["residuals"] = {{"max_equation", chk.max_residual},
                       {"max_relative_equation", chk.max_relative_residual},

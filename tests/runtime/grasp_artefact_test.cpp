@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <map>
+
 namespace taskgrasp {
 namespace {
 
@@ -34,15 +37,74 @@ TEST(GraspArtefact, HasTheDocumentedKeysAndIsDeterministic) {
   const std::string text = runtime::grasp_json(task, r);
   EXPECT_EQ(text, runtime::grasp_json(task, r));
   const auto j = nlohmann::json::parse(text);
-  for (const char* k : {"status", "joints", "links", "object_pose", "contacts", "patches", "residuals", "certificate", "stats"})
+  for (const char* k : {"status", "joints", "links", "object_pose", "contacts", "hand_patches", "object_patches", "residuals",
+                        "certificate", "stats"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["joints"].size(), 17u);  // 4 fingers x 4 angles + thumb base
   EXPECT_EQ(j["contacts"].size(), 2u);
   EXPECT_EQ(j["contacts"][0]["hand_patch"], "index.tip");
   EXPECT_LT(j["contacts"][0]["gap"].get<double>(), 1e-9);
-  EXPECT_EQ(j["patches"]["index.tip"]["degree"], nlohmann::json::array({2, 2}));
-  EXPECT_EQ(j["patches"]["index.tip"]["control_points"].size(), 3u);
+  EXPECT_EQ(j["hand_patches"]["index.tip"]["degree"], nlohmann::json::array({2, 2}));
+  EXPECT_EQ(j["hand_patches"]["index.tip"]["control_points"].size(), 3u);
   EXPECT_EQ(j["links"]["palm"]["rotation"][0][0], 1.0);
+}
+
+// A patch of grasp.json, as a Bézier patch again.
+grammar::BezierPatch patch_of(const nlohmann::json& p) {
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& row : p["control_points"])
+    for (const auto& q : row) points.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+  return {p["degree"][0].get<int>(), p["degree"][1].get<int>(), std::move(points)};
+}
+
+Eigen::Vector3d in_frame(const nlohmann::json& pose, const Eigen::Vector3d& x) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) r(i, k) = pose["rotation"][i][k].get<double>();
+  return r * x + Eigen::Vector3d(pose["position"][0].get<double>(), pose["position"][1].get<double>(), pose["position"][2].get<double>());
+}
+
+// Every contact point can be rebuilt from grasp.json alone, on both sides: the hand patch at
+// hand_params in its link's pose, the whole object patch at object_patch_params in the
+// object's pose, even when hand and object patches share names and two contacts use one
+// object patch over different regions.
+TEST(GraspArtefact, EveryContactPointIsRebuiltFromTheArtefactAlone) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
+  // The object patches take the hand patches' names (the loader allows it: another side).
+  std::map<std::string, std::array<double, 4>> params;
+  for (std::size_t k = 0; k < task.contacts.size(); ++k) {
+    auto& c = task.contacts[k];
+    const auto prm = cfg.contact_params.at(c.name());
+    task.object.patches[k].name = c.hand_patch;
+    c.object_patch = c.hand_patch;
+    params[c.name()] = {prm[0], prm[1], prm[2], prm[3]};
+  }
+  // The thumb's contact over the region s in [0.5, 1]: the whole patch's s = 0.5 is its s = 0.
+  task.contacts[1].object_s = {0.5, 1.0};
+  ASSERT_DOUBLE_EQ(params.at(task.contacts[1].name())[2], 0.5);
+  params.at(task.contacts[1].name())[2] = 0.0;
+  cfg.contact_params = params;
+  ASSERT_TRUE(runtime::check_grasp(task, cfg).ok());
+
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}};
+  const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));
+  ASSERT_EQ(j["hand_patches"].size(), 2u);
+  ASSERT_EQ(j["object_patches"].size(), 2u);
+  EXPECT_EQ(j["contacts"][1]["object_region"]["s"], nlohmann::json::array({0.5, 1.0}));
+  EXPECT_EQ(j["contacts"][1]["object_patch_params"][0], 0.5);
+  for (const auto& c : j["contacts"]) {
+    const Eigen::Vector3d point(c["point"][0].get<double>(), c["point"][1].get<double>(), c["point"][2].get<double>());
+    const auto& hp = j["hand_patches"][c["hand_patch"].get<std::string>()];
+    const Eigen::Vector3d on_hand =
+        in_frame(j["links"][hp["link"].get<std::string>()], patch_of(hp).evaluate(c["hand_params"][0].get<double>(), c["hand_params"][1].get<double>()));
+    const Eigen::Vector3d on_object = in_frame(j["object_pose"], patch_of(j["object_patches"][c["object_patch"].get<std::string>()])
+                                                                  .evaluate(c["object_patch_params"][0].get<double>(),
+                                                                            c["object_patch_params"][1].get<double>()));
+    EXPECT_LT((on_hand - point).norm(), 1e-9) << c["hand_patch"];
+    EXPECT_LT((on_object - point).norm(), 1e-9) << c["object_patch"];
+  }
 }
 
 }  // namespace
