@@ -150,6 +150,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
 
+  runtime::RunDirectory::remove_staging_on_interrupt();
   std::vector<fs::path> dirs(include_dirs.begin(), include_dirs.end());
   const grammar::LoadOptions opts = runtime::default_load_options(dirs);
   try {

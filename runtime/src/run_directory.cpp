@@ -3,7 +3,15 @@
 #include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -18,12 +26,70 @@ fs::path without_trailing_separator(fs::path p) {
   while (!p.empty() && !p.has_filename() && p.has_relative_path()) p = p.parent_path();
   return p;
 }
+
+// Staging directories are named .TARGET.staging-PID-N: a run killed before its commit leaves
+// one, which the next run into the same target removes once PID is gone. If it died between
+// moving the earlier run aside (…-N.earlier) and putting the new one in place, the earlier run
+// is put back instead.
+std::string staging_prefix(const fs::path& target_abs) { return "." + target_abs.filename().string() + ".staging-"; }
+
+bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+void remove_stale_staging(const fs::path& target_abs) {
+  const std::string prefix = staging_prefix(target_abs);
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(target_abs.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(n.c_str() + prefix.size(), nullptr, 10);
+    if (!process_alive(pid)) stale.push_back(it->path());
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const auto& p : stale) {
+    const bool earlier = p.extension() == ".earlier";
+    if (earlier && !fs::exists(target_abs, ec)) fs::rename(p, target_abs, ec);
+    else fs::remove_all(p, ec);
+  }
+}
+
+// What SIGINT / SIGTERM remove: the one staging directory being written, as fixed paths (a
+// signal handler may only unlink and rmdir, so the names are made in advance).
+constexpr std::size_t kMaxPath = 4096;
+struct InterruptCleanup {
+  std::array<std::array<char, kMaxPath>, 16> files{};
+  std::array<char, kMaxPath> dir{};
+  std::atomic<bool> armed{false};
+};
+InterruptCleanup g_cleanup;
+
+void on_interrupt(int sig) {
+  if (g_cleanup.armed.load()) {
+    for (const auto& f : g_cleanup.files)
+      if (f[0]) ::unlink(f.data());
+    ::rmdir(g_cleanup.dir.data());
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void copy_path(std::array<char, kMaxPath>& out, const fs::path& p) {
+  const std::string s = p.string();
+  if (s.size() >= kMaxPath) return;
+  std::memcpy(out.data(), s.c_str(), s.size() + 1);
+}
 }  // namespace
+
+void RunDirectory::remove_staging_on_interrupt() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
 
 RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_trailing_separator(std::move(target))) {
   if (target_.empty()) throw UsageError("no output directory given");
   target_abs_ = without_trailing_separator(fs::weakly_canonical(fs::absolute(target_)));
   if (!target_abs_.has_relative_path()) throw UsageError("refusing to use " + target_.string() + " as an output directory");
+  remove_stale_staging(target_abs_);
   if (fs::exists(target_)) {
     if (!fs::is_directory(target_)) throw UsageError(target_.string() + " exists and is not a directory");
     const bool ours = fs::exists(target_ / "manifest.json") || fs::exists(target_ / "summary.json");
@@ -50,11 +116,19 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
   const fs::path parent = target_abs_.parent_path();
   fs::create_directories(parent);
   std::random_device rd;
-  staging_ = parent / ("." + target_abs_.filename().string() + ".staging-" + std::to_string(rd()));
+  staging_ = parent / (staging_prefix(target_abs_) + std::to_string(::getpid()) + "-" + std::to_string(rd()));
   fs::create_directories(staging_);
+  if (!g_cleanup.armed.load()) {  // one run directory per process is covered; the CLI has one
+    const std::vector<std::string> names = artefact_names();
+    for (std::size_t i = 0; i < names.size() && i < g_cleanup.files.size(); ++i) copy_path(g_cleanup.files[i], staging_ / names[i]);
+    copy_path(g_cleanup.dir, staging_);
+    g_cleanup.armed = true;
+    owns_cleanup_ = true;
+  }
 }
 
 RunDirectory::~RunDirectory() {
+  if (owns_cleanup_) g_cleanup.armed = false;
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
@@ -80,6 +154,7 @@ std::string RunDirectory::read(const std::string& name) const {
 std::string RunDirectory::path_to(const fs::path& file) const { return compiler::artefact_path(file, target_abs_); }
 
 void RunDirectory::commit() {
+  if (owns_cleanup_) g_cleanup.armed = false;  // from here the staging directory becomes the run
   // An earlier run (checked in the constructor: ours, and --force) is moved aside first and
   // removed only once the new one is in place, so a failed rename loses neither.
   fs::path earlier;

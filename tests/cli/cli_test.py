@@ -78,4 +78,24 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
     check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")
 
+    # Interrupted: SIGTERM / SIGINT during a solve leave no staging directory and no run.
+    import signal, time
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        proc = subprocess.Popen([exe, "solve", str(root / "tests/cli/hard_scalpel.yaml"), "-o", str(tmp / "killed"), "--max-time", "60"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        time.sleep(1.0)
+        proc.send_signal(sig)
+        proc.wait(timeout=30)
+        left = [p.name for p in tmp.iterdir() if p.name.startswith(".killed.")]
+        check(proc.returncode == -sig and left == [] and not (tmp / "killed").exists(),
+              f"{sig.name}: killed by it, nothing left ({proc.returncode}, {left})")
+    # A run killed outright (SIGKILL) leaves its staging directory; the next run there removes it.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    stale = tmp / f".again.staging-{dead.pid}-1"
+    stale.mkdir()
+    (stale / "grasp.json").write_text("{}")
+    r = run_verb("compile", "examples/default.yaml", tmp / "again")
+    check(r.returncode == 0 and not stale.exists(), f"a dead run's staging directory is removed ({r.returncode}, {stale.exists()})")
+
 finish("cli tests")

@@ -28,6 +28,10 @@ class RunDirectory {
   std::string read(const std::string& name) const;
   /// Moves every written file into the target directory.
   void commit();
+  /// Installs SIGINT / SIGTERM handlers that remove the staging directory of the run being
+  /// written before the process ends (the CLI calls it once). A run killed outright leaves
+  /// its staging directory, which the next run into the same target removes.
+  static void remove_staging_on_interrupt();
   /// The target as the user named it, without a trailing separator.
   const std::filesystem::path& target() const { return target_; }
   /// How an artefact in this directory names `file` (compiler/artefact_path.h).
@@ -40,6 +44,7 @@ class RunDirectory {
   std::filesystem::path staging_;
   std::vector<std::string> written_;
   bool committed_ = false;
+  bool owns_cleanup_ = false;
 };
 
 /// Misuse of the command line or of the output location: exit status 2.
