@@ -298,26 +298,32 @@ std::string read_text_file(const fs::path& path) {
 
 }  // namespace
 
-void deep_merge(Value& base, const Value& over) {
+void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* near_misses) {
   if (base.is_map() && over.is_map()) {
     for (const auto& e : over.entries) {
-      if (Value* b = base.find(e.key)) deep_merge(*b, e.value);
+      if (Value* b = base.find(e.key)) deep_merge(*b, e.value, near_misses);
       else base.entries.push_back(e);
     }
     return;
   }
   if (all_named_maps(base) && all_named_maps(over)) {
+    std::vector<std::string> names;
+    for (const auto& b : base.items) names.push_back(b.find("name")->text);
     for (const auto& item : over.items) {
-      const std::string& name = item.find("name")->text;
+      const Value& name = *item.find("name");
       bool merged = false;
       for (auto& b : base.items) {
-        if (b.find("name")->text == name) {
-          deep_merge(b, item);
+        if (b.find("name")->text == name.text) {
+          deep_merge(b, item, near_misses);
           merged = true;
           break;
         }
       }
-      if (!merged) base.items.push_back(item);
+      if (!merged) {
+        if (near_misses)
+          if (std::string h = closest_match(name.text, names); !h.empty()) near_misses->push_back({name.text, h, name.where});
+        base.items.push_back(item);
+      }
     }
     return;
   }

@@ -66,7 +66,15 @@ class DocumentStore {
   std::map<std::string, std::pair<std::string, SourceLocation>> base_of_;  // file -> (its `use:` base, where)
 };
 
+/// An item of a named list in `over` whose name no item of the base list has, so it was
+/// appended, while a base item's name is close to it: a likely misspelling (`hint`).
+struct AppendedNearMiss {
+  std::string name, hint;
+  SourceLocation where;  ///< the item's `name:` value
+};
+
 /// Deep merge of `over` into `base` (maps by key, named lists by name, else replace).
-void deep_merge(Value& base, const Value& over);
+/// `near_misses`, if given, collects the appended items that look like misspelt names.
+void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* near_misses = nullptr);
 
 }  // namespace taskgrasp::grammar::detail

@@ -544,16 +544,26 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
       throw SpecError(path->where, "expected a " + kind + " document, but '" + path->text + "' is " +
                                        (k->text == "object" || k->text == "arm" ? "an " : "a ") + k->text);
   }
+  std::vector<AppendedNearMiss> near_misses;
   if (over) {
     if (!over->is_map()) throw SpecError(over->where, "'override' must be a map");
-    deep_merge(doc, *over);
+    deep_merge(doc, *over, &near_misses);
   }
   using Result = decltype(reader(doc, ctx));
   Result out;
-  ctx.store.within(path->where, file.string(), [&] {
-    expect_kind(doc, kind);
-    out = reader(doc, ctx);
-  });
+  try {
+    ctx.store.within(path->where, file.string(), [&] {
+      expect_kind(doc, kind);
+      out = reader(doc, ctx);
+    });
+  } catch (const SpecError& e) {
+    // An override item whose name matches nothing is added as a new item; when the result is
+    // then wrong, the likely cause is a misspelt name: say so where the user wrote it.
+    if (near_misses.empty()) throw;
+    const AppendedNearMiss& m = near_misses.front();
+    throw SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
+                                 m.hint + "'?); then: " + e.message());
+  }
   return out;
 }
 
