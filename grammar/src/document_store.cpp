@@ -382,7 +382,9 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   std::string msg = "cannot find '" + name + "'";
   msg += explicit_relative ? " relative to " + start.string() : " in " + start.string() + " or its ancestors";
   if (!options_.include_dirs.empty()) msg += " or the -I directories";
-  throw SpecError(where, msg + file_hint(ref, tried));
+  std::string hint = file_hint(ref, tried);
+  if (hint.empty() && options_.include_dirs.empty()) hint = " (-I DIR searches another directory too)";
+  throw SpecError(where, msg + hint);
 }
 
 void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const {
