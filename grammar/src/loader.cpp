@@ -562,7 +562,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
     if (near_misses.empty()) throw;
     const AppendedNearMiss& m = near_misses.front();
     throw SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
-                                 m.hint + "'?); then: " + e.message());
+                                 m.hint + "'?); then, at " + e.where().str() + ": " + e.message());
   }
   return out;
 }

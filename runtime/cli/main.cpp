@@ -11,8 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace {
