@@ -388,12 +388,16 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
 }
 
 void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const {
-  if (!e.chain().empty()) throw e;
-  IncludeChain chain = chain_;
+  // An error already given its chain by an inner document has this level's use sites as its
+  // prefix; what may be missing are the `use:` lines by which doc_file inherits the document
+  // where the inner chain starts.
+  const std::size_t outer = e.chain().empty() ? 0 : std::min(chain_.size(), e.chain().size());
+  const std::string& reached = e.chain().size() > outer ? e.chain()[outer].file : e.where().file;
+  IncludeChain chain = e.chain().empty() ? chain_ : IncludeChain(e.chain().begin(), e.chain().begin() + static_cast<std::ptrdiff_t>(outer));
   // An error in a document that doc_file inherits from (its values were merged into doc_file's):
   // add the `use:` lines from doc_file down to the error's file.
   IncludeChain inherited;
-  for (std::string at = doc_file; at != e.where().file;) {
+  for (std::string at = doc_file; at != reached;) {
     const auto it = base_of_.find(at);
     if (it == base_of_.end() || inherited.size() > base_of_.size()) {
       inherited.clear();  // not reached through inheritance (e.g. an override written elsewhere)
@@ -403,6 +407,10 @@ void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& do
     at = it->second.first;
   }
   chain.insert(chain.end(), inherited.begin(), inherited.end());
+  if (!e.chain().empty()) {
+    if (inherited.empty()) throw e;
+    chain.insert(chain.end(), e.chain().begin() + static_cast<std::ptrdiff_t>(outer), e.chain().end());
+  }
   if (chain.empty()) throw e;
   throw SpecError(e.where(), e.message(), chain);
 }

@@ -466,6 +466,31 @@ patches:
   }
 }
 
+TEST_F(Loader, AnErrorBehindAReferenceOfAnInheritedDocumentNamesTheUseToo) {
+  // derived.yaml inherits base.yaml, whose object reference passes a parameter the object does
+  // not declare: the report leads from the argument through the reference to the `use:`.
+  write("objects/block.yaml", R"(kind: object
+name: block
+units: {length: mm, angle: deg}
+patches:
+  - {name: top, degree: [0, 0], control_points: [[[0, 0, 0]]]}
+)");
+  write("hands/h.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                            "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("tasks/base.yaml", "kind: task\nname: b\nhand: ../hands/h.yaml\nobject: {use: ../objects/block.yaml, with: {depth: 5}}\n"
+                           "contacts:\n  - {hand: tip, object: top}\n");
+  write("tasks/derived.yaml", "use: base.yaml\nname: d\n");
+  try {
+    load_spec_file(dir_ / "tasks/derived.yaml");
+    FAIL() << "expected an error";
+  } catch (const SpecError& e) {
+    const std::string base = (dir_ / "tasks/base.yaml").string(), derived = (dir_ / "tasks/derived.yaml").string();
+    EXPECT_EQ(e.report(), base + ":4:45: error: no parameter 'depth' to set\n" +  //
+                              "  included from " + base + ":4:15\n" +              //
+                              "  included from " + derived + ":1:6");
+  }
+}
+
 TEST_F(Loader, ErrorsInTemplateArgumentsPointAtTheArgument) {
   write("param.yaml", kTemplateHand);
   write("derived.yaml", "use: param.yaml\nwith: {finger_length: \"${1 / 0}\"}\nname: d\n");
