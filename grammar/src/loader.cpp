@@ -367,6 +367,43 @@ void read_common(const MapReader& r, std::string& name, std::string* description
     if (const Value* d = r.get("description")) *description = read_string(*d, "description");
 }
 
+// True when `x` (in the frame the geometry is placed in) is inside the primitive `g`; false
+// for meshes and tessellated patches, which are not tested.
+bool inside_primitive(const GeometrySpec& g, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d l = g.pose.rotation.transpose() * (x - g.pose.position_mm);
+  switch (g.shape) {
+    case GeometrySpec::Shape::kBox: return (l.cwiseAbs() - 0.5 * g.size_mm).maxCoeff() < 0;
+    case GeometrySpec::Shape::kSphere: return l.norm() < g.size_mm.x();
+    case GeometrySpec::Shape::kCylinder: return l.head<2>().norm() < g.size_mm.x() && std::abs(l.z()) < 0.5 * g.size_mm.y();
+    case GeometrySpec::Shape::kCapsule: {
+      const double z = std::clamp(l.z(), -0.5 * g.size_mm.y(), 0.5 * g.size_mm.y());
+      return (l - Eigen::Vector3d(0, 0, z)).norm() < g.size_mm.x();
+    }
+    default: return false;
+  }
+}
+
+// A patch whose normal points into its own body's collision primitives (at the patch's
+// centre, the point 1 mm along the normal is inside one and the point 1 mm against it is
+// not) was most likely written with its rows or columns the wrong way round: contacts would
+// then put the hand inside the object. Only a warning: the collision geometry may be rough.
+void warn_inward_normals(const std::vector<PatchSpec>& patches, const std::vector<GeometrySpec>& collision, ReadContext& ctx) {
+  for (const auto& p : patches) {
+    if (!p.patch.is_surface()) continue;
+    const Eigen::Vector3d c = p.patch.evaluate(0.5, 0.5);
+    const Eigen::Vector3d n = p.patch.normal(0.5, 0.5).normalized();
+    bool ahead = false, behind = false;
+    for (const auto& g : collision) {
+      if (g.link != p.link) continue;
+      ahead |= inside_primitive(g, c + n);
+      behind |= inside_primitive(g, c - n);
+    }
+    if (ahead && !behind)
+      ctx.sink.warn(p.where, "the normal of patch '" + p.name + "' points into " + (p.link.empty() ? "the object's" : "its link's") +
+                                 " collision geometry (normals point out of the body: swap its rows, or its columns)");
+  }
+}
+
 HandSpec read_hand(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a hand", keys_of("hand"));
   HandSpec h;
@@ -450,6 +487,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     }
   }
   validate_hand(h, ctx);
+  warn_inward_normals(h.patches, h.collision, ctx);
   return h;
 }
 
@@ -463,6 +501,7 @@ ObjectSpec read_object(const Value& v, ReadContext& ctx) {
   if (const Value* cs = r.get("collision"))
     for (const auto& g : require_sequence(*cs, "collision").items) o.collision.push_back(read_geometry(g, ctx, false));
   check_unique(o.patches, "patch");
+  warn_inward_normals(o.patches, o.collision, ctx);
   return o;
 }
 

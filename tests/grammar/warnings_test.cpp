@@ -26,6 +26,23 @@ links: [palm, finger]
 joints:
 )";
 
+TEST(Warnings, APatchWhoseNormalPointsIntoItsBodyIsReported) {
+  // The top face of a 20 mm cube: rows along x, columns along y give p_u x p_v = +z, out of
+  // the cube; the rows reversed give -z, into it.
+  const auto object = [](const std::string& rows) {
+    return load("kind: object\nname: cube\nunits: {length: mm, angle: deg}\npatches:\n"
+                "  - {name: top, degree: [1, 1], control_points: " + rows + "}\n"
+                "collision:\n  - {box: [20, 20, 20]}\n");
+  };
+  EXPECT_TRUE(object("[[[-5, -5, 10], [-5, 5, 10]], [[5, -5, 10], [5, 5, 10]]]").warnings.empty());
+  const auto flipped = object("[[[5, -5, 10], [5, 5, 10]], [[-5, -5, 10], [-5, 5, 10]]]");
+  ASSERT_EQ(flipped.warnings.size(), 1u);
+  EXPECT_EQ(flipped.warnings[0].message,
+            "the normal of patch 'top' points into the object's collision geometry (normals point out of the body: swap its "
+            "rows, or its columns)");
+  EXPECT_EQ(flipped.warnings[0].where.line, 5);
+}
+
 TEST(Warnings, NonUnitAxisIsNormalisedWithAWarning) {
   const auto loaded = load(kHandHead + R"(  - name: knuckle
     type: revolute
