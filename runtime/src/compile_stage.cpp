@@ -82,7 +82,7 @@ std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& ta
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(make_compile_stage());
   const grammar::StageSpec* p = task.stage("plan");
-  if (!p->parameters.count("goal")) s.push_back(make_solve_stage(limits));  // the goal comes from grasp.json
+  if (!p->plan || p->plan->goal_from_grasp()) s.push_back(make_solve_stage(limits));  // the goal comes from grasp.json
 #ifdef TASKGRASP_HAS_PLANNER
   s.push_back(make_plan_stage(plan));
 #else

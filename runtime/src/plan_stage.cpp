@@ -58,7 +58,7 @@ class PlanStage final : public Stage {
     const grammar::TaskSpec& task = ctx.task.task();
     const grammar::StageSpec* spec = task.stage("plan");
     std::optional<planner::GraspGoal> grasp;
-    if (!spec || !spec->parameters.count("goal")) {
+    if (!spec || !spec->plan || spec->plan->goal_from_grasp()) {
       if (!limits_.grasp_file.empty()) {
         std::ifstream in(limits_.grasp_file, std::ios::binary);
         if (!in) throw UsageError("cannot read " + limits_.grasp_file);

@@ -1,5 +1,5 @@
 # A surgical scalpel: a Bard-Parker No. 3 handle (a flat bar 120 x 9 x 2.6 mm) carrying a No. 10
-# blade (0.4 mm thick, 35 mm beyond the handle). It serves the three scalpel tasks of thesis
+# blade (0.4 mm thick, 35 mm long, reaching 33 mm beyond the handle). It serves the three scalpel tasks of thesis
 # Table 3.2 (upholding, handling, incision) and Fig. 3.1.
 #
 # Frame: origin at the centre of the handle's far end; x along the handle towards the blade
@@ -8,9 +8,12 @@
 # "left" face, -z: the "right" face). The handle's grip grooves and the blade fitment are not
 # modelled.
 #
-# All patches are flat (degree 1 x 1) and keep 8 mm clear of the handle's ends. In every patch u
-# runs along +x, so a task's `region: {s: [a, b]}` picks a stretch of the handle: s = 0 at
-# x = 8 mm (the far end), s = 1 at x = 112 mm (next to the blade).
+# The four handle faces (handle.left, .right, .top, .bottom) are flat (degree 1 x 1) and keep
+# 8 mm clear of the handle's ends; in each, u runs along +x, so a task's `region: {s: [a, b]}`
+# picks a stretch of the handle: s = 0 at x = 8 mm (the far end), s = 1 at x = 112 mm (next to
+# the blade). handle.end is a segment across the far end (degree 1 x 0, at x = 0, u along +y);
+# the blade's patches are flat and lie on the blade: blade.spine at x 121..140, blade.left and
+# blade.right at x 121..135.
 kind: object
 name: scalpel
 units: {length: mm, angle: deg}

@@ -14,7 +14,7 @@
 # palm as tests/planner/scene_test.cpp does: grasping face (+x) towards a point of the object
 # ((0, 0, 100) and (0, 0, 180) of its frame), from elevations 0-60 deg by 15, azimuths +-40 deg
 # by 10 about the base's line of sight, the palm point (s, 0, 100) on that line for s = 80 to
-# 160 mm by 20, roll by 45 deg; hand open (fingers at their PIP lower limit, thumb base 0). The
+# 160 mm by 20, roll by 45 deg; hand open (PIPs at 5 deg, 1 above their lower limit; thumb base 0). The
 # tests:
 #  - the goal is collision-free on the arm's IK branch 0 (shoulder, elbow and wrist not flipped);
 #  - the start, made as cans_on_shelf.yaml's (the same palm pose 400 mm back along the palm's

@@ -143,6 +143,14 @@ with tempfile.TemporaryDirectory() as tmp:
         j = json.loads((tmp / "h/path.json").read_text())
         check(j["goal_source"] == "grasp.json", "goal from grasp.json")
         check(abs(j["points"][-1]["positions"][names.index("index.pip")] - 0.1) < 1e-12, "ends at the grasp's hand angles")
+        # A goal block with only `retreat` still takes the grasp (retreat 50 is the default).
+        retreat = tmp / "retreat.yaml"
+        retreat.write_text(nogoal.read_text().replace("    start:", "    goal: {retreat: 50}\n    start:", 1))
+        r = subprocess.run([exe, "plan", str(retreat), "-o", str(tmp / "h2"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
+        check(r.returncode == 0, f"goal: {{retreat: 50}} with --grasp: exit 0 ({r.stderr})")
+        if r.returncode == 0:
+            j2 = json.loads((tmp / "h2/path.json").read_text())
+            check(j2["goal_source"] == "grasp.json" and j2["points"] == j["points"], "the same path as without the goal block")
     grasp["status"] = "limit"
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)

@@ -5,7 +5,7 @@
 # Approach task (thesis ch.7, issue 4): Move among posts to a preshape for the can with the wrist orientation constraint (thesis Table 7.4), SPHERE strategy
 #
 # The goal is given directly, so the plan stage runs without the solve stage: a pre-grasp with
-# the hand open (fingers at their PIP lower limit, thumb opposed at thumb.base 0) and the palm
+# the hand open (the PIPs at 5 deg, 1 deg above their lower limit; thumb opposed at thumb.base 0) and the palm
 # pose in the object frame (palm frame of specs/hands/sah.yaml: x out of the grasping face,
 # z towards the finger bases). It was found by a sweep like tests/planner/scene_test.cpp's
 # (the palm's grasping face towards the object from 60 deg above, sphere0); the arm's IK branch

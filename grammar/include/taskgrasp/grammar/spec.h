@@ -185,12 +185,19 @@ struct PlanGoalSpec {
   std::optional<double> retreat_mm;
   std::optional<Eigen::Vector3d> interest_point_world_mm;
   SourceLocation where;
+
+  /// True when the goal itself is given (arm angles or a palm pose); else it is a grasp
+  /// artefact's, which `retreat` and `interest_point` only adjust.
+  bool gives_configuration() const { return !configuration.arm_rad.empty() || palm_in_object.has_value(); }
 };
 
 /// The plan stage's structured parameters, read and checked with the rest of the spec.
 struct PlanBlockSpec {
   std::optional<PlanConfigurationSpec> start;
   std::optional<PlanGoalSpec> goal;  ///< absent: the goal comes from a grasp artefact
+
+  /// True when the goal comes from a grasp artefact (no goal, or one without arm and palm).
+  bool goal_from_grasp() const { return !goal || !goal->gives_configuration(); }
   std::string postures_file;         ///< absolute, resolved from the file it is written in; empty: the bundled set
   SourceLocation postures_where;
 };
