@@ -58,6 +58,8 @@ namespace {
 // Upper bound on the values that template expansion may create (`for:` copies and whole-value
 // `${path}` replacements), so that small inputs cannot expand into gigabytes.
 constexpr long kMaxExpandedNodes = 2'000'000;
+// Upper bound on files open at once through `use:` and references (a stack of recursive loads).
+constexpr std::size_t kMaxReferenceDepth = 200;
 
 long node_count(const Value& v) {
   long n = 1;
@@ -237,6 +239,8 @@ std::vector<Value> expand_for(const Value& item, Scope& scope) {
         if (!n) throw SpecError(x.where, "loop values must be numbers");
         l.values.push_back(*n);
       }
+      if (l.values.empty()) throw SpecError(vals->where, "loop variable '" + e.key + "' has no values");
+      if (l.values.size() > 10000) throw SpecError(vals->where, "loop variable '" + e.key + "' has more than 10000 values");
     } else {
       throw SpecError(range.where, "loop variable '" + e.key + "' needs [first, last] or {values: [...]}");
     }
@@ -496,6 +500,9 @@ Value DocumentStore::raw_file(const fs::path& path, const SourceLocation& use_si
     }
   }
   if (!is_file(path)) throw SpecError(use_site, "no such file '" + file + "'");
+  // Each level of references costs stack; 5000 levels overflowed it. No real spec comes near.
+  if (open_.size() >= kMaxReferenceDepth)
+    throw SpecError(use_site, "references nest deeper than " + std::to_string(kMaxReferenceDepth) + " files");
   open_.push_back(file);
   if (!use_site.file.empty()) chain_.push_back(use_site);
   Value v;

@@ -491,6 +491,20 @@ patches:
   }
 }
 
+TEST_F(Loader, ReferencesNestingTooDeeplyAreAnErrorNotACrash) {
+  // 5000 levels of `use:` overflowed the stack; the loader stops at 200.
+  for (int i = 0; i < 300; ++i) write("c" + std::to_string(i) + ".yaml", "use: c" + std::to_string(i + 1) + ".yaml\nname: c\n");
+  write("c300.yaml", "kind: object\nname: o\nunits: {length: mm, angle: deg}\npatches:\n"
+                     "  - {name: p, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  try {
+    load_spec_file(dir_ / "c0.yaml");
+    FAIL() << "expected an error";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.message(), "references nest deeper than 200 files");
+    EXPECT_EQ(e.where().file, (dir_ / "c199.yaml").string());
+  }
+}
+
 TEST_F(Loader, ErrorsInTemplateArgumentsPointAtTheArgument) {
   write("param.yaml", kTemplateHand);
   write("derived.yaml", "use: param.yaml\nwith: {finger_length: \"${1 / 0}\"}\nname: d\n");
