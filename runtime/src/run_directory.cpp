@@ -3,7 +3,9 @@
 #include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,9 +30,9 @@ fs::path without_trailing_separator(fs::path p) {
 }
 
 // Staging directories are named .TARGET.staging-PID-N: a run killed before its commit leaves
-// one, which the next run into the same target removes once PID is gone. If it died between
-// moving the earlier run aside (…-N.earlier) and putting the new one in place, the earlier run
-// is put back instead.
+// one, which the next run into the same target removes once PID is gone. A commit into an
+// existing target first moves the earlier files into …-N.earlier; if it died there, the files
+// not replaced are put back.
 std::string staging_prefix(const fs::path& target_abs) { return "." + target_abs.filename().string() + ".staging-"; }
 
 bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
@@ -47,10 +49,40 @@ void remove_stale_staging(const fs::path& target_abs) {
   }
   std::sort(stale.begin(), stale.end());
   for (const auto& p : stale) {
-    const bool earlier = p.extension() == ".earlier";
-    if (earlier && !fs::exists(target_abs, ec)) fs::rename(p, target_abs, ec);
-    else fs::remove_all(p, ec);
+    if (p.extension() == ".earlier" && fs::is_directory(target_abs, ec))
+      for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
+        if (!fs::exists(target_abs / it->path().filename(), ec)) fs::rename(it->path(), target_abs / it->path().filename(), ec);
+    fs::remove_all(p, ec);
   }
+}
+
+// The entries of an existing target that taskgrasp did not write, sorted.
+std::vector<std::string> foreign_entries(const fs::path& dir) {
+  std::vector<std::string> foreign;
+  const std::vector<std::string> ours = artefact_names();
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (!e.is_regular_file() || std::find(ours.begin(), ours.end(), n) == ours.end()) foreign.push_back(n);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// rename(2) that fails instead of replacing an existing target (renameat2 RENAME_NOREPLACE;
+// where the file system lacks it, a check just before, which leaves a narrow race).
+void rename_no_replace(const fs::path& from, const fs::path& to) {
+#ifdef RENAME_NOREPLACE
+  if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return;
+  if (errno != EINVAL && errno != ENOSYS) throw fs::filesystem_error("cannot rename", from, to, std::error_code(errno, std::generic_category()));
+#endif
+  if (fs::exists(to)) throw fs::filesystem_error("cannot rename", from, to, std::make_error_code(std::errc::file_exists));
+  fs::rename(from, to);
 }
 
 // What SIGINT / SIGTERM remove: the one staging directory being written, as fixed paths (a
@@ -87,37 +119,33 @@ void RunDirectory::remove_staging_on_interrupt() {
 
 RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_trailing_separator(std::move(target))) {
   if (target_.empty()) throw UsageError("no output directory given");
-  target_abs_ = without_trailing_separator(fs::weakly_canonical(fs::absolute(target_)));
-  if (!target_abs_.has_relative_path()) throw UsageError("refusing to use " + target_.string() + " as an output directory");
-  remove_stale_staging(target_abs_);
-  if (fs::exists(target_)) {
-    if (!fs::is_directory(target_)) throw UsageError(target_.string() + " exists and is not a directory");
-    const bool ours = fs::exists(target_ / "manifest.json") || fs::exists(target_ / "summary.json");
-    const bool empty = fs::is_empty(target_);
-    if (!empty && !ours)
-      throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory; refusing to write into it");
-    if (!empty && !force)
-      throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
-    // --force replaces what taskgrasp wrote, never a file the user added to the run.
-    std::vector<std::string> foreign;
-    const std::vector<std::string> ours_names = artefact_names();
-    for (const auto& e : fs::directory_iterator(target_)) {
-      const std::string n = e.path().filename().string();
-      if (!e.is_regular_file() || std::find(ours_names.begin(), ours_names.end(), n) == ours_names.end()) foreign.push_back(n);
+  try {
+    if (fs::is_symlink(target_) && !fs::exists(target_))
+      throw UsageError(target_.string() + " is a symbolic link to a directory that does not exist");
+    target_abs_ = without_trailing_separator(fs::weakly_canonical(fs::absolute(target_)));
+    if (!target_abs_.has_relative_path()) throw UsageError("refusing to use " + target_.string() + " as an output directory");
+    remove_stale_staging(target_abs_);
+    existed_ = fs::exists(target_abs_);
+    if (existed_) {
+      if (!fs::is_directory(target_abs_)) throw UsageError(target_.string() + " exists and is not a directory");
+      const bool ours = fs::exists(target_abs_ / "manifest.json") || fs::exists(target_abs_ / "summary.json");
+      const bool empty = fs::is_empty(target_abs_);
+      if (!empty && !ours)
+        throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory; refusing to write into it");
+      if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
+      // --force replaces what taskgrasp wrote, never a file the user added to the run.
+      if (const auto foreign = foreign_entries(target_abs_); !foreign.empty())
+        throw UsageError(target_.string() + " holds files taskgrasp did not write (" + joined(foreign) +
+                         "); move them away or choose another output directory");
     }
-    std::sort(foreign.begin(), foreign.end());
-    if (!foreign.empty()) {
-      std::string list;
-      for (const auto& n : foreign) list += (list.empty() ? "" : ", ") + n;
-      throw UsageError(target_.string() + " holds files taskgrasp did not write (" + list +
-                       "); move them away or choose another output directory");
-    }
+    const fs::path parent = target_abs_.parent_path();
+    fs::create_directories(parent);
+    std::random_device rd;
+    staging_ = parent / (staging_prefix(target_abs_) + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+    fs::create_directory(staging_);
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError("cannot write to " + target_.string() + ": " + e.code().message());
   }
-  const fs::path parent = target_abs_.parent_path();
-  fs::create_directories(parent);
-  std::random_device rd;
-  staging_ = parent / (staging_prefix(target_abs_) + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-  fs::create_directories(staging_);
   if (!g_cleanup.armed.load()) {  // one run directory per process is covered; the CLI has one
     const std::vector<std::string> names = artefact_names();
     for (std::size_t i = 0; i < names.size() && i < g_cleanup.files.size(); ++i) copy_path(g_cleanup.files[i], staging_ / names[i]);
@@ -155,21 +183,49 @@ std::string RunDirectory::path_to(const fs::path& file) const { return compiler:
 
 void RunDirectory::commit() {
   if (owns_cleanup_) g_cleanup.armed = false;  // from here the staging directory becomes the run
-  // An earlier run (checked in the constructor: ours, and --force) is moved aside first and
-  // removed only once the new one is in place, so a failed rename loses neither.
-  fs::path earlier;
-  if (fs::exists(target_abs_)) {
-    earlier = fs::path(staging_.string() + ".earlier");
-    fs::rename(target_abs_, earlier);
-  }
   try {
-    fs::rename(staging_, target_abs_);
-  } catch (...) {
-    if (!earlier.empty()) fs::rename(earlier, target_abs_);
-    throw;
+    if (!existed_) {
+      // Absent when this run began: if it is there now, something else wrote it meanwhile.
+      try {
+        rename_no_replace(staging_, target_abs_);
+      } catch (const fs::filesystem_error& e) {
+        if (e.code() != std::errc::file_exists && e.code() != std::errc::directory_not_empty) throw;
+        throw UsageError(target_.string() + " was created while this run was writing (another taskgrasp run?); nothing was written");
+      }
+    } else {
+      // An existing target (empty, or an earlier run and --force) keeps its directory: a shell
+      // may sit in it, and its permissions are the user's. Its files move aside, the new ones
+      // in, and the earlier ones are removed only then; on a failure they are put back.
+      if (const auto foreign = foreign_entries(target_abs_); !foreign.empty())
+        throw UsageError(target_.string() + " gained files taskgrasp did not write while this run was writing (" + joined(foreign) +
+                         "); nothing was written");
+      const fs::path earlier = staging_.string() + ".earlier";
+      fs::create_directory(earlier);
+      std::vector<std::string> moved_out, moved_in;
+      try {
+        for (const auto& e : fs::directory_iterator(target_abs_)) {
+          fs::rename(e.path(), earlier / e.path().filename());
+          moved_out.push_back(e.path().filename().string());
+        }
+        for (const auto& n : written_) {
+          fs::rename(staging_ / n, target_abs_ / n);
+          moved_in.push_back(n);
+        }
+      } catch (...) {
+        std::error_code ec;
+        for (const auto& n : moved_in) fs::rename(target_abs_ / n, staging_ / n, ec);
+        for (const auto& n : moved_out) fs::rename(earlier / n, target_abs_ / n, ec);
+        fs::remove_all(earlier, ec);
+        throw;
+      }
+      std::error_code ec;
+      fs::remove_all(earlier, ec);  // a leftover (a read-only file system, say) is cleaned up next time
+      fs::remove_all(staging_, ec);
+    }
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError("cannot write " + target_.string() + ": " + e.code().message() + "; nothing was written");
   }
   committed_ = true;
-  if (!earlier.empty()) fs::remove_all(earlier);
 }
 
 }  // namespace taskgrasp::runtime

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <random>
 
@@ -110,6 +112,52 @@ TEST(RunDirectory, ForceNeverRemovesAFileTheUserAddedToARun) {
   EXPECT_EQ(slurp(tmp.path / "r/notes.txt"), "mine");
   fs::remove(tmp.path / "r/notes.txt");
   EXPECT_NO_THROW(runtime::RunDirectory(tmp.path / "r", true));  // its own artefacts only: replaceable
+}
+
+TEST(RunDirectory, AnExistingTargetKeepsItsDirectory) {
+  // -o . from an empty directory: a shell sitting in it must see the files, so the directory
+  // itself (its inode) stays and only its contents change, also when --force replaces a run.
+  TempDir tmp;
+  fs::create_directories(tmp.path / "here");
+  struct stat before {};
+  ASSERT_EQ(::stat((tmp.path / "here").c_str(), &before), 0);
+  for (int round = 0; round < 2; ++round) {
+    runtime::RunDirectory out(tmp.path / "here", /*force=*/true);
+    out.write("summary.json", std::to_string(round));
+    out.commit();
+    struct stat after {};
+    ASSERT_EQ(::stat((tmp.path / "here").c_str(), &after), 0);
+    EXPECT_EQ(after.st_ino, before.st_ino) << "round " << round;
+    EXPECT_EQ(slurp(tmp.path / "here/summary.json"), std::to_string(round));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()), 1) << "nothing left beside it";
+}
+
+TEST(RunDirectory, ARunNeverReplacesWhatAnotherWroteMeanwhile) {
+  // Both begin while the target is absent; the second to commit must not replace the first.
+  TempDir tmp;
+  runtime::RunDirectory a(tmp.path / "r", false), b(tmp.path / "r", false);
+  a.write("summary.json", "a");
+  b.write("summary.json", "b");
+  a.commit();
+  try {
+    b.commit();
+    ADD_FAILURE() << "the second run replaced the first";
+  } catch (const runtime::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (tmp.path / "r").string() + " was created while this run was writing (another taskgrasp run?); nothing was written");
+  }
+  EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "a");
+}
+
+TEST(RunDirectory, AnUnusableLocationIsAUsageError) {
+  TempDir tmp;
+  std::ofstream(tmp.path / "file") << "x";
+  EXPECT_THROW(runtime::RunDirectory(tmp.path / "file/sub", false), runtime::UsageError);
+  fs::create_symlink(tmp.path / "missing", tmp.path / "dangling");
+  EXPECT_THROW(runtime::RunDirectory(tmp.path / "dangling", false), runtime::UsageError);
+  EXPECT_THROW(runtime::RunDirectory(tmp.path / std::string(300, 'x'), false), runtime::UsageError);
+  EXPECT_FALSE(fs::exists(tmp.path / "missing"));
 }
 
 }  // namespace

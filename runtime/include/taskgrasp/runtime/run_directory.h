@@ -1,11 +1,13 @@
 // A run directory: where a command writes its artefacts, all or nothing.
 //
 // Files are written into a hidden staging directory next to the target and moved into place
-// only by commit(), so a failed run leaves no partial artefacts. An existing target is replaced
-// only if it is itself a taskgrasp run directory (it has manifest.json or summary.json) and the
-// user passed --force, and holds nothing but taskgrasp's artefacts; anything else there is
-// never touched. Files that artefacts name are
-// written relative to the target (path_to), so a run reads the same on every checkout.
+// only by commit(), so a failed run leaves no partial artefacts. A new target appears whole
+// (one rename, which fails rather than replace what another run wrote meanwhile). An existing
+// target is written into only if it is empty, or is a taskgrasp run directory (manifest.json
+// or summary.json) holding nothing but taskgrasp's artefacts and the user passed --force; its
+// directory stays, its files are replaced. Anything else is never touched. Problems with the
+// location are UsageErrors (exit 2). Files that artefacts name are written relative to the
+// target (path_to), so a run reads the same on every checkout.
 #pragma once
 
 #include <filesystem>
@@ -43,6 +45,7 @@ class RunDirectory {
   std::filesystem::path target_abs_;  ///< absolute, normal, what is created and replaced
   std::filesystem::path staging_;
   std::vector<std::string> written_;
+  bool existed_ = false;  ///< the target existed when the run began (empty, or a run to replace)
   bool committed_ = false;
   bool owns_cleanup_ = false;
 };
