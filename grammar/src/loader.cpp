@@ -116,7 +116,7 @@ PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
   MapReader r(v, "a patch", keys_of("patch"));
   PatchSpec p;
   p.where = v.where;
-  p.name = read_string(r.require("name"), "patch name");
+  p.name = read_identifier(r.require("name"), "patch name");
   if (on_hand) p.link = read_string(r.require("link"), "patch link");
   else if (const Value* l = r.get("link")) throw SpecError(l->where, "object patches have no 'link' (they are in the object frame)");
   const Value& deg = r.require("degree");
@@ -222,7 +222,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a joint", keys_of("joint"));
   JointSpec j;
   j.where = v.where;
-  j.name = read_string(r.require("name"), "joint name");
+  j.name = read_identifier(r.require("name"), "joint name");
   const Value& type = r.require("type");
   const std::string t = read_string(type, "joint type");
   if (t == "revolute") j.type = JointType::kRevolute;
@@ -277,7 +277,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
       MapReader ar(a, "a joint angle", keys_of("angle"));
       JointAngleSpec s;
       s.where = a.where;
-      s.name = j.name + "." + read_string(ar.require("name"), "angle name");
+      s.name = j.name + "." + read_identifier(ar.require("name"), "angle name");
       s.limits = read_range(ar.require("limits"), ctx, "angle limits", true);
       j.angles.push_back(s);
     }
@@ -364,7 +364,10 @@ void check_name_at(const Value& item, const char* key, const std::vector<std::st
 void read_common(const MapReader& r, std::string& name, std::string* description) {
   name = read_string(r.require("name"), "name");
   if (description)
-    if (const Value* d = r.get("description")) *description = read_string(*d, "description");
+    if (const Value* d = r.get("description")) {  // free text: line breaks allowed
+      if (!d->is_scalar()) throw SpecError(d->where, "description must be text, not " + std::string(d->kind_name()));
+      *description = d->text;
+    }
 }
 
 // True when `x` (in the frame the geometry is placed in) is inside the primitive `g`; false
@@ -434,9 +437,9 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
       link.where = l.where;
       if (l.is_map()) {
         MapReader lr(l, "a link", keys_of("link"));
-        link.name = read_string(lr.require("name"), "link name");
+        link.name = read_identifier(lr.require("name"), "link name");
       } else {
-        link.name = read_string(l, "link name");
+        link.name = read_identifier(l, "link name");
       }
       h.links.push_back(link);
     }

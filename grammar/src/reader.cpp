@@ -2,6 +2,8 @@
 
 #include "taskgrasp/grammar/expression.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace taskgrasp::grammar::detail {
@@ -34,7 +36,18 @@ const Value& MapReader::require(std::string_view key) const {
 std::string read_string(const Value& v, const std::string& what) {
   if (!v.is_scalar()) throw SpecError(v.where, what + " must be a name, not " + v.kind_name());
   if (v.text.empty()) throw SpecError(v.where, what + " must not be empty");
+  for (const unsigned char c : v.text)
+    if (c < 0x20 || c == 0x7f) throw SpecError(v.where, what + " must not contain control characters (a line break, a tab, ...)");
   return v.text;
+}
+
+std::string read_identifier(const Value& v, const std::string& what) {
+  std::string s = read_string(v, what);
+  const auto ok = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '.'; };
+  if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') || !std::all_of(s.begin(), s.end(), ok))
+    throw SpecError(v.where, what + " '" + s + "' must be letters, digits, '_' and '.', starting with a letter or '_' "
+                                     "(it names variables of the equation system)");
+  return s;
 }
 
 double read_number(const Value& v, const std::string& what) {

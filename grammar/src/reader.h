@@ -33,6 +33,9 @@ class MapReader {
 };
 
 std::string read_string(const Value& v, const std::string& what);
+/// A name that becomes part of the equation system's variable names (links, joints, angles,
+/// patches): letters, digits, '_' and '.', starting with a letter or '_'.
+std::string read_identifier(const Value& v, const std::string& what);
 double read_number(const Value& v, const std::string& what);
 int read_int(const Value& v, const std::string& what);
 bool read_bool(const Value& v, const std::string& what);

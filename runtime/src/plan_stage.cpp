@@ -32,9 +32,11 @@ planner::GraspGoal parse_grasp(const std::string& text, const std::string& name)
   } catch (const json::exception& e) {
     throw UsageError(name + ": not JSON: " + e.what());
   }
-  if (j.value("status", "") != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + j.value("status", "") + "')");
   planner::GraspGoal g;
   try {
+    if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
+    const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+    if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
     for (const auto& [k, v] : j.at("joints").items()) g.hand_rad[k] = v.get<double>();
     const auto& op = j.at("object_pose");
     for (int i = 0; i < 3; ++i) {
@@ -42,7 +44,7 @@ planner::GraspGoal parse_grasp(const std::string& text, const std::string& name)
       for (int c = 0; c < 3; ++c) g.object_in_palm.linear()(i, c) = op.at("rotation").at(i).at(c).get<double>();
     }
   } catch (const json::exception& e) {
-    throw UsageError(name + ": missing joints or object_pose: " + e.what());
+    throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
   }
   return g;
 }
