@@ -155,6 +155,11 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and not (tmp / "i").exists(), f"--grasp of an infeasible grasp: exit 2 ({r.returncode})")
+    for bad_grasp in ("[]", '{"status": 1}', '{"status": "feasible", "joints": {"index.pip": "x"}}'):
+        (tmp / "bad_grasp.json").write_text(bad_grasp)
+        r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "j"), "--grasp", str(tmp / "bad_grasp.json")], capture_output=True, text=True)
+        check(r.returncode == 2 and "bad_grasp.json:" in r.stderr and not (tmp / "j").exists(),
+              f"--grasp {bad_grasp}: exit 2 naming the file ({r.returncode}: {r.stderr.strip()})")
 
     # diff sees the plan block and the scene, not only the equations: a seed, a moved obstacle.
     co = tmp / "co_diff"
