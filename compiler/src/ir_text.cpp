@@ -4,6 +4,8 @@
 #include "taskgrasp/grammar/expression.h"
 
 #include <algorithm>
+#include <cmath>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -159,6 +161,12 @@ class LineParser {
   std::size_t pos_ = 0;
 };
 
+// A whole number in [lo, hi] read as a double, before it is cast (a cast out of range is undefined).
+int whole(double x, double lo, double hi, const std::string& what, LineParser& p) {
+  if (!(x >= lo && x <= hi) || x != std::floor(x)) p.fail(what + " must be a whole number in [" + format_number(lo) + ", " + format_number(hi) + "]");
+  return static_cast<int>(x);
+}
+
 int lookup(const System& s, const std::string& name, LineParser& p) {
   const int i = s.index_of(name);
   if (i < 0) p.fail("unknown variable '" + name + "'");
@@ -207,8 +215,8 @@ Polynomial parse_polynomial(std::string_view text, const System& s, LineParser& 
         std::string name = factor;
         if (auto hat = factor.rfind('^'); hat != std::string::npos) {
           auto ex = grammar::parse_number(factor.substr(hat + 1));
-          if (!ex || *ex < 1 || *ex != static_cast<int>(*ex)) p.fail("bad exponent in '" + factor + "'");
-          e = static_cast<int>(*ex);
+          if (!ex) p.fail("bad exponent in '" + factor + "'");
+          e = whole(*ex, 1, 64, "the exponent in '" + factor + "'", p);
           name = factor.substr(0, hat);
         }
         m = multiply(m, {{lookup(s, name, p), e}});
@@ -230,6 +238,7 @@ System parse_system(std::string_view text, const std::string& file) {
   int line_no = 0;
   std::size_t pos = 0;
   bool header_done[6] = {false, false, false, false, false, false};
+  std::set<std::string> tags;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -254,7 +263,7 @@ System parse_system(std::string_view text, const std::string& file) {
       else p.fail("unknown form '" + f + "'");
       header_done[4] = true;
     } else if (kw == "redundant") {
-      s.redundant = static_cast<int>(p.number());
+      s.redundant = whole(p.number(), 0, 1e9, "the redundant count", p);
       header_done[5] = true;
     } else if (kw == "var") {
       const std::string name = p.word();
@@ -264,10 +273,12 @@ System parse_system(std::string_view text, const std::string& file) {
       const double hi = p.number();
       p.expect("]");
       if (s.index_of(name) >= 0) p.fail("duplicate variable '" + name + "'");
+      if (!(lo <= hi)) p.fail("variable '" + name + "' has an empty range (" + format_number(lo) + " > " + format_number(hi) + ")");
       s.add_variable(name, {lo, hi});
     } else if (kw == "eq" || kw == "sq" || kw == "mul" || kw == "bern") {
       Equation e;
       e.tag = p.word();
+      if (!tags.insert(e.tag).second) p.fail("duplicate equation tag '" + e.tag + "'");
       p.expect("@");
       e.origin = p.until(":");
       p.expect(":");
@@ -302,12 +313,11 @@ System parse_system(std::string_view text, const std::string& file) {
             bivariate = true;
           }
           p.expect(";");
-          e.f.degree_u = static_cast<int>(p.number());
+          e.f.degree_u = whole(p.number(), 0, 64, "a Bernstein degree", p);
           if (bivariate) {
             p.expect(",");
-            e.f.degree_v = static_cast<int>(p.number());
+            e.f.degree_v = whole(p.number(), 0, 64, "a Bernstein degree", p);
           }
-          if (e.f.degree_u < 0 || e.f.degree_u > 64 || e.f.degree_v < 0 || e.f.degree_v > 64) p.fail("bad degree");
           p.expect(";");
           for (int i = 0; i <= e.f.degree_u; ++i) {
             if (i) p.expect(";");
@@ -326,6 +336,9 @@ System parse_system(std::string_view text, const std::string& file) {
     }
   }
   if (!header_done[0]) throw SpecError({file, 1, 1}, "not a taskgrasp equation file (empty)");
+  static const char* header_names[6] = {"", "tool", "spec", "task", "form", "redundant"};
+  for (int k = 1; k < 6; ++k)
+    if (!header_done[k]) throw SpecError({file, 1, 1}, std::string("the header has no '") + header_names[k] + "' line");
   return s;
 }
 

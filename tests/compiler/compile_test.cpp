@@ -116,6 +116,26 @@ TEST(Compile, IrParserReportsLocations) {
   }
 }
 
+TEST(Compile, IrParserRefusesValuesThePrinterNeverWrites) {
+  const std::string head = "taskgrasp-eqs 1\ntool t\nspec s\ntask x\nform original\n";
+  const auto error_of = [](const std::string& text) {
+    try {
+      compiler::parse_system(text, "x.eqs");
+    } catch (const grammar::SpecError& e) {
+      return std::to_string(e.where().line) + ": " + e.message();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of(head + "redundant 0\nvar a [0, 1]\n"), "no error");
+  EXPECT_EQ(error_of(head + "redundant 99999999999999999999\n"), "6: the redundant count must be a whole number in [0, 1e+09]");
+  EXPECT_EQ(error_of(head + "redundant -1\n"), "6: the redundant count must be a whole number in [0, 1e+09]");
+  EXPECT_EQ(error_of(head + "redundant 0\nvar a [1, -1]\n"), "7: variable 'a' has an empty range (1 > -1)");
+  EXPECT_EQ(error_of(head + "redundant 0\nvar a [0, 1]\neq t @1: a = 0\neq t @1: a - 1 = 0\n"), "9: duplicate equation tag 't'");
+  EXPECT_EQ(error_of(head + "redundant 0\nvar a [0, 1]\neq t @1: a^1e300 = 0\n"),
+            "8: the exponent in 'a^1e300' must be a whole number in [1, 64]");
+  EXPECT_EQ(error_of("taskgrasp-eqs 1\ntool t\nspec s\nform original\nredundant 0\n"), "1: the header has no 'task' line");
+}
+
 }  // namespace
 }  // namespace taskgrasp
 
