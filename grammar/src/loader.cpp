@@ -882,6 +882,7 @@ LoadedSpec load_spec_file(const std::filesystem::path& path, const LoadOptions& 
   DiagnosticSink sink;
   std::error_code ec;
   const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (!ec && std::filesystem::is_directory(abs, ec)) throw SpecError({path.string(), 0, 0}, "is a directory, not a spec file");
   if (ec || !std::filesystem::is_regular_file(abs, ec)) throw SpecError({path.string(), 0, 0}, "no such file");
   const Value doc = store.load(abs, nullptr, {});
   return detail::finish(store, sink, doc, abs.string());

@@ -10,6 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -76,12 +79,22 @@ int main(int argc, char** argv) {
         try {
           std::size_t used = 0;
           const double x = std::stod(v, &used);
-          if (used == v.size() && x > 0) return std::string();
+          if (used == v.size() && x > 0 && std::isfinite(x)) return std::string();
         } catch (const std::exception&) {
         }
         return "must be a positive number, not '" + v + "'";
       },
       "POSITIVE");
+  // Decimal digits only: CLI11 reads 010 as octal 8 and 0x10 as 16, where a spec refuses both.
+  const CLI::Validator decimal(
+      [](std::string& v) {
+        const bool ok = !v.empty() && v.size() <= 10 && std::all_of(v.begin(), v.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+                        std::stoull(v) <= 4294967295ULL;
+        if (!ok) return "must be a whole number from 0 to 4294967295 in decimal, not '" + v + "'";
+        v = std::to_string(std::stoull(v));  // 010 is ten: no leading zero reaches CLI11's octal
+        return std::string();
+      },
+      "SEED");
   CLI::App app{"taskgrasp " + runtime::tool_version() +
                ": compiles grasp-task specs into polynomial equation systems (Rosales 2012) and runs the solver pipeline"};
   app.require_subcommand(1);
@@ -108,7 +121,7 @@ int main(int argc, char** argv) {
   run->add_option("SPEC", spec, "task spec")->required();
   run->add_option("-o,--output", out_dir, "run directory")->required();
   run->add_flag("--force", force, "replace an earlier run in the output directory");
-  run->add_option("--seed", seed, "random seed of every stage (default: each stage block's, else 1)");
+  run->add_option("--seed", seed, "random seed of every stage (default: each stage block's, else 1)")->transform(decimal);
 
   runtime::SolveLimits limits;
   auto* solve = app.add_subcommand("solve", "find a kinematically feasible grasp (thesis §3.3) into DIR/grasp.json, or prove none exists");
@@ -118,7 +131,7 @@ int main(int argc, char** argv) {
   solve->add_option("--max-time", limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 60")
       ->check(positive);
   solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)")->check(positive);
-  solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)");
+  solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)")->transform(decimal);
   solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer")
       ->check(positive);
   run->add_option("--max-time", limits.max_seconds, "seconds before each stage (solve, plan) gives up")->check(positive);
@@ -132,7 +145,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--force", force, "replace an earlier run in the output directory");
   plan->add_option("--max-time", plan_limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 10")
       ->check(positive);
-  plan->add_option("--seed", seed, "random seed (default: the spec's, else 1); same seed, same path");
+  plan->add_option("--seed", seed, "random seed (default: the spec's, else 1); same seed, same path")->transform(decimal);
   plan->add_option("--grasp", plan_limits.grasp_file, "grasp.json to take the goal from (when the plan block has no goal)")
       ->check(CLI::ExistingFile);
 

@@ -68,6 +68,8 @@ with tempfile.TemporaryDirectory() as tmp:
     r3 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c", "--seed", "7")
     j3 = json.loads((tmp / "c/path.json").read_text())
     check(r3.returncode == 0 and j3["seed"] == 7, "--seed 7 is used")
+    r = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c_octal", "--seed", "010")
+    check(r.returncode == 0 and json.loads((tmp / "c_octal/path.json").read_text())["seed"] == 10, "--seed 010 is ten, not octal eight")
     m3 = json.loads((tmp / "c/manifest.json").read_text())
     check(m3["seed"] == 7 and m3["stages"][0]["seed"] == 7, f"the manifest records seed 7 ({m3['seed']}, {m3['stages'][0]})")
     # run --seed reaches the plan stage (over the block's seed: 1) and gives plan --seed's path.
@@ -78,7 +80,7 @@ with tempfile.TemporaryDirectory() as tmp:
     m = json.loads((tmp / "a/manifest.json").read_text())
     check(m["seed"] is None and m["stages"][0]["seed"] == 1, f"no --seed: the block's seed 1 ({m['seed']}, {m['stages'][0]})")
     # Command-line limits that mean nothing are refused before anything is written.
-    for bad_arg in (["--max-time", "0"], ["--max-time", "-1"], ["--seed", "-1"]):
+    for bad_arg in (["--max-time", "0"], ["--max-time", "-1"], ["--max-time", "inf"], ["--seed", "-1"], ["--seed", "0x10"]):
         r = plan("specs/tasks/approach/can_on_table.yaml", tmp / "bad_arg", *bad_arg)
         check(r.returncode == 2 and not (tmp / "bad_arg").exists(), f"{bad_arg}: exit 2, nothing written ({r.returncode}: {r.stderr.strip()})")
     # Another task.
