@@ -59,7 +59,8 @@ double read_number(const Value& v, const std::string& what) {
 
 int read_int(const Value& v, const std::string& what) {
   const double x = read_number(v, what);
-  if (x != std::floor(x) || std::abs(x) > 1e9) throw SpecError(v.where, what + " must be a whole number");
+  if (x != std::floor(x)) throw SpecError(v.where, what + " must be a whole number");
+  if (std::abs(x) > 1e9) throw SpecError(v.where, what + " must be a whole number of at most 1e9 in size");
   return static_cast<int>(x);
 }
 
