@@ -437,16 +437,19 @@ joints:
 
 // ---- errors across files ----------------------------------------------------------------------
 
-TEST_F(Loader, ErrorsInReferencedFilesReportTheIncludeChain) {
-  write("hands/base.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
-                               "patches:\n  - {name: tip, link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
-  write("hands/derived.yaml", "use: base.yaml\nname: derived\n");
-  write("objects/block.yaml", R"(kind: object
+// An object with one point patch, `top`, for tests about references.
+constexpr const char* kPointBlock = R"(kind: object
 name: block
 units: {length: mm, angle: deg}
 patches:
   - {name: top, degree: [0, 0], control_points: [[[0, 0, 0]]]}
-)");
+)";
+
+TEST_F(Loader, ErrorsInReferencedFilesReportTheIncludeChain) {
+  write("hands/base.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                               "patches:\n  - {name: tip, link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("hands/derived.yaml", "use: base.yaml\nname: derived\n");
+  write("objects/block.yaml", kPointBlock);
   write("tasks/t.yaml", "kind: task\nname: t\nhand: hands/derived.yaml\nobject: objects/block.yaml\n"
                         "contacts:\n  - {hand: tip, object: top}\n");
   try {
@@ -469,12 +472,7 @@ patches:
 TEST_F(Loader, AnErrorBehindAReferenceOfAnInheritedDocumentNamesTheUseToo) {
   // derived.yaml inherits base.yaml, whose object reference passes a parameter the object does
   // not declare: the report leads from the argument through the reference to the `use:`.
-  write("objects/block.yaml", R"(kind: object
-name: block
-units: {length: mm, angle: deg}
-patches:
-  - {name: top, degree: [0, 0], control_points: [[[0, 0, 0]]]}
-)");
+  write("objects/block.yaml", kPointBlock);
   write("hands/h.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
                             "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
   write("tasks/base.yaml", "kind: task\nname: b\nhand: ../hands/h.yaml\nobject: {use: ../objects/block.yaml, with: {depth: 5}}\n"
