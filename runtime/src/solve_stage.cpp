@@ -83,18 +83,20 @@ class SolveStage final : public Stage {
           throw std::logic_error(msg);
         }
         report.status = "feasible";
-        {
-          char line[200];
-          std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s", res.stats.seconds,
-                        res.root_attempt >= 0 ? "root sampling" : "branch and prune",
-                        res.certificate.proven ? res.certificate.method.c_str() : "residual only");
-          out.message = line;
-        }
         report.config = &*res.config;
         // kind: krawczyk (every equation in the proof), krawczyk-reduced (a square subsystem
         // proven, the dropped equations only shown tight on the box), residual (not proven).
         const auto& cert = res.certificate;
         report.certificate = !cert.proven ? "residual" : cert.dropped.empty() ? "krawczyk" : "krawczyk-reduced";
+        {
+          char line[200];
+          std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s%s", res.stats.seconds,
+                        res.root_attempt >= 0 ? "root sampling" : "branch and prune", report.certificate.c_str(),
+                        cert.proven && !cert.dropped.empty()
+                            ? (" (" + std::to_string(cert.dropped.size()) + " redundant equations not in the proof)").c_str()
+                            : "");
+          out.message = line;
+        }
         report.certificate_detail =
             cert.proven
                 ? "a true solution of the square subsystem (d = " + std::to_string(cert.dimension) +
