@@ -51,9 +51,15 @@ namespace {
 constexpr int kMaxDepth = 128;
 constexpr long kMaxNodes = 2'000'000;  // guards against alias bombs
 
+// An alias repeats its anchor's nodes, each with the anchor's position; a bomb repeats some
+// position exponentially often. Counting expansions per position stops one long before the
+// 2 million nodes (about 600 MB of values) at which kMaxNodes would.
+constexpr int kMaxExpansionsPerPosition = 10'000;
+
 struct Converter {
   const std::string& file;
   long nodes = 0;
+  std::map<std::pair<int, int>, int> expansions;  ///< by (line, column) of nodes under an alias
 
   SourceLocation at(const YAML::Mark& m) const {
     if (m.is_null()) return {file, 0, 0};
@@ -62,6 +68,9 @@ struct Converter {
 
   Value convert(const YAML::Node& node, int depth) {
     if (++nodes > kMaxNodes) throw SpecError(at(node.Mark()), "document too large (alias expansion?)");
+    if (const YAML::Mark m = node.Mark(); !m.is_null() && ++expansions[{m.line, m.column}] > kMaxExpansionsPerPosition)
+      throw SpecError(at(m), "document too large: aliases repeat this value more than " + std::to_string(kMaxExpansionsPerPosition) +
+                                 " times");
     if (depth > kMaxDepth) throw SpecError(at(node.Mark()), "document nested too deeply");
     Value v;
     v.where = at(node.Mark());
@@ -131,7 +140,7 @@ Value parse_yaml(std::string_view text, const std::string& file) {
     else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";
     throw SpecError(where, "YAML syntax: " + msg);
   }
-  Converter c{file};
+  Converter c{file, 0, {}};
   try {
     return c.convert(root, 0);
   } catch (const YAML::Exception& e) {
