@@ -17,21 +17,22 @@ const std::map<std::string, std::string>& planner_defaults() {
 }
 
 namespace {
+using grammar::format_number;
+
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
-void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose& p) {
-  using grammar::format_number;
-  o << indent << "position_mm: [" << format_number(p.position_mm.x()) << ", " << format_number(p.position_mm.y()) << ", "
-    << format_number(p.position_mm.z()) << "]\n";
-  o << indent << "rotation:\n";
-  for (int i = 0; i < 3; ++i)
-    o << indent << "  - [" << format_number(p.rotation(i, 0)) << ", " << format_number(p.rotation(i, 1)) << ", "
-      << format_number(p.rotation(i, 2)) << "]\n";
+std::string vec(const Eigen::Vector3d& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
 }
-std::string vec(const Eigen::Vector3d& v, int n = 3) {
-  std::string out = "[";
-  for (int i = 0; i < n; ++i) out += (i ? ", " : "") + grammar::format_number(v[i]);
-  return out + "]";
+
+void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose& p) {
+  o << indent << "position_mm: " << vec(p.position_mm) << "\n";
+  o << indent << "rotation:\n";
+  for (int i = 0; i < 3; ++i) o << indent << "  - " << vec(p.rotation.row(i).transpose()) << "\n";
+}
+
+std::string radius_length(const Eigen::Vector3d& size_mm) {
+  return "{radius: " + format_number(size_mm.x()) + ", length: " + format_number(size_mm.y()) + "}";
 }
 
 std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem::path& artefact_dir) {
@@ -39,10 +40,10 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
   std::string shape;
   switch (g.shape) {
     case Shape::kBox: shape = "box_mm: " + vec(g.size_mm); break;
-    case Shape::kCylinder: shape = "cylinder_mm: {radius: " + grammar::format_number(g.size_mm.x()) + ", length: " + grammar::format_number(g.size_mm.y()) + "}"; break;
-    case Shape::kCapsule: shape = "capsule_mm: {radius: " + grammar::format_number(g.size_mm.x()) + ", length: " + grammar::format_number(g.size_mm.y()) + "}"; break;
-    case Shape::kSphere: shape = "sphere_mm: {radius: " + grammar::format_number(g.size_mm.x()) + "}"; break;
-    case Shape::kMesh: shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", scale: " + grammar::format_number(g.mesh_scale); break;
+    case Shape::kCylinder: shape = "cylinder_mm: " + radius_length(g.size_mm); break;
+    case Shape::kCapsule: shape = "capsule_mm: " + radius_length(g.size_mm); break;
+    case Shape::kSphere: shape = "sphere_mm: {radius: " + format_number(g.size_mm.x()) + "}"; break;
+    case Shape::kMesh: shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", scale: " + format_number(g.mesh_scale); break;
     case Shape::kPatches: shape = "patches: true"; break;
   }
   std::string rot;

@@ -311,8 +311,9 @@ void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* n
     return;
   }
   if (all_named_maps(base) && all_named_maps(over)) {
-    std::vector<std::string> names;
-    for (const auto& b : base.items) names.push_back(b.find("name")->text);
+    std::vector<std::string> names;  // the base's, for near misses
+    if (near_misses)
+      for (const auto& b : base.items) names.push_back(b.find("name")->text);
     for (const auto& item : over.items) {
       const Value& name = *item.find("name");
       bool merged = false;
@@ -395,9 +396,10 @@ void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& do
   // An error already given its chain by an inner document has this level's use sites as its
   // prefix; what may be missing are the `use:` lines by which doc_file inherits the document
   // where the inner chain starts.
-  const std::size_t outer = e.chain().empty() ? 0 : std::min(chain_.size(), e.chain().size());
-  const std::string& reached = e.chain().size() > outer ? e.chain()[outer].file : e.where().file;
-  IncludeChain chain = e.chain().empty() ? chain_ : IncludeChain(e.chain().begin(), e.chain().begin() + static_cast<std::ptrdiff_t>(outer));
+  const bool chained = !e.chain().empty();
+  const auto inner = e.chain().begin() + static_cast<std::ptrdiff_t>(chained ? std::min(chain_.size(), e.chain().size()) : 0);
+  const std::string& reached = inner != e.chain().end() ? inner->file : e.where().file;
+  IncludeChain chain = chained ? IncludeChain(e.chain().begin(), inner) : chain_;
   // An error in a document that doc_file inherits from (its values were merged into doc_file's):
   // add the `use:` lines from doc_file down to the error's file.
   IncludeChain inherited;
@@ -411,11 +413,8 @@ void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& do
     at = it->second.first;
   }
   chain.insert(chain.end(), inherited.begin(), inherited.end());
-  if (!e.chain().empty()) {
-    if (inherited.empty()) throw e;
-    chain.insert(chain.end(), e.chain().begin() + static_cast<std::ptrdiff_t>(outer), e.chain().end());
-  }
-  if (chain.empty()) throw e;
+  chain.insert(chain.end(), inner, e.chain().end());
+  if (chain.empty() || chain == e.chain()) throw e;
   throw SpecError(e.where(), e.message(), chain);
 }
 

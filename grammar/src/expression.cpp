@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -12,6 +13,12 @@ std::string format_number(double x) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, res.ptr);
+}
+
+std::string format_degrees(double rad) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", rad * 180.0 / std::numbers::pi);
+  return buf;
 }
 
 std::optional<double> parse_number(std::string_view text) {

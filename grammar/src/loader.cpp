@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -668,11 +667,7 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
 }
 
 // An angle for a message, in degrees: "560 deg".
-std::string degrees(double rad) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g deg", rad * 180.0 / std::numbers::pi);
-  return b;
-}
+std::string degrees(double rad) { return format_degrees(rad) + " deg"; }
 
 // The hand angles of a plan block's start or goal (thesis ch.7): independent angles by name,
 // each within its limits; a coupling's follower is recomputed, so naming one only warns.
@@ -845,7 +840,6 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         for (const auto& e : sv->entries) {
           check_stage_value(name, e.key, e.value, ctx);
           s.parameters[e.key] = canonical_text(e.value);
-          s.parameter_where[e.key] = e.value.where;
         }
         if (s.name == "plan") s.plan = read_plan_block(*sv, t.hand, ctx);
       }

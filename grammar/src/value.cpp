@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 
 namespace taskgrasp::grammar {
 
@@ -59,7 +61,7 @@ constexpr int kMaxExpansionsPerPosition = 10'000;
 struct Converter {
   const std::string& file;
   long nodes = 0;
-  std::map<std::pair<int, int>, int> expansions;  ///< by (line, column) of nodes under an alias
+  std::unordered_map<std::uint64_t, int> expansions;  ///< conversions per position (line << 32 | column)
 
   SourceLocation at(const YAML::Mark& m) const {
     if (m.is_null()) return {file, 0, 0};
@@ -68,7 +70,8 @@ struct Converter {
 
   Value convert(const YAML::Node& node, int depth) {
     if (++nodes > kMaxNodes) throw SpecError(at(node.Mark()), "document too large (alias expansion?)");
-    if (const YAML::Mark m = node.Mark(); !m.is_null() && ++expansions[{m.line, m.column}] > kMaxExpansionsPerPosition)
+    if (const YAML::Mark m = node.Mark();
+        !m.is_null() && ++expansions[static_cast<std::uint64_t>(m.line) << 32 | static_cast<std::uint32_t>(m.column)] > kMaxExpansionsPerPosition)
       throw SpecError(at(m), "document too large: aliases repeat this value more than " + std::to_string(kMaxExpansionsPerPosition) +
                                  " times");
     if (depth > kMaxDepth) throw SpecError(at(node.Mark()), "document nested too deeply");

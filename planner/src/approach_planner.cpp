@@ -1,7 +1,6 @@
 #include "taskgrasp/planner/approach_planner.h"
 
 #include "taskgrasp/grammar/expression.h"
-
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/path_check.h"
 #include "ompl_state.h"

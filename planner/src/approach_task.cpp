@@ -1,12 +1,11 @@
 #include "taskgrasp/planner/approach_task.h"
 
+#include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/planner/arm_ik.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <numbers>
 
 #ifndef TASKGRASP_POSTURES_DIR
 #define TASKGRASP_POSTURES_DIR "specs/postures"
@@ -37,10 +36,9 @@ ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& ar
     std::string which;
     for (std::size_t k = 0; k < kArmJoints; ++k)
       if (const grammar::Range r = arm.joints()[k].limits; q[k] < r.lo - 1e-9 || q[k] > r.hi + 1e-9) {
-        char b[96];
-        std::snprintf(b, sizeof b, ": %s is %.6g deg, its limits [%.6g, %.6g] deg", arm.joints()[k].name.c_str(), q[k] * 180 / std::numbers::pi,
-                      r.lo * 180 / std::numbers::pi, r.hi * 180 / std::numbers::pi);
-        which = b;
+        using grammar::format_degrees;
+        which = ": " + arm.joints()[k].name + " is " + format_degrees(q[k]) + " deg, its limits [" + format_degrees(r.lo) + ", " +
+                format_degrees(r.hi) + "] deg";
         break;
       }
     throw SpecError(c.arm_where, what + ".arm is outside the arm's joint limits" + which);
@@ -93,7 +91,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   s->pmds = principal_motion_directions(read_postures_csv(s->postures_file, s->hand));  // its errors name the CSV's line
 
   // Start.
-  const grammar::SourceLocation start_where = plan ? plan->where_of("start") : where;
+  const grammar::SourceLocation start_where = block.start ? block.start->where : where;
   if (block.start) {
     if (!block.start->arm_rad.empty()) s->problem.start.arm_rad = arm_angles(*block.start, s->arm, "plan.start");
     s->problem.start.hand_rad = hand_angles(block.start->hand_rad, s->hand);

@@ -56,11 +56,11 @@ struct DiffSide {
 
 DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bool canonical) {
   if (is_eqs(path)) return {compiler::parse_system(read_file(path), path), ""};
-  const auto loaded = grammar::load_spec_file(path, opts);
+  grammar::LoadedSpec loaded = grammar::load_spec_file(path, opts);
   if (!std::holds_alternative<grammar::TaskSpec>(loaded.spec))
     throw runtime::UsageError("diff compares two tasks or two .eqs files; " + path + " is a " + grammar::kind_of(loaded.spec) +
                               " (diff two tasks that use it)");
-  runtime::CompiledTask t = runtime::compile_task_file(path, opts);
+  runtime::CompiledTask t = runtime::compile_task(std::move(loaded));
   print_warnings(t.loaded);
   // Paths in it relative to the working directory, the same for both sides.
   std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, fs::current_path());

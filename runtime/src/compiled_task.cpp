@@ -16,7 +16,11 @@ grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> inc
 }
 
 CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options) {
-  CompiledTask out{grammar::load_spec_file(spec, options), {}, {}, {}, 0};
+  return compile_task(grammar::load_spec_file(spec, options));
+}
+
+CompiledTask compile_task(grammar::LoadedSpec loaded) {
+  CompiledTask out{std::move(loaded), {}, {}, {}, 0};
   if (!std::holds_alternative<grammar::TaskSpec>(out.loaded.spec))
     throw grammar::SpecError({out.loaded.files.front(), 1, 1},
                              "expected a task document, found kind '" + grammar::kind_of(out.loaded.spec) + "'");

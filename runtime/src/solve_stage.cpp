@@ -88,13 +88,13 @@ class SolveStage final : public Stage {
         // proven, the dropped equations only shown tight on the box), residual (not proven).
         const auto& cert = res.certificate;
         report.certificate = !cert.proven ? "residual" : cert.dropped.empty() ? "krawczyk" : "krawczyk-reduced";
+        const std::string dropped = cert.proven && !cert.dropped.empty()
+                                        ? " (" + std::to_string(cert.dropped.size()) + " redundant equations not in the proof)"
+                                        : "";
         {
           char line[200];
           std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s%s", res.stats.seconds,
-                        res.root_attempt >= 0 ? "root sampling" : "branch and prune", report.certificate.c_str(),
-                        cert.proven && !cert.dropped.empty()
-                            ? (" (" + std::to_string(cert.dropped.size()) + " redundant equations not in the proof)").c_str()
-                            : "");
+                        res.root_attempt >= 0 ? "root sampling" : "branch and prune", report.certificate.c_str(), dropped.c_str());
           out.message = line;
         }
         report.certificate_detail =

@@ -22,6 +22,9 @@ double evaluate_expression(std::string_view expression, const NumberLookup& look
 /// Shortest decimal text that parses back to exactly `x` (std::to_chars), e.g. 0.1, 145.43, 1e-07.
 std::string format_number(double x);
 
+/// An angle in radians as degrees for a message, six significant digits, no unit: "133.5".
+std::string format_degrees(double rad);
+
 /// Parses a decimal number (whole text); nullopt when it is not one.
 std::optional<double> parse_number(std::string_view text);
 

@@ -195,26 +195,19 @@ struct PlanGoalSpec {
 struct PlanBlockSpec {
   std::optional<PlanConfigurationSpec> start;
   std::optional<PlanGoalSpec> goal;  ///< absent: the goal comes from a grasp artefact
+  std::string postures_file;         ///< absolute, resolved from the file it is written in; empty: the bundled set
+  SourceLocation postures_where;
 
   /// True when the goal comes from a grasp artefact (no goal, or one without arm and palm).
   bool goal_from_grasp() const { return !goal || !goal->gives_configuration(); }
-  std::string postures_file;         ///< absolute, resolved from the file it is written in; empty: the bundled set
-  SourceLocation postures_where;
 };
 
 /// A stage's parameters: scalars as written (after unit conversion) plus nested text.
 struct StageSpec {
   std::string name;  ///< "solve", "optimize", "comply", "plan"
   std::map<std::string, std::string> parameters;  ///< canonical text of each value
-  std::map<std::string, SourceLocation> parameter_where;  ///< where each value is written
   std::optional<PlanBlockSpec> plan;  ///< the plan stage only
   SourceLocation where;
-
-  /// Where parameter `key` is written, else the block.
-  const SourceLocation& where_of(const std::string& key) const {
-    const auto it = parameter_where.find(key);
-    return it == parameter_where.end() ? where : it->second;
-  }
 };
 
 struct TaskSpec {

@@ -1,6 +1,7 @@
 // The compiled task: the immutable model every stage reads (Pinocchio's Model, not its Data).
 //
-// Built once from a loaded spec: the original and canonical equation systems of thesis ch.3. Stages never modify it; each run's state lives in the stage.
+// Built once from a loaded spec: the original and canonical equation systems of thesis ch.3.
+// Stages never modify it; each run's state lives in the stage.
 #pragma once
 
 #include "taskgrasp/compiler/compile_task.h"
@@ -23,8 +24,10 @@ struct CompiledTask {
 /// Loading options with the URDF importer wired in.
 grammar::LoadOptions default_load_options(std::vector<std::filesystem::path> include_dirs = {});
 
-/// Loads a spec file and compiles it; the spec must be a task. `eliminate` overrides the solve
-/// stage's eliminate_positions parameter when set.
+/// Compiles a loaded spec, which must be a task.
+CompiledTask compile_task(grammar::LoadedSpec loaded);
+
+/// Loads a spec file and compiles it (compile_task).
 CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar::LoadOptions& options);
 
 /// The tool's version string.
