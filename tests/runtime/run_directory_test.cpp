@@ -150,6 +150,34 @@ TEST(RunDirectory, ARunNeverReplacesWhatAnotherWroteMeanwhile) {
   EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "a");
 }
 
+TEST(RunDirectory, TwoRunsIntoOneExistingTargetDoNotInterleave) {
+  // Two --force runs into the same earlier run would mix their files; the second is refused
+  // while the first holds the directory, and may go once the first is done.
+  TempDir tmp;
+  {
+    runtime::RunDirectory first(tmp.path / "r", false);
+    first.write("summary.json", "0");
+    first.commit();
+  }
+  {
+    runtime::RunDirectory a(tmp.path / "r", /*force=*/true);
+    a.write("summary.json", "a");
+    try {
+      runtime::RunDirectory b(tmp.path / "r", /*force=*/true);
+      ADD_FAILURE() << "a second run began writing into the same directory";
+    } catch (const runtime::UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
+                                           " is being written by another taskgrasp run; wait for it or choose another output directory");
+    }
+    a.commit();
+  }
+  EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "a");
+  runtime::RunDirectory c(tmp.path / "r", /*force=*/true);
+  c.write("summary.json", "c");
+  c.commit();
+  EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "c");
+}
+
 TEST(RunDirectory, AnUnusableLocationIsAUsageError) {
   TempDir tmp;
   std::ofstream(tmp.path / "file") << "x";

@@ -5,9 +5,11 @@
 // (one rename, which fails rather than replace what another run wrote meanwhile). An existing
 // target is written into only if it is empty, or is a taskgrasp run directory (manifest.json
 // or summary.json) holding nothing but taskgrasp's artefacts and the user passed --force; its
-// directory stays, its files are replaced. Anything else is never touched. Problems with the
-// location are UsageErrors (exit 2). Files that artefacts name are written relative to the
-// target (path_to), so a run reads the same on every checkout.
+// directory stays, its files are replaced, and a second run into it meanwhile is refused (an
+// advisory lock on the directory, held from the checks to the end of the run). Anything else
+// is never touched. Problems with the location are UsageErrors (exit 2). Files that artefacts
+// name are written relative to the target (path_to), so a run reads the same on every
+// checkout.
 #pragma once
 
 #include <filesystem>
@@ -48,6 +50,8 @@ class RunDirectory {
   bool existed_ = false;  ///< the target existed when the run began (empty, or a run to replace)
   bool committed_ = false;
   bool owns_cleanup_ = false;
+  int lock_fd_ = -1;  ///< an existing target, opened and flock()ed for the whole run
+  void release_lock();
 };
 
 /// Misuse of the command line or of the output location: exit status 2.
