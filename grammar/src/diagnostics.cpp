@@ -20,7 +20,14 @@ std::string SpecError::report() const {
   for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
     out += "\n  included from " + it->str();
   }
+  for (const auto& e : more_) out += "\n" + e.report();
+  if (stopped_) out += "\n" + where_.file + ": note: stopped after " + std::to_string(1 + more_.size()) + " errors";
   return out;
+}
+
+void SpecError::set_more(std::vector<SpecError> more, bool stopped) {
+  more_ = std::move(more);
+  stopped_ = stopped;
 }
 
 std::string Diagnostic::str() const {

@@ -392,14 +392,21 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   throw SpecError(where, msg + hint);
 }
 
-void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const {
+void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const { throw chained(e, doc_file); }
+
+void DocumentStore::collect(const SpecError& e) {
+  collected_.push_back(e);
+  if (static_cast<int>(collected_.size()) >= options_.max_errors) throw ErrorLimitReached{};
+}
+
+SpecError DocumentStore::chained(const SpecError& e, const std::string& doc_file) const {
   // An error already given its chain by an inner document has this level's use sites as its
   // prefix; what may be missing are the `use:` lines by which doc_file inherits the document
   // where the inner chain starts.
-  const bool chained = !e.chain().empty();
-  const auto inner = e.chain().begin() + static_cast<std::ptrdiff_t>(chained ? std::min(chain_.size(), e.chain().size()) : 0);
+  const bool has_chain = !e.chain().empty();
+  const auto inner = e.chain().begin() + static_cast<std::ptrdiff_t>(has_chain ? std::min(chain_.size(), e.chain().size()) : 0);
   const std::string& reached = inner != e.chain().end() ? inner->file : e.where().file;
-  IncludeChain chain = chained ? IncludeChain(e.chain().begin(), inner) : chain_;
+  IncludeChain chain = has_chain ? IncludeChain(e.chain().begin(), inner) : chain_;
   // An error in a document that doc_file inherits from (its values were merged into doc_file's):
   // add the `use:` lines from doc_file down to the error's file.
   IncludeChain inherited;
@@ -414,25 +421,29 @@ void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& do
   }
   chain.insert(chain.end(), inherited.begin(), inherited.end());
   chain.insert(chain.end(), inner, e.chain().end());
-  if (chain.empty() || chain == e.chain()) throw e;
-  throw SpecError(e.where(), e.message(), chain);
+  if (chain.empty() || chain == e.chain()) return e;
+  return SpecError(e.where(), e.message(), chain);
 }
 
 void DocumentStore::within(const SourceLocation& use_site, const std::string& doc_file, const std::function<void()>& fn) {
-  const bool push = !use_site.file.empty();
-  if (push) chain_.push_back(use_site);
+  // On the way out, however fn ends: errors recorded inside get this level's chain, as an
+  // exception passing through gets it below, and then the level is left.
+  struct Level {
+    DocumentStore& store;
+    const std::string& doc_file;
+    std::size_t first;
+    bool pushed;
+    ~Level() {
+      for (std::size_t i = first; i < store.collected_.size(); ++i) store.collected_[i] = store.chained(store.collected_[i], doc_file);
+      if (pushed) store.chain_.pop_back();
+    }
+  } level{*this, doc_file, collected_.size(), !use_site.file.empty()};
+  if (level.pushed) chain_.push_back(use_site);
   try {
     fn();
   } catch (const SpecError& e) {
-    const auto saved = e;
-    try {
-      rethrow_with_chain(saved, doc_file);
-    } catch (...) {
-      if (push) chain_.pop_back();
-      throw;
-    }
+    throw chained(e, doc_file);
   }
-  if (push) chain_.pop_back();
 }
 
 Value DocumentStore::raw(const fs::path& path, std::string_view text, Value* with_out) {

@@ -51,11 +51,22 @@ class DocumentStore {
   const std::vector<std::string>& files() const { return files_; }
   const LoadOptions& options() const { return options_; }
 
+  /// A load that goes on after errors (options().max_errors > 1) records them here; within()
+  /// gives each its chain as an exception passing through would get it.
+  bool collecting() const { return options_.max_errors > 1; }
+  /// Records `e`; throws ErrorLimitReached once max_errors are recorded.
+  void collect(const SpecError& e);
+  const std::vector<SpecError>& collected() const { return collected_; }
+  std::size_t error_count() const { return collected_.size(); }
+  /// Replaces collected error `i` (an override's near miss explains it better).
+  void replace_collected(std::size_t i, SpecError e) { collected_[i] = std::move(e); }
+
  private:
   Value raw(const std::filesystem::path& path, std::string_view text, Value* with_out);
   Value raw_file(const std::filesystem::path& path, const SourceLocation& use_site, Value* with_out);
   Value finish(Value tree, const Value* with, const SourceLocation& use_site);
   [[noreturn]] void rethrow_with_chain(const SpecError& e, const std::string& doc_file) const;
+  SpecError chained(const SpecError& e, const std::string& doc_file) const;
 
   const LoadOptions& options_;
   std::map<std::string, Units> units_;
@@ -64,7 +75,14 @@ class DocumentStore {
   std::vector<std::string> open_;      // files being resolved (cycle detection)
   std::vector<SourceLocation> chain_;  // use sites leading to the current file
   std::map<std::string, std::pair<std::string, SourceLocation>> base_of_;  // file -> (its `use:` base, where)
+  std::vector<SpecError> collected_;
 };
+
+/// Thrown by DocumentStore::collect at the error limit: the load stops and reports what it has.
+struct ErrorLimitReached {};
+/// Thrown where an item cannot be read because of an error already recorded (a misspelt key
+/// the item then misses): the item is left out without a second report.
+struct ItemAbandoned {};
 
 /// An item of a named list in `over` whose name no item of the base list has, so it was
 /// appended, while a base item's name is close to it: a likely misspelling (`hint`).

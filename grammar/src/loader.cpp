@@ -49,6 +49,34 @@ std::string hint(const std::string& word, const std::vector<std::string>& names)
   return h.empty() ? "" : " (did you mean '" + h + "'?)";
 }
 
+// A load that goes on after errors (LoadOptions::max_errors > 1) reads item by item: an error
+// inside `read` is recorded and what `read` would have produced is left out. True when `read`
+// recorded no error; the checks across items run only then, so a left-out item does not make
+// errors of its own. A load that stops at the first error just runs `read`.
+template <typename F>
+bool recover(ReadContext& ctx, F&& read) {
+  if (!ctx.store.collecting()) {
+    read();
+    return true;
+  }
+  const std::size_t before = ctx.store.error_count();
+  try {
+    read();
+  } catch (const SpecError& e) {
+    ctx.store.collect(e);
+  } catch (const ItemAbandoned&) {
+  }
+  return ctx.store.error_count() == before;
+}
+
+// Each item of a list, under recover(); true when none had an error.
+template <typename F>
+bool each_item(ReadContext& ctx, const Value& list, F&& read) {
+  bool ok = true;
+  for (const auto& item : list.items) ok &= recover(ctx, [&] { read(item); });
+  return ok;
+}
+
 Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::string& what) {
   Eigen::Vector3d a = read_vector(v, what);
   const double n = a.stableNorm();  // no overflow for [1e300, 1e300, 0]
@@ -75,7 +103,7 @@ Eigen::Matrix3d read_rotation_rows(const Value& v, ReadContext& ctx, const std::
 }
 
 Pose read_pose(const Value& v, ReadContext& ctx, const std::string& what) {
-  MapReader r(v, what, keys_of("pose"));
+  MapReader r(v, what, keys_of("pose"), ctx);
   Pose p;
   if (const Value* pos = r.get("position")) p.position_mm = read_point(*pos, ctx, what + " position");
   const Value* rpy = r.get("rpy");
@@ -112,7 +140,7 @@ Range read_unit_range(const Value& v, const std::string& what) {
 }
 
 PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
-  MapReader r(v, "a patch", keys_of("patch"));
+  MapReader r(v, "a patch", keys_of("patch"), ctx);
   PatchSpec p;
   p.where = v.where;
   p.name = read_identifier(r.require("name"), "patch name");
@@ -156,7 +184,7 @@ PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
 }
 
 GeometrySpec read_geometry(const Value& v, ReadContext& ctx, bool on_links) {
-  MapReader r(v, "a collision geometry", keys_of("geometry"));
+  MapReader r(v, "a collision geometry", keys_of("geometry"), ctx);
   GeometrySpec g;
   g.where = v.where;
   if (const Value* l = r.get("link")) {
@@ -181,7 +209,7 @@ GeometrySpec read_geometry(const Value& v, ReadContext& ctx, bool on_links) {
     if (const Value* c = r.get(key)) {
       ++shapes;
       g.shape = std::string(key) == "cylinder" ? GeometrySpec::Shape::kCylinder : GeometrySpec::Shape::kCapsule;
-      MapReader cr(*c, std::string("a ") + key, keys_of("cylinder"));
+      MapReader cr(*c, std::string("a ") + key, keys_of("cylinder"), ctx);
       g.size_mm = {read_length(cr.require("radius"), ctx, "radius"), read_length(cr.require("length"), ctx, "length"), 0};
       if (g.size_mm[0] <= 0 || g.size_mm[1] <= 0) throw SpecError(c->where, std::string(key) + " radius and length must be positive");
     }
@@ -218,7 +246,7 @@ void check_unique(const std::vector<T>& items, const std::string& what) {
 }
 
 JointSpec read_joint(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "a joint", keys_of("joint"));
+  MapReader r(v, "a joint", keys_of("joint"), ctx);
   JointSpec j;
   j.where = v.where;
   j.name = read_identifier(r.require("name"), "joint name");
@@ -235,7 +263,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
     throw SpecError(r.require("child").where, "joint '" + j.name + "' connects link '" + j.parent + "' to itself");
   if (const Value* p = r.get("point")) j.point_mm = read_point(*p, ctx, "joint point");
   if (const Value* ref = r.get("reference")) {
-    MapReader rr(*ref, "a joint reference", keys_of("reference"));
+    MapReader rr(*ref, "a joint reference", keys_of("reference"), ctx);
     Eigen::Vector3d x = read_unit_vector(rr.require("x"), ctx, "reference x");
     Eigen::Vector3d y = read_unit_vector(rr.require("y"), ctx, "reference y");
     if (std::abs(x.dot(y)) > 1e-6) throw SpecError(ref->where, "reference axes x and y are not orthogonal");
@@ -273,7 +301,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
     require_sequence(*angles, "angles");
     if (angles->items.size() != 2) throw SpecError(angles->where, "a universal joint has exactly two angles");
     for (const auto& a : angles->items) {
-      MapReader ar(a, "a joint angle", keys_of("angle"));
+      MapReader ar(a, "a joint angle", keys_of("angle"), ctx);
       JointAngleSpec s;
       s.where = a.where;
       s.name = j.name + "." + read_identifier(ar.require("name"), "angle name");
@@ -407,11 +435,12 @@ void warn_inward_normals(const std::vector<PatchSpec>& patches, const std::vecto
 }
 
 HandSpec read_hand(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "a hand", keys_of("hand"));
+  MapReader r(v, "a hand", keys_of("hand"), ctx);
   HandSpec h;
   h.where = v.where;
   h.source_file = v.where.file;
-  read_common(r, h.name, nullptr);
+  bool ok = recover(ctx, [&] { read_common(r, h.name, nullptr); });
+  bool links_ok = true;
   if (const Value* u = r.get("urdf")) {
     for (const char* k : {"links", "joints", "couplings"})
       if (const Value* x = r.get(k)) throw SpecError(x->where, std::string("a URDF hand takes its ") + k + " from the URDF file");
@@ -430,37 +459,45 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     h.collision = std::move(imported.collision);
   } else {
     if (const Value* uni = r.get("universal")) throw SpecError(uni->where, "'universal' fuses URDF joints; it needs 'urdf'");
-    if (const Value* root = r.get("root")) h.root = read_string(*root, "root");
-    for (const auto& l : require_sequence(r.require("links"), "links").items) {
+    ok &= recover(ctx, [&] {
+      if (const Value* root = r.get("root")) h.root = read_string(*root, "root");
+    });
+    links_ok = each_item(ctx, require_sequence(r.require("links"), "links"), [&](const Value& l) {
       LinkSpec link;
       link.where = l.where;
       if (l.is_map()) {
-        MapReader lr(l, "a link", keys_of("link"));
+        MapReader lr(l, "a link", keys_of("link"), ctx);
         link.name = read_identifier(lr.require("name"), "link name");
       } else {
         link.name = read_identifier(l, "link name");
       }
       h.links.push_back(link);
-    }
-    if (h.links.empty()) throw SpecError(r.require("links").where, "a hand needs at least one link (its root, the palm)");
+    });
+    if (h.links.empty() && links_ok) throw SpecError(r.require("links").where, "a hand needs at least one link (its root, the palm)");
     std::vector<std::string> link_names;
     for (const auto& l : h.links) link_names.push_back(l.name);
-    check_name_at(r.value(), "root", link_names, "root link", " is not among the links");
+    if (links_ok) ok &= recover(ctx, [&] { check_name_at(r.value(), "root", link_names, "root link", " is not among the links"); });
     std::vector<std::string> angle_names;
+    bool angles_ok = true;
     if (const Value* js = r.get("joints")) {
-      for (const auto& j : require_sequence(*js, "joints").items) {
-        h.joints.push_back(read_joint(j, ctx));
+      angles_ok = each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
+        JointSpec joint = read_joint(j, ctx);
+        for (const auto& a : joint.angles) angle_names.push_back(a.name);
+        h.joints.push_back(std::move(joint));
         const JointSpec& js_ = h.joints.back();
+        if (!links_ok) return;
         check_name_at(j, "parent", link_names, "joint '" + js_.name + "': unknown parent link");
         check_name_at(j, "child", link_names, "joint '" + js_.name + "': unknown child link");
-        for (const auto& a : js_.angles) angle_names.push_back(a.name);
-      }
+      });
     }
+    ok &= angles_ok;
     if (const Value* cs = r.get("couplings")) {
-      for (const auto& c : require_sequence(*cs, "couplings").items) {
-        MapReader cr(c, "a coupling", keys_of("coupling"));
-        check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
-        check_name_at(c, "follower", angle_names, "coupling names unknown joint angle");
+      ok &= each_item(ctx, require_sequence(*cs, "couplings"), [&](const Value& c) {
+        MapReader cr(c, "a coupling", keys_of("coupling"), ctx);
+        if (angles_ok) {
+          check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
+          check_name_at(c, "follower", angle_names, "coupling names unknown joint angle");
+        }
         CouplingSpec s;
         s.where = c.where;
         s.leader = read_string(cr.require("leader"), "coupling leader");
@@ -471,44 +508,45 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
         }
         if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
         h.couplings.push_back(s);
-      }
+      });
     }
   }
+  ok &= links_ok;
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
   if (const Value* ps = r.get("patches")) {
-    for (const auto& p : require_sequence(*ps, "patches").items) {
+    ok &= each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
       h.patches.push_back(read_patch(p, ctx, true));
-      check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
-    }
+      if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
+    });
   }
   if (const Value* cs = r.get("collision")) {
-    for (const auto& g : require_sequence(*cs, "collision").items) {
+    ok &= each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
       h.collision.push_back(read_geometry(g, ctx, true));
-      check_name_at(g, "link", link_names, "collision geometry on unknown link");
-    }
+      if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
+    });
   }
-  validate_hand(h, ctx);
+  if (ok) validate_hand(h, ctx);  // across items: only when none was left out
   warn_inward_normals(h.patches, h.collision, ctx);
   return h;
 }
 
 ObjectSpec read_object(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "an object", keys_of("object"));
+  MapReader r(v, "an object", keys_of("object"), ctx);
   ObjectSpec o;
   o.where = v.where;
   o.source_file = v.where.file;
-  read_common(r, o.name, nullptr);
-  for (const auto& p : require_sequence(r.require("patches"), "patches").items) o.patches.push_back(read_patch(p, ctx, false));
+  recover(ctx, [&] { read_common(r, o.name, nullptr); });
+  each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
   if (const Value* cs = r.get("collision"))
-    for (const auto& g : require_sequence(*cs, "collision").items) o.collision.push_back(read_geometry(g, ctx, false));
+    each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
   check_unique(o.patches, "patch");
   warn_inward_normals(o.patches, o.collision, ctx);
   return o;
 }
 
 ArmSpec read_arm(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "an arm", keys_of("arm"));
+  MapReader r(v, "an arm", keys_of("arm"), ctx);
   ArmSpec a;
   a.where = v.where;
   a.source_file = v.where.file;
@@ -522,14 +560,16 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
 }
 
 SceneSpec read_scene(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "a scene", keys_of("scene"));
+  MapReader r(v, "a scene", keys_of("scene"), ctx);
   SceneSpec s;
   s.where = v.where;
   s.source_file = v.where.file;
-  read_common(r, s.name, nullptr);
+  recover(ctx, [&] { read_common(r, s.name, nullptr); });
   if (const Value* obs = r.get("obstacles"))
-    for (const auto& g : require_sequence(*obs, "obstacles").items) s.obstacles.push_back(read_geometry(g, ctx, false));
-  if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
+    each_item(ctx, require_sequence(*obs, "obstacles"), [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
+  recover(ctx, [&] {
+    if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
+  });
   // Required: left out, the object would sit silently at the world origin, inside the arm's base.
   s.object_pose = read_pose(r.require("object_pose"), ctx, "object_pose");
   return s;
@@ -546,7 +586,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   if (v.is_scalar()) {
     path = &v;
   } else if (v.is_map() && v.find("use")) {
-    MapReader r(v, "a reference to a " + kind, keys_of("reference_to"));
+    MapReader r(v, "a reference to a " + kind, keys_of("reference_to"), ctx);
     path = &r.require("use");
     with = r.get("with");
     over = r.get("override");
@@ -592,19 +632,25 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   }
   using Result = decltype(reader(doc, ctx));
   Result out;
+  // An override item whose name matches nothing is added as a new item; when the result is
+  // then wrong, the likely cause is a misspelt name: say so where the user wrote it.
+  const auto near_miss = [&](const SpecError& e) {
+    const AppendedNearMiss& m = near_misses.front();
+    return SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
+                                  m.hint + "'?); then, at " + e.where().str() + ": " + e.message());
+  };
+  const std::size_t first_error = ctx.store.error_count();
   try {
     ctx.store.within(path->where, file.string(), [&] {
       expect_kind(doc, kind);
       out = reader(doc, ctx);
     });
   } catch (const SpecError& e) {
-    // An override item whose name matches nothing is added as a new item; when the result is
-    // then wrong, the likely cause is a misspelt name: say so where the user wrote it.
-    if (near_misses.empty()) throw;
-    const AppendedNearMiss& m = near_misses.front();
-    throw SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
-                                 m.hint + "'?); then, at " + e.where().str() + ": " + e.message());
+    if (near_misses.empty() || ctx.store.error_count() > first_error) throw;
+    throw near_miss(e);
   }
+  if (!near_misses.empty() && ctx.store.error_count() > first_error)
+    ctx.store.replace_collected(first_error, near_miss(ctx.store.collected()[first_error]));
   return out;
 }
 
@@ -718,11 +764,11 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
 PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
   PlanBlockSpec b;
   if (const Value* sv = block.find("start"); sv && !sv->is_null()) {
-    MapReader r(*sv, "plan.start", keys_of("plan.start"));
+    MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
     b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
   }
   if (const Value* gv = block.find("goal"); gv && !gv->is_null()) {
-    MapReader r(*gv, "plan.goal", keys_of("plan.goal"));
+    MapReader r(*gv, "plan.goal", keys_of("plan.goal"), ctx);
     PlanGoalSpec g;
     g.where = gv->where;
     g.configuration = read_plan_configuration(*gv, r, hand, ctx, "plan.goal");
@@ -752,22 +798,63 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
   return b;
 }
 
+void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
+                   const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx);
+void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx);
+
 TaskSpec read_task(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "a task", keys_of("task"));
+  MapReader r(v, "a task", keys_of("task"), ctx);
   TaskSpec t;
   t.where = v.where;
   t.source_file = v.where.file;
-  read_common(r, t.name, &t.description);
-  t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand);
-  t.object = read_reference(r.require("object"), ctx, "object", read_object);
+  recover(ctx, [&] { read_common(r, t.name, &t.description); });
+  // What a left-out hand or object would have held is not checked against.
+  const bool hand_ok = recover(ctx, [&] { t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand); });
+  const bool object_ok = recover(ctx, [&] { t.object = read_reference(r.require("object"), ctx, "object", read_object); });
   std::vector<std::string> hand_patches, object_patches;
   for (const auto& p : t.hand.patches) hand_patches.push_back(p.name);
   for (const auto& p : t.object.patches) object_patches.push_back(p.name);
+  recover(ctx, [&] { read_contacts(r, hand_ok, object_ok, hand_patches, object_patches, t, ctx); });
+  recover(ctx, [&] { read_quality(r, t, ctx); });
+  if (const Value* st = r.get("stages")) {
+    MapReader sr(*st, "the stages block", keys_of("stages"), ctx);
+    for (const char* name : {"solve", "optimize", "comply", "plan"}) {
+      const Value* sv = sr.value().find(name);
+      if (!sv) continue;
+      recover(ctx, [&] {
+        StageSpec s;
+        s.name = name;
+        s.where = sv->where;
+        if (!sv->is_null()) {
+          MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
+          for (const auto& e : sv->entries) {
+            recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
+            s.parameters[e.key] = canonical_text(e.value);
+          }
+          if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);
+        }
+        t.stages.push_back(s);
+      });
+    }
+  }
+  recover(ctx, [&] {
+    if (const Value* a = r.get("arm")) t.arm = read_reference(*a, ctx, "arm", read_arm);
+  });
+  recover(ctx, [&] {
+    if (const Value* s = r.get("scene")) t.scene = read_reference(*s, ctx, "scene", read_scene);
+  });
+  return t;
+}
+
+// The task's contacts: each names a patch of its hand and one of its object (checked only
+// when that side was read without errors).
+void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
+                   const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx) {
   const Value& cs = require_sequence(r.require("contacts"), "contacts");
   if (cs.items.empty()) throw SpecError(cs.where, "a task needs at least one contact");
   std::map<std::string, SourceLocation> seen;
-  for (const auto& c : cs.items) {
-    MapReader cr(c, "a contact", keys_of("contact"));
+  each_item(ctx, cs, [&](const Value& c) {
+    MapReader cr(c, "a contact", keys_of("contact"), ctx);
     ContactSpec s;
     s.where = c.where;
     const Value& hv = cr.require("hand");
@@ -777,27 +864,30 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
     if (s.hand_patch == s.object_patch)
       throw SpecError(ov.where, "contact pairs patch '" + s.hand_patch + "' with itself ('object' must name a patch of object '" +
                                     t.object.name + "')");
-    if (std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
+    if (hand_ok && std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
       const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
       throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
                                     (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
     }
-    if (std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
+    if (object_ok && std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
       const bool other_side = std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
       throw SpecError(ov.where, "object '" + t.object.name + "' has no patch '" + s.object_patch + "'" +
                                     (other_side ? " (it is a hand patch)" : hint(s.object_patch, object_patches)));
     }
     if (const Value* reg = cr.get("region")) {
-      MapReader rr(*reg, "a contact region", keys_of("region"));
+      MapReader rr(*reg, "a contact region", keys_of("region"), ctx);
       if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
       if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
     }
     auto [pos, fresh] = seen.emplace(s.name(), s.where);
     if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' (first at " + pos->second.str() + ")");
     t.contacts.push_back(s);
-  }
+  });
+}
+
+void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
   if (const Value* q = r.get("quality")) {
-    MapReader qr(*q, "the quality block", keys_of("quality"));
+    MapReader qr(*q, "the quality block", keys_of("quality"), ctx);
     if (const Value* c = qr.get("combination")) {
       const std::string s = read_string(*c, "combination");
       if (s == "serial") t.quality.combination = QualitySpec::Combination::kSerial;
@@ -806,8 +896,8 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
     }
     if (const Value* cr = qr.get("criteria")) {
       static const std::vector<std::string> indices = {"force_closure", "manipulability", "isotropy", "grasp_volume"};
-      for (const auto& c : require_sequence(*cr, "criteria").items) {
-        MapReader ir(c, "a quality criterion", keys_of("criterion"));
+      each_item(ctx, require_sequence(*cr, "criteria"), [&](const Value& c) {
+        MapReader ir(c, "a quality criterion", keys_of("criterion"), ctx);
         QualityCriterionSpec s;
         s.where = c.where;
         const Value& iv = ir.require("index");
@@ -824,31 +914,9 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
           if (s.weight < 0) throw SpecError(x->where, "weight must not be negative");
         }
         t.quality.criteria.push_back(s);
-      }
+      });
     }
   }
-  if (const Value* st = r.get("stages")) {
-    MapReader sr(*st, "the stages block", keys_of("stages"));
-    for (const char* name : {"solve", "optimize", "comply", "plan"}) {
-      const Value* sv = sr.value().find(name);
-      if (!sv) continue;
-      StageSpec s;
-      s.name = name;
-      s.where = sv->where;
-      if (!sv->is_null()) {
-        MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name));
-        for (const auto& e : sv->entries) {
-          check_stage_value(name, e.key, e.value, ctx);
-          s.parameters[e.key] = canonical_text(e.value);
-        }
-        if (s.name == "plan") s.plan = read_plan_block(*sv, t.hand, ctx);
-      }
-      t.stages.push_back(s);
-    }
-  }
-  if (const Value* a = r.get("arm")) t.arm = read_reference(*a, ctx, "arm", read_arm);
-  if (const Value* s = r.get("scene")) t.scene = read_reference(*s, ctx, "scene", read_scene);
-  return t;
 }
 
 Spec read_document(const Value& doc, ReadContext& ctx) {
@@ -860,10 +928,54 @@ Spec read_document(const Value& doc, ReadContext& ctx) {
   return read_task(doc, ctx);
 }
 
+// The errors of a load that went on after errors, as a reader of the top file meets them:
+// by where each is in it (its own place, or the `use:` that leads to it), then by place within
+// each other file, else in the order found (reading order puts a map's unknown keys first).
+std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found) {
+  struct Key {
+    int anchor_line, anchor_column;
+    std::size_t file_rank;
+    int line, column;
+    auto operator<=>(const Key&) const = default;
+  };
+  std::vector<std::pair<Key, std::size_t>> order;
+  std::map<std::pair<int, int>, std::vector<std::string>> files_under;  // anchor -> files, first seen first
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const SpecError& e = found[i];
+    const SourceLocation& anchor = e.chain().empty() ? e.where() : e.chain().front();
+    auto& files = files_under[{anchor.line, anchor.column}];
+    auto f = std::find(files.begin(), files.end(), e.where().file);
+    if (f == files.end()) f = files.insert(files.end(), e.where().file);
+    order.push_back({{anchor.line, anchor.column, static_cast<std::size_t>(f - files.begin()), e.where().line, e.where().column}, i});
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<SpecError> out;
+  for (const auto& [key, i] : order) out.push_back(found[i]);
+  return out;
+}
+
 LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, const std::string& file) {
   ReadContext ctx{store, sink};
   std::optional<Spec> spec;
-  store.within({}, file, [&] { spec = read_document(doc, ctx); });
+  bool stopped = false;
+  try {
+    store.within({}, file, [&] { spec = read_document(doc, ctx); });
+  } catch (const SpecError& e) {
+    if (!store.collecting()) throw;
+    try {
+      store.collect(e);  // the error that ended the load comes last
+    } catch (const ErrorLimitReached&) {
+    }
+  } catch (const ErrorLimitReached&) {
+    stopped = true;
+  } catch (const ItemAbandoned&) {  // the document itself misses a misspelt key: reported
+  }
+  if (!store.collected().empty()) {
+    std::vector<SpecError> errors = in_reading_order_of_the_top_file(store.collected());
+    SpecError first = errors.front();
+    first.set_more({errors.begin() + 1, errors.end()}, stopped);
+    throw first;
+  }
   LoadedSpec out{std::move(*spec), store.content_hash(), store.files(), sink.diagnostics()};
   return out;
 }

@@ -8,7 +8,7 @@
 
 namespace taskgrasp::grammar::detail {
 
-MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> allowed)
+MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store)
     : v_(v), what_(std::move(what)) {
   if (!v.is_map()) throw SpecError(v.where, what_ + " must be a map, not " + v.kind_name());
   for (const auto& e : v.entries) {
@@ -16,14 +16,17 @@ MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> 
     for (const auto& a : allowed) ok |= a == e.key;
     if (!ok) {
       const std::string hint = closest_match(e.key, allowed);
-      throw SpecError(e.key_where, "unknown key '" + e.key + "' in " + what_ +
-                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      SpecError error(e.key_where, "unknown key '" + e.key + "' in " + what_ + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      if (!store || !store->collecting()) throw error;
+      store->collect(error);
+      if (!hint.empty()) misspelt_.push_back(hint);
     }
   }
 }
 
 const Value* MapReader::get(std::string_view key) const {
   const Value* v = v_.find(key);
+  if (!v) abandon_if_misspelt(key);
   return v && !v->is_null() ? v : nullptr;
 }
 
@@ -31,6 +34,10 @@ const Value& MapReader::require(std::string_view key) const {
   const Value* v = get(key);
   if (!v) throw SpecError(v_.where, what_ + " is missing required key '" + std::string(key) + "'");
   return *v;
+}
+
+void MapReader::abandon_if_misspelt(std::string_view key) const {
+  if (std::find(misspelt_.begin(), misspelt_.end(), key) != misspelt_.end()) throw ItemAbandoned{};
 }
 
 std::string read_string(const Value& v, const std::string& what) {

@@ -1,7 +1,8 @@
 // Internal: typed reading of Value trees with precise errors.
 //
 // MapReader checks a map's keys against the allowed set up front (unknown key -> error with a
-// "did you mean"), then hands out required and optional values. The scalar readers convert
+// "did you mean"; in a load that goes on after errors, every unknown key is recorded and the
+// rest read), then hands out required and optional values. The scalar readers convert
 // numbers, lengths (to mm) and angles (to rad) using the units of the file each value came from.
 #pragma once
 
@@ -22,14 +23,21 @@ struct ReadContext {
 
 class MapReader {
  public:
-  MapReader(const Value& v, std::string what, std::vector<std::string> allowed);
+  /// `store`, when it collects errors, records the unknown keys instead of stopping at the first.
+  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store = nullptr);
+  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, ReadContext& ctx)
+      : MapReader(v, std::move(what), std::move(allowed), &ctx.store) {}
+  /// Asking for a missing key that a recorded unknown key was a near miss of throws
+  /// ItemAbandoned: the misspelling is the one mistake to report, not what its absence causes.
   const Value* get(std::string_view key) const;
   const Value& require(std::string_view key) const;
   const Value& value() const { return v_; }
 
  private:
+  void abandon_if_misspelt(std::string_view key) const;
   const Value& v_;
   std::string what_;
+  std::vector<std::string> misspelt_;  ///< keys the recorded unknown keys were near misses of
 };
 
 std::string read_string(const Value& v, const std::string& what);

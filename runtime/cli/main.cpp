@@ -24,6 +24,8 @@ using namespace taskgrasp;
 namespace fs = std::filesystem;
 
 enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kInfeasible = 3, kLimit = 4 };
+// Errors one spec load reports before it stops (every verb, not only validate).
+constexpr int kMaxErrors = 20;
 
 void print_warnings(const grammar::LoadedSpec& s) {
   for (const auto& w : s.warnings) std::cerr << w.str() << "\n";
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);  // one directory per -I: `-I specs task.yaml` leaves task.yaml to the verb
 
   std::vector<std::string> validate_specs;
-  auto* validate = app.add_subcommand("validate", "check spec files; reports the first problem in each as file:line:col");
+  auto* validate = app.add_subcommand("validate", "check spec files; reports their errors as file:line:col (at most 20 per file)");
   validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task)")->required();
 
   std::string spec, out_dir;
@@ -165,7 +167,8 @@ int main(int argc, char** argv) {
 
   runtime::RunDirectory::remove_staging_on_interrupt();
   std::vector<fs::path> dirs(include_dirs.begin(), include_dirs.end());
-  const grammar::LoadOptions opts = runtime::default_load_options(dirs);
+  grammar::LoadOptions opts = runtime::default_load_options(dirs);
+  opts.max_errors = kMaxErrors;
   try {
     if (*validate) {
       int status = kOk;

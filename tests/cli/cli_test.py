@@ -74,6 +74,16 @@ with tempfile.TemporaryDirectory() as tmp:
     for args in (["-I", str(root / "specs"), "validate", str(own)], ["validate", "-I", str(root / "specs"), str(own)]):
         r = subprocess.run([exe, *args], capture_output=True, text=True)
         check(r.returncode == 0 and "ok (task)" in r.stdout, f"{args[:2]}: the spec is found ({r.returncode}: {r.stderr.strip()})")
+    # Every verb reports every error of a spec, not just the first, in the order of the file.
+    two = tmp / "two_errors.yaml"
+    two.write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+                   .replace("object: handle.right", "object: handle.rigth").replace("order: depth_first", "order: deep"))
+    for verb in (["validate", str(two)], ["compile", str(two), "-o", str(tmp / "two")]):
+        r = subprocess.run([exe, *verb], capture_output=True, text=True)
+        lines = [l for l in r.stderr.splitlines() if ": error: " in l]
+        check(r.returncode == 2 and len(lines) == 2 and "handle.rigth" in lines[0] and "'deep'" in lines[1],
+              f"{verb[0]}: both errors, in order ({r.returncode}: {r.stderr.strip()})")
+    check(not (tmp / "two").exists(), "no artefacts for a spec with errors")
     # A trailing separator on -o is the same directory (shells complete directories with one).
     r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
     check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")

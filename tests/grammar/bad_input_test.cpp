@@ -1,5 +1,6 @@
 // The bad-input corpus (tests/bad_input/): every case must fail to load with exactly the first
-// error line listed in tests/bad_input/expected.txt - the same file, line, column and message.
+// error line listed in tests/bad_input/expected.txt - the same file, line, column and message -
+// and, in a load that goes on after errors, with that error alone.
 #include "taskgrasp/grammar/loader.h"
 
 #include <gtest/gtest.h>
@@ -102,6 +103,29 @@ TEST_P(BadInput, FailsWithTheExpectedFirstError) {
     const std::string report = e.report();
     EXPECT_EQ(report.substr(0, report.find('\n')), e.where().str() + ": error: " + e.message());
     EXPECT_EQ(std::string(e.what()), e.where().str() + ": error: " + e.message());
+  } catch (const std::exception& e) {
+    FAIL() << c.file << " threw a non-SpecError exception: " << e.what();
+  }
+}
+
+TEST_P(BadInput, GoingOnAfterErrorsFindsTheSameErrorAndNoOther) {
+  // What the CLI does (max_errors > 1): each case holds one mistake, so going on must report
+  // that one, with the same chain, and nothing that only follows from it.
+  const Case& c = GetParam();
+  taskgrasp::grammar::LoadOptions going_on;
+  going_on.max_errors = 20;
+  std::string first;
+  try {
+    load_spec_file(corpus_dir() / c.file);
+  } catch (const SpecError& e) {
+    first = e.report();
+  }
+  try {
+    load_spec_file(corpus_dir() / c.file, going_on);
+    FAIL() << c.file << " loaded without error";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.report(), first);
+    EXPECT_TRUE(e.more().empty()) << e.report();
   } catch (const std::exception& e) {
     FAIL() << c.file << " threw a non-SpecError exception: " << e.what();
   }

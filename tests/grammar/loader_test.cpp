@@ -12,6 +12,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -500,6 +501,95 @@ TEST_F(Loader, ReferencesNestingTooDeeplyAreAnErrorNotACrash) {
   } catch (const SpecError& e) {
     EXPECT_EQ(e.message(), "references nest deeper than 200 files");
     EXPECT_EQ(e.where().file, (dir_ / "c199.yaml").string());
+  }
+}
+
+// ---- going on after errors (LoadOptions::max_errors, what the CLI uses) ----------------------
+
+LoadOptions going_on(int max_errors = 20) {
+  LoadOptions o;
+  o.max_errors = max_errors;
+  return o;
+}
+
+TEST_F(Loader, GoingOnAfterErrorsReportsEachOnceInTheOrderOfTheFile) {
+  // Two mistakes in the hand (a joint's limits, a patch's link), then in the task a contact
+  // naming no patch of the object, a misspelt key, an unknown stage value and a bad order:
+  // each reported once, by where it is (the hand's at the task's `hand:`), with its chain; the
+  // checks across the hand's items, which a left-out joint would fail, are skipped.
+  write("hands/h.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger, tip]\njoints:\n"
+                        "  - {name: knuckle, type: revolute, parent: palm, child: finger, axis: [0, 1, 0], limits: [90, 0]}\n"
+                        "  - {name: distal, type: revolute, parent: finger, child: tip, axis: [0, 1, 0], limits: [0, 90]}\n"
+                        "patches:\n  - {name: pad, link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n"
+                        "  - {name: nail, link: tip, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("objects/block.yaml", kPointBlock);
+  write("tasks/t.yaml", "kind: task\nname: t\nhand: ../hands/h.yaml\nobject: ../objects/block.yaml\ncontacts:\n"
+                        "  - {hand: nail, object: tpo}\n  - {hand: nail, objcet: top}\n"
+                        "stages:\n  solve: {sigma: 0, order: sideways}\n");
+  try {
+    load_spec_file(dir_ / "tasks/t.yaml", going_on());
+    FAIL() << "expected errors";
+  } catch (const SpecError& e) {
+    const std::string hand = (dir_ / "hands/h.yaml").string(), task = (dir_ / "tasks/t.yaml").string();
+    EXPECT_EQ(e.report(), hand + ":6:91: error: empty joint range: lower limit 90 > upper limit 0\n" +
+                              "  included from " + task + ":3:7\n" +  //
+                              hand + ":9:23: error: patch 'pad' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
+                              "  included from " + task + ":3:7\n" +  //
+                              task + ":6:26: error: object 'block' has no patch 'tpo' (did you mean 'top'?)\n" +
+                              task + ":7:18: error: unknown key 'objcet' in a contact (did you mean 'object'?)\n" +
+                              task + ":9:18: error: solve.sigma must be positive\n" +  //
+                              task + ":9:28: error: unknown search order 'sideways'");
+    EXPECT_EQ(e.more().size(), 5u);
+    EXPECT_FALSE(e.stopped());
+  }
+  // Stopping at the first error reports the same first error, alone.
+  try {
+    load_spec_file(dir_ / "tasks/t.yaml");
+    FAIL() << "expected an error";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_EQ(e.where().column, 91);
+    EXPECT_TRUE(e.more().empty());
+  }
+}
+
+TEST_F(Loader, AMisspeltKeyIsReportedAloneNotWithWhatItsAbsenceBreaks) {
+  // Without `joints` the finger is not connected, and without `limits` the joint is
+  // incomplete; both follow from the misspelling, which is the one error.
+  write("h.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njionts:\n"
+                  "  - {name: knuckle, type: revolute, parent: palm, child: finger, axis: [0, 1, 0], limits: [0, 90]}\n");
+  write("j.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njoints:\n"
+                  "  - {name: knuckle, type: revolute, parent: palm, child: finger, axis: [0, 1, 0], limmits: [0, 90]}\n");
+  for (const auto& [file, line, column, message] :
+       {std::tuple{"h.yaml", 5, 1, "unknown key 'jionts' in a hand (did you mean 'joints'?)"},
+        std::tuple{"j.yaml", 6, 83, "unknown key 'limmits' in a joint (did you mean 'limits'?)"}}) {
+    try {
+      load_spec_file(dir_ / file, going_on());
+      ADD_FAILURE() << file << ": expected an error";
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.where().line, line) << file;
+      EXPECT_EQ(e.where().column, column) << file;
+      EXPECT_EQ(e.message(), message);
+      EXPECT_TRUE(e.more().empty()) << e.report();
+    }
+  }
+}
+
+TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
+  std::string contacts;
+  for (int i = 0; i < 5; ++i) contacts += "  - {hand: nail" + std::to_string(i) + ", object: top}\n";
+  write("h.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                      "patches:\n  - {name: nail, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("block.yaml", kPointBlock);
+  write("t.yaml", "kind: task\nname: t\nhand: h.yaml\nobject: block.yaml\ncontacts:\n" + contacts);
+  try {
+    load_spec_file(dir_ / "t.yaml", going_on(3));
+    FAIL() << "expected errors";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.more().size(), 2u);
+    EXPECT_TRUE(e.stopped());
+    const std::string report = e.report();
+    EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: stopped after 3 errors");
   }
 }
 

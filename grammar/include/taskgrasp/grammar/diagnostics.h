@@ -2,8 +2,10 @@
 //
 // Misuse and bad input are reported as a SpecError exception carrying a SourceLocation
 // (file:line:col, 1-based) and the chain of `use:` references that led to the file, so the
-// CLI can print `file:line:col: error: message` once, at the top. Suspicious but legal input
-// goes to a DiagnosticSink as a warning and loading continues.
+// CLI can print `file:line:col: error: message` once, at the top. A load that goes on after
+// errors (LoadOptions::max_errors) throws the first with the others attached, in the order
+// found. Suspicious but legal input goes to a DiagnosticSink as a warning and loading
+// continues.
 #pragma once
 
 #include <stdexcept>
@@ -34,13 +36,22 @@ class SpecError : public std::runtime_error {
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }
   const IncludeChain& chain() const { return chain_; }
-  /// The full report: "file:line:col: error: message" plus one "  included from" line per link.
+  /// The full report: "file:line:col: error: message" plus one "  included from" line per
+  /// link; then the same for each of more(), and a note if the load stopped at its limit.
   std::string report() const;
+
+  /// The errors found after this one in the same load, in the order found (empty unless the
+  /// load went on after errors). `stopped`: the load gave up at its limit, so there may be more.
+  const std::vector<SpecError>& more() const { return more_; }
+  bool stopped() const { return stopped_; }
+  void set_more(std::vector<SpecError> more, bool stopped);
 
  private:
   SourceLocation where_;
   std::string message_;
   IncludeChain chain_;
+  std::vector<SpecError> more_;
+  bool stopped_ = false;
 };
 
 enum class Severity { kWarning, kNote };

@@ -32,6 +32,10 @@ using UrdfHandImporter = std::function<HandSpec(const UrdfRequest&)>;
 struct LoadOptions {
   std::vector<std::filesystem::path> include_dirs;  ///< searched after the referencing file's ancestors
   UrdfHandImporter urdf_importer;                   ///< needed only by specs that use `urdf:`
+  /// How many errors a load reports before it stops. With 1 it stops at the first; with more
+  /// it leaves out each list item (a link, a joint, a patch, a contact, a stage, ...) that has
+  /// an error and goes on, skipping the checks across items that a left-out item would fail.
+  int max_errors = 1;
 };
 
 struct LoadedSpec {
