@@ -4,7 +4,8 @@
 //
 // The text stands for a file in fuzz/virtual/ (which does not exist); references resolve through
 // the -I directories specs/ and tests/bad_input/, so seeds taken from there (fuzz/run.sh) reach
-// real hands and objects and the fuzzer explores tasks, not just reference errors.
+// real hands and objects and the fuzzer explores tasks, not just reference errors. The load goes
+// on after errors, as the CLI's does, so the paths that leave items out are explored too.
 #include "taskgrasp/grammar/loader.h"
 
 #include <cstddef>
@@ -19,6 +20,7 @@ const taskgrasp::grammar::LoadOptions& options() {
     taskgrasp::grammar::LoadOptions x;
     const std::filesystem::path root = TASKGRASP_SOURCE_DIR;
     x.include_dirs = {root / "specs", root / "tests" / "bad_input"};
+    x.max_errors = 20;
     return x;
   }();
   return o;
@@ -35,8 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     (void)taskgrasp::grammar::load_spec_text(text, virtual_path(), options());
-  } catch (const taskgrasp::grammar::SpecError&) {
+  } catch (const taskgrasp::grammar::SpecError& e) {
     // Bad input, reported properly: the expected outcome for most inputs.
+    (void)e.report();
   }
   return 0;
 }

@@ -28,4 +28,3 @@ target_link_libraries(taskgrasp_planner
 target_include_directories(taskgrasp_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 # For run manifests (runtime/src/pipeline.cpp): the versions this planner is built against.
 target_compile_definitions(taskgrasp_planner INTERFACE TASKGRASP_OMPL_VERSION="${OMPL_VERSION}" TASKGRASP_FCL_VERSION="${fcl_VERSION}")
-target_compile_definitions(taskgrasp_planner PRIVATE TASKGRASP_POSTURES_DIR="${PROJECT_SOURCE_DIR}/specs/postures")

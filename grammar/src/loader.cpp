@@ -434,6 +434,19 @@ void warn_inward_normals(const std::vector<PatchSpec>& patches, const std::vecto
   }
 }
 
+// A posture CSV's path as written, resolved from the file it is written in; it must exist.
+std::string read_posture_file(const Value& v, const std::string& what) {
+  const std::string text = read_string(v, what);
+  std::filesystem::path f(text);
+  if (f.is_relative()) f = std::filesystem::path(v.where.file).parent_path() / f;
+  f = f.lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(f, ec))
+    throw SpecError(v.where, "no posture file '" + text + "'" +
+                                 (std::filesystem::path(text).is_relative() ? " beside this file (a relative path is relative to it)" : ""));
+  return f.string();
+}
+
 HandSpec read_hand(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a hand", keys_of("hand"), ctx);
   HandSpec h;
@@ -526,6 +539,12 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
       if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
     });
   }
+  recover(ctx, [&] {
+    if (const Value* pv = r.get("postures")) {
+      h.postures_file = read_posture_file(*pv, "postures");
+      h.postures_where = pv->where;
+    }
+  });
   if (ok) validate_hand(h, ctx);  // across items: only when none was left out
   warn_inward_normals(h.patches, h.collision, ctx);
   return h;
@@ -784,16 +803,11 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
     b.goal = g;
   }
   if (const Value* pv = block.find("postures"); pv && !pv->is_null()) {
-    const std::string text = read_string(*pv, "plan.postures");
-    std::filesystem::path f(text);
-    if (f.is_relative()) f = std::filesystem::path(pv->where.file).parent_path() / f;
-    f = f.lexically_normal();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(f, ec))
-      throw SpecError(pv->where, "no posture file '" + text + "'" +
-                                     (std::filesystem::path(text).is_relative() ? " beside this file (a relative path is relative to it)" : ""));
-    b.postures_file = f.string();
+    b.postures_file = read_posture_file(*pv, "plan.postures");
     b.postures_where = pv->where;
+  } else {
+    b.postures_file = hand.postures_file;
+    b.postures_where = hand.postures_where;
   }
   return b;
 }

@@ -161,7 +161,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table()
   static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
       {"document", {"kind", "name", "description", "units", "use", "with", "parameters"}},
       {"hand", {"kind", "name", "description", "units", "root", "links", "joints", "couplings", "patches",
-                "collision", "urdf", "universal"}},
+                "collision", "urdf", "universal", "postures"}},
       {"link", {"name"}},
       {"joint", {"name", "type", "parent", "child", "point", "axis", "child_axis", "reference", "limits", "angles"}},
       {"reference", {"x", "y"}},

@@ -7,10 +7,6 @@
 #include <cmath>
 #include <limits>
 
-#ifndef TASKGRASP_POSTURES_DIR
-#define TASKGRASP_POSTURES_DIR "specs/postures"
-#endif
-
 namespace taskgrasp::planner {
 namespace {
 
@@ -54,8 +50,6 @@ std::string param(const grammar::StageSpec* s, const std::string& k) {
 
 }  // namespace
 
-std::string default_postures_file() { return std::string(TASKGRASP_POSTURES_DIR) + "/sah_free_motion.csv"; }
-
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp) {
   const grammar::StageSpec* plan = task.stage("plan");
   const grammar::SourceLocation where = plan ? plan->where : task.where;
@@ -86,8 +80,10 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   static const grammar::PlanBlockSpec kNoBlock;
   const grammar::PlanBlockSpec& block = plan && plan->plan ? *plan->plan : kNoBlock;
 
-  // Postures: the block's (resolved by the grammar), else the shipped set.
-  s->postures_file = block.postures_file.empty() ? default_postures_file() : block.postures_file;
+  // Postures: the block's, else the hand's (both resolved by the grammar).
+  if (block.postures_file.empty())
+    throw SpecError(where, "the plan stage needs a posture set: `postures:` in the plan block or in hand '" + s->hand.name + "'");
+  s->postures_file = block.postures_file;
   s->pmds = principal_motion_directions(read_postures_csv(s->postures_file, s->hand));  // its errors name the CSV's line
 
   // Start.

@@ -140,6 +140,8 @@ PostureSet parse_postures_csv(const std::string& text, const std::string& name, 
   }
   if (!header_line) throw SpecError(SourceLocation{name, std::max(1, line_no), 1}, "the posture file has no header");
   if (rows.empty()) throw SpecError(SourceLocation{name, header_line, 1}, "the posture file has no postures");
+  if (rows.size() < 2)  // principal_motion_directions needs a spread
+    throw SpecError(SourceLocation{name, header_line, 1}, "the posture file has one posture; principal motion directions need at least 2");
   set.rad.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(set.joints.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (std::size_t j = 0; j < set.joints.size(); ++j)

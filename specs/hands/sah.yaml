@@ -21,6 +21,7 @@ kind: hand
 name: sah
 units: {length: mm, angle: deg}
 root: palm
+postures: ../postures/sah_free_motion.csv  # free-motion postures: the plan stage's default set (thesis §6.1)
 links:
   - palm
   - ring.proximal

@@ -11,6 +11,7 @@ units: {length: mm, angle: deg}   # for the patches; the URDF is in metres and r
 urdf: sah.urdf
 root: palm
 universal: [ring.mcp, middle.mcp, index.mcp, thumb.mcp]
+postures: ../postures/sah_free_motion.csv  # as sah.yaml's
 patches:
   # Fingertip pads: about 40% of the distal phalanx, on its palmar (-z) side, normals outwards.
   - name: ring.tip

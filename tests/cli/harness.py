@@ -24,11 +24,10 @@ def run_verb(verb, spec, out, *extra):
 
 
 def two_checkouts(tmp, spec, verb, *extra):
-    """Copies the spec tree to two checkouts at different places (at the same depth: the
-    bundled posture set is this build's own, named relative to each run) and runs
+    """Copies the spec tree to two checkouts at different places and depths and runs
     `VERB SPEC -o out/r` in each from its own directory. Returns both run directories."""
     runs = []
-    for name in ("alpha", "omega"):
+    for name in ("alpha", "omega/deeper"):
         co = tmp / name / "checkout"
         for d in ("specs", "examples"):
             shutil.copytree(root / d, co / d)

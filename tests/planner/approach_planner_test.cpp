@@ -272,6 +272,17 @@ TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
   TaskSpec no_arm = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
   no_arm.arm.reset();
   EXPECT_THROW(make_approach(no_arm), SpecError);
+  // Without `postures:` in the block, the hand's set is used; a hand without one is an error.
+  TaskSpec no_postures = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+  no_postures.hand.postures_file.clear();
+  for (auto& s : no_postures.stages)
+    if (s.plan) s.plan->postures_file.clear();
+  try {
+    make_approach(no_postures);
+    ADD_FAILURE() << "planned without a posture set";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.report(), at(28, 5, "the plan stage needs a posture set: `postures:` in the plan block or in hand 'sah'"));
+  }
 }
 
 TEST(ApproachTask, PlanBlockValuesTakeTheFilesUnitsAndUnitStrings) {

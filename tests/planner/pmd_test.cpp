@@ -103,7 +103,9 @@ TEST(Pmd, RecoversPlantedDirections) {
 }
 
 TEST(Pmd, ShippedSetLoads) {
-  const PostureSet set = read_postures_csv(default_postures_file(), sah());
+  // The SA hand names it as its posture set, relative to itself.
+  ASSERT_EQ(sah().postures_file, source_path("specs/postures/sah_free_motion.csv"));
+  const PostureSet set = read_postures_csv(sah().postures_file, sah());
   EXPECT_EQ(set.rad.rows(), 2000);
   EXPECT_EQ(set.rad.cols(), 13);
   const MotionDirections d = principal_motion_directions(set);
@@ -148,6 +150,8 @@ TEST(Pmd, CsvErrorsCarryFileLineAndColumn) {
   // No postures; no header.
   EXPECT_NE(expect_error("# only\n" + h + "\n").find("postures.csv:2:1: error: the posture file has no postures"), std::string::npos);
   EXPECT_NE(expect_error("# only a comment\n").find("postures.csv:1:1: error: the posture file has no header"), std::string::npos);
+  EXPECT_NE(expect_error("# one\n" + h + "\n" + row + "\n").find("postures.csv:2:1: error: the posture file has one posture; principal"),
+            std::string::npos);
   // A missing file.
   try {
     read_postures_csv("/nonexistent/p.csv", sah());

@@ -105,6 +105,10 @@ struct HandSpec {
   std::vector<CouplingSpec> couplings;
   std::vector<PatchSpec> patches;
   std::vector<GeometrySpec> collision;
+  /// The hand's free-motion postures (CSV, one a row, angles by name), the plan stage's
+  /// default posture set; absolute, resolved from the file it is written in; empty: none.
+  std::string postures_file;
+  SourceLocation postures_where;
   std::string source_file;  ///< absolute path of the document that defined it
   SourceLocation where;
 };
@@ -195,7 +199,7 @@ struct PlanGoalSpec {
 struct PlanBlockSpec {
   std::optional<PlanConfigurationSpec> start;
   std::optional<PlanGoalSpec> goal;  ///< absent: the goal comes from a grasp artefact
-  std::string postures_file;         ///< absolute, resolved from the file it is written in; empty: the bundled set
+  std::string postures_file;         ///< absolute, resolved from the file it is written in; else the hand's
   SourceLocation postures_where;
 
   /// True when the goal comes from a grasp artefact (no goal, or one without arm and palm).

@@ -49,9 +49,6 @@ struct ApproachSetup {
   int goal_ik_branch = -1;  ///< IkBranch::index() of the chosen goal (palm goals)
 };
 
-/// Where the shipped posture set is (specs/postures/sah_free_motion.csv of the source tree).
-std::string default_postures_file();
-
 /// Builds the approach problem. Throws grammar::SpecError, at the value concerned, for a task
 /// without arm or scene, arm angles outside the URDF's limits, an unreachable or colliding
 /// goal, a colliding start and a bad posture file; `grasp` is used when the block has no goal.
