@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
       ->check(positive);
   solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)")->check(positive);
   solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)")->transform(decimal);
-  solve->add_option("--threads", limits.threads, "worker threads (default: the machine's); same seed and threads, same answer")
+  solve->add_option("--threads", limits.threads, "worker threads (default 2, on any machine); same seed and threads, same bytes")
       ->check(positive);
   run->add_option("--max-time", limits.max_seconds, "seconds before each stage (solve, plan) gives up")->check(positive);
   run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up")->check(positive);

@@ -9,11 +9,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
-#include <thread>
 #include <unistd.h>
 
 namespace taskgrasp::runtime {
 namespace {
+
+constexpr int kDefaultSolveThreads = 2;
 
 double param(const grammar::StageSpec* s, const std::string& key, double fallback) {
   if (!s) return fallback;
@@ -36,8 +37,9 @@ class SolveStage final : public Stage {
     o.search.max_seconds = limits_.max_seconds > 0 ? limits_.max_seconds : param(spec, "max_time", 60.0);
     o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : static_cast<long>(param(spec, "max_boxes", 1e6));
     if (spec && spec->parameters.count("order")) o.search.depth_first = spec->parameters.at("order") != "breadth_first";
-    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    o.search.threads = limits_.threads > 0 ? limits_.threads : static_cast<int>(param(spec, "threads", hw));
+    // Not the machine's core count: its stats (posture searches) depend on the threads, and a
+    // run must write the same bytes on every machine.
+    o.search.threads = limits_.threads > 0 ? limits_.threads : static_cast<int>(param(spec, "threads", kDefaultSolveThreads));
     o.root_attempts = static_cast<int>(param(spec, "root_attempts", o.root_attempts));
     if (spec && spec->parameters.count("lp")) {
       const std::string& v = spec->parameters.at("lp");
