@@ -3,6 +3,7 @@ add_library(taskgrasp_runtime
   src/compile_stage.cpp
   src/compiled_task.cpp
   src/grasp_artefact.cpp
+  src/json_text.cpp
   src/pipeline.cpp
   src/run_directory.cpp
   src/solve_stage.cpp

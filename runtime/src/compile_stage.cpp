@@ -4,6 +4,8 @@
 #include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include "json_text.h"
+
 #include <nlohmann/json.hpp>
 
 namespace taskgrasp::runtime {
@@ -41,7 +43,7 @@ class CompileStage final : public Stage {
     j["mesh_triangles"] = t.mesh_triangles;
     j["original"] = system_summary(t.original);
     j["canonical"] = system_summary(t.canonical);
-    ctx.out.write("summary.json", j.dump(2) + "\n");
+    ctx.out.write("summary.json", detail::json_text(j));
     return {};
   }
 };

@@ -3,6 +3,8 @@
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/compiler/transforms.h"
 
+#include "json_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -132,7 +134,7 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
   json stats = json::object();
   for (const auto& [k, v] : r.stats) stats[k] = v;
   j["stats"] = stats;
-  return j.dump(2) + "\n";
+  return detail::json_text(j);
 }
 
 }  // namespace taskgrasp::runtime

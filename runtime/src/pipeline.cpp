@@ -1,5 +1,7 @@
 #include "taskgrasp/runtime/stage.h"
 
+#include "json_text.h"
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -56,7 +58,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     if (!o.message.empty()) result.summaries.push_back(stage->name() + ": " + o.message);
   }
   manifest["stages"] = timings;
-  out.write("manifest.json", manifest.dump(2) + "\n");
+  out.write("manifest.json", detail::json_text(manifest));
   return result;
 }
 

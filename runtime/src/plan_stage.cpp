@@ -11,6 +11,8 @@
 #include "taskgrasp/planner/path_check.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include "json_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -161,7 +163,7 @@ class PlanStage final : public Stage {
                     {"hand_step_rad", p.steps.hand_step_rad / 8}};
     else
       j["reason"] = r.reason;
-    ctx.out.write("path.json", j.dump(2) + "\n");
+    ctx.out.write("path.json", detail::json_text(j));
 
     StageOutcome out;
     char line[256];

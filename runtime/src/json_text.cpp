@@ -1,0 +1,80 @@
+#include "json_text.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace taskgrasp::runtime::detail {
+
+std::string json_number(double x) {
+  if (!std::isfinite(x)) return "null";
+  // The shortest round-trip digits d1.d2...dk and exponent e: x = 0.d1...dk * 10^n, n = e + 1.
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  std::string text(buf, r.ptr);
+  std::string out;
+  if (text[0] == '-') {
+    out = "-";
+    text.erase(0, 1);
+  }
+  const std::size_t e_at = text.find('e');
+  std::string digits = text.substr(0, e_at);
+  if (digits.size() > 1) digits.erase(1, 1);  // the '.'
+  const int n = std::atoi(text.c_str() + e_at + 1) + 1;
+  const int k = static_cast<int>(digits.size());
+  constexpr int kMinExp = -4, kMaxExp = 15;  // nlohmann's bounds for fixed notation
+  if (k <= n && n <= kMaxExp) return out + digits + std::string(static_cast<std::size_t>(n - k), '0') + ".0";
+  if (0 < n && n <= kMaxExp) return out + digits.substr(0, static_cast<std::size_t>(n)) + "." + digits.substr(static_cast<std::size_t>(n));
+  if (kMinExp < n && n <= 0) return out + "0." + std::string(static_cast<std::size_t>(-n), '0') + digits;
+  out += digits.substr(0, 1);
+  if (k > 1) out += "." + digits.substr(1);
+  const int exponent = n - 1;
+  const std::string magnitude = std::to_string(std::abs(exponent));
+  return out + "e" + (exponent < 0 ? "-" : "+") + (magnitude.size() < 2 ? "0" : "") + magnitude;
+}
+
+namespace {
+void write(const nlohmann::ordered_json& j, int depth, std::string& out) {
+  const std::string indent(static_cast<std::size_t>(2 * (depth + 1)), ' '), close(static_cast<std::size_t>(2 * depth), ' ');
+  switch (j.type()) {
+    case nlohmann::ordered_json::value_t::object: {
+      if (j.empty()) {
+        out += "{}";
+        return;
+      }
+      out += "{\n";
+      bool first = true;
+      for (const auto& [key, value] : j.items()) {
+        out += (first ? "" : ",\n") + indent + nlohmann::ordered_json(key).dump() + ": ";
+        write(value, depth + 1, out);
+        first = false;
+      }
+      out += "\n" + close + "}";
+      return;
+    }
+    case nlohmann::ordered_json::value_t::array: {
+      if (j.empty()) {
+        out += "[]";
+        return;
+      }
+      out += "[\n";
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        out += (i ? ",\n" : "") + indent;
+        write(j[i], depth + 1, out);
+      }
+      out += "\n" + close + "]";
+      return;
+    }
+    case nlohmann::ordered_json::value_t::number_float: out += json_number(j.get<double>()); return;
+    default: out += j.dump();  // strings (nlohmann's escaping), integers, booleans, null
+  }
+}
+}  // namespace
+
+std::string json_text(const nlohmann::ordered_json& j) {
+  std::string out;
+  write(j, 0, out);
+  return out + "\n";
+}
+
+}  // namespace taskgrasp::runtime::detail
