@@ -8,14 +8,6 @@
 
 namespace taskgrasp::compiler {
 
-const std::map<std::string, std::string>& planner_defaults() {
-  static const std::map<std::string, std::string> d = {
-      {"rho_a", "0.001"}, {"neighbours", "10"}, {"samples", "1000"}, {"n_a", "10"},
-      {"n_h", "10"},      {"strategy", "linear"}, {"seed", "1"},     {"pmds", "2"},
-  };
-  return d;
-}
-
 namespace {
 using grammar::format_number;
 
@@ -50,12 +42,50 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
   for (int i = 0; i < 3; ++i) rot += std::string(i ? ", " : "") + vec(g.pose.rotation.row(i).transpose());
   return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: [" + rot + "]}";
 }
+
+// A plan block configuration on one line, without its closing brace: {arm_rad: [...], hand_rad: {name: x, ...}.
+std::string configuration_line(const grammar::PlanConfigurationSpec& c) {
+  std::string arm, hand;
+  for (const double q : c.arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
+  for (const auto& [name, q] : c.hand_rad) hand += (hand.empty() ? "" : ", ") + name + ": " + format_number(q);
+  return "{" + (c.arm_rad.empty() ? std::string() : "arm_rad: [" + arm + "], ") + "hand_rad: {" + hand + "}";
+}
+
+void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const std::filesystem::path& artefact_dir) {
+  o << "plan:\n";
+  o << "  strategy: " << (b.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? "sphere" : "linear") << "\n";
+  o << "  seed: " << b.seed << "\n";
+  o << "  max_time_s: " << format_number(b.max_time_s) << "\n";
+  o << "  samples: " << b.samples << "\n";
+  o << "  rho_a: " << format_number(b.rho_a) << "\n";
+  o << "  neighbours: " << b.neighbours << "\n";
+  o << "  n_a: " << b.n_a << "\n";
+  o << "  n_h: " << b.n_h << "\n";
+  o << "  pmds: " << b.pmds << "\n";
+  o << "  instances: " << b.instances << "\n";
+  o << "  postures: " << (b.postures_file.empty() ? "null" : quote(artefact_path(b.postures_file, artefact_dir))) << "\n";
+  o << "  start: " << (b.start ? configuration_line(*b.start) + "}" : "null  # the arm's zero, the hand's angles at 0 within their limits") << "\n";
+  if (!b.goal) {
+    o << "  goal: null  # from grasp.json\n";
+    return;
+  }
+  const grammar::PlanGoalSpec& g = *b.goal;
+  std::string goal = configuration_line(g.configuration);
+  if (g.palm_in_object) {
+    std::string rot;
+    for (int i = 0; i < 3; ++i) rot += std::string(i ? ", " : "") + vec(g.palm_in_object->rotation.row(i).transpose());
+    goal += ", palm_in_object: {position_mm: " + vec(g.palm_in_object->position_mm) + ", rotation: [" + rot + "]}";
+  }
+  if (g.retreat_mm) goal += ", retreat_mm: " + format_number(*g.retreat_mm);
+  if (g.interest_point_world_mm) goal += ", interest_point_world_mm: " + vec(*g.interest_point_world_mm);
+  o << "  goal: " << goal << "}" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
+}
 }  // namespace
 
 std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash,
                          const std::filesystem::path& artefact_dir) {
   std::ostringstream o;
-  o << "# taskgrasp planner configuration (thesis ch.7); defaults from Table 7.1\n";
+  o << "# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in\n";
   o << "task: " << quote(task.name) << "\n";
   o << "spec: " << spec_hash << "\n";
   o << "hand:\n  name: " << quote(task.hand.name) << "\n  root: " << quote(task.hand.root) << "\n  joints:\n";
@@ -79,11 +109,10 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   } else {
     o << "scene: null\n";
   }
-  std::map<std::string, std::string> params = planner_defaults();
-  if (const auto* plan = task.stage("plan"))
-    for (const auto& [k, v] : plan->parameters) params[k] = v;
-  o << "parameters:\n";
-  for (const auto& [k, v] : params) o << "  " << k << ": " << v << "\n";
+  if (const grammar::StageSpec* plan = task.stage("plan"); plan && plan->plan)
+    plan_block(o, *plan->plan, artefact_dir);
+  else
+    o << "plan: null  # the task has no plan stage\n";
   return o.str();
 }
 

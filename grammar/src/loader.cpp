@@ -782,6 +782,24 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
 // `start`, `goal` and `postures` of the plan block, typed and checked against the task's hand.
 PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
   PlanBlockSpec b;
+  // The scalars, checked by check_stage_value already.
+  if (const Value* x = block.find("strategy"); x && !x->is_null())
+    b.strategy = read_string(*x, "strategy") == "sphere" ? PlanBlockSpec::Strategy::kSphere : PlanBlockSpec::Strategy::kLinear;
+  const auto number = [&](const char* key, double& out) {
+    if (const Value* x = block.find(key); x && !x->is_null()) out = read_number(*x, key);
+  };
+  const auto whole = [&](const char* key, auto& out) {
+    if (const Value* x = block.find(key); x && !x->is_null()) out = static_cast<std::remove_reference_t<decltype(out)>>(read_int(*x, key));
+  };
+  whole("seed", b.seed);
+  number("max_time", b.max_time_s);
+  whole("samples", b.samples);
+  number("rho_a", b.rho_a);
+  whole("neighbours", b.neighbours);
+  whole("n_a", b.n_a);
+  whole("n_h", b.n_h);
+  whole("pmds", b.pmds);
+  whole("instances", b.instances);
   if (const Value* sv = block.find("start"); sv && !sv->is_null()) {
     MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
     b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
@@ -845,8 +863,8 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
             recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
             s.parameters[e.key] = canonical_text(e.value);
           }
-          if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);
         }
+        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);  // `plan: ~` too: the defaults
         t.stages.push_back(s);
       });
     }

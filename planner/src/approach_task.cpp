@@ -42,12 +42,6 @@ ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& ar
   return q;
 }
 
-std::string param(const grammar::StageSpec* s, const std::string& k) {
-  if (!s) return "";
-  const auto it = s->parameters.find(k);
-  return it == s->parameters.end() ? "" : it->second;
-}
-
 }  // namespace
 
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp) {
@@ -61,29 +55,24 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   s->space = std::make_unique<HandArmSpace>(s->arm, s->hand, *s->model);
   s->problem.world_base = to_isometry(s->scene.arm_base);
 
-  PlannerParameters& p = s->parameters;
-  const auto num = [&](const std::string& k, double fallback) {
-    const std::string v = param(plan, k);
-    return v.empty() ? fallback : std::stod(v);
-  };
-  p.rho_a = num("rho_a", p.rho_a);
-  p.neighbours = static_cast<int>(num("neighbours", p.neighbours));
-  p.samples = static_cast<long>(num("samples", static_cast<double>(p.samples)));
-  p.n_a = static_cast<int>(num("n_a", p.n_a));
-  p.n_h = static_cast<int>(num("n_h", p.n_h));
-  p.pmds = static_cast<int>(num("pmds", p.pmds));
-  p.seed = static_cast<unsigned>(num("seed", p.seed));
-  p.instances = static_cast<int>(num("instances", p.instances));
-  p.max_seconds = num("max_time", p.max_seconds);
-  p.strategy = param(plan, "strategy") == "sphere" ? ArmStrategy::kSphere : ArmStrategy::kLinear;
-
-  static const grammar::PlanBlockSpec kNoBlock;
+  static const grammar::PlanBlockSpec kNoBlock;  // the language's defaults
   const grammar::PlanBlockSpec& block = plan && plan->plan ? *plan->plan : kNoBlock;
+  PlannerParameters& p = s->parameters;
+  p.rho_a = block.rho_a;
+  p.neighbours = block.neighbours;
+  p.samples = block.samples;
+  p.n_a = block.n_a;
+  p.n_h = block.n_h;
+  p.pmds = block.pmds;
+  p.seed = block.seed;
+  p.instances = block.instances;
+  p.max_seconds = block.max_time_s;
+  p.strategy = block.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? ArmStrategy::kSphere : ArmStrategy::kLinear;
 
   // Postures: the block's, else the hand's (both resolved by the grammar).
-  if (block.postures_file.empty())
+  s->postures_file = block.postures_file.empty() ? s->hand.postures_file : block.postures_file;
+  if (s->postures_file.empty())
     throw SpecError(where, "the plan stage needs a posture set: `postures:` in the plan block or in hand '" + s->hand.name + "'");
-  s->postures_file = block.postures_file;
   s->pmds = principal_motion_directions(read_postures_csv(s->postures_file, s->hand));  // its errors name the CSV's line
 
   // Start.

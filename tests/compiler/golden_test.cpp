@@ -1,5 +1,6 @@
 // Golden IR files for the shipped tasks: a change in generated equations shows up as a diff of
-// tests/golden/<task>.eqs in review. Regenerate with TASKGRASP_UPDATE_GOLDEN=1 after checking
+// tests/golden/<task>.eqs in review, and one in a planner configuration as a diff of
+// tests/golden/approach.<task>.planner.yaml. Regenerate with TASKGRASP_UPDATE_GOLDEN=1 after checking
 // that the change is intended.
 #include "taskgrasp/compiler/ir_text.h"
 #include "taskgrasp/compiler/planner_config.h"
@@ -45,6 +46,24 @@ TEST_P(Golden, OriginalAndCanonicalSystemsMatchTheGoldenFiles) {
     EXPECT_EQ(text, slurp(path)) << "generated equations differ from " << path
                                  << "; review the change, then regenerate with TASKGRASP_UPDATE_GOLDEN=1";
     EXPECT_TRUE(compiler::parse_system(text) == pinned);
+  }
+}
+
+// The planner configurations of the approach tasks (thesis ch.7): a change in the arm, the
+// scene, the plan block or its defaults shows up as a diff of tests/golden/<task>.planner.yaml.
+TEST(GoldenPlanner, ApproachConfigurationsMatchTheGoldenFiles) {
+  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
+    const auto compiled =
+        runtime::compile_task_file(testing::source_path(std::string("specs/tasks/approach/") + task + ".yaml"), runtime::default_load_options());
+    // As written into <source>/out/x: the files it names are relative to that, the same on every checkout.
+    const std::string text = compiler::planner_yaml(compiled.task(), "golden", testing::source_path("out/x"));
+    const std::string path = testing::source_path(std::string("tests/golden/approach.") + task + ".planner.yaml");
+    if (std::getenv("TASKGRASP_UPDATE_GOLDEN")) {
+      std::ofstream(path) << text;
+      continue;
+    }
+    EXPECT_EQ(text, slurp(path)) << "the planner configuration differs from " << path
+                                 << "; review the change, then regenerate with TASKGRASP_UPDATE_GOLDEN=1";
   }
 }
 

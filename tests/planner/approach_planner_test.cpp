@@ -170,6 +170,31 @@ const char* const kApproachTasks[] = {"can_on_table",          "cans_on_desk",  
                                       "cans_on_shelf_pregrasp", "t_shape_pregrasp",     "sphere_pregrasp",
                                       "t_shape_cell_1",        "t_shape_cell_2",        "t_shape_cell_3"};
 
+TEST(ApproachTask, TheLanguagesDefaultsAreThePlannersAndAreWhatItRuns) {
+  // planner.yaml prints grammar::PlanBlockSpec's values as what the planner runs with: the two
+  // sets of defaults must be one, and a block's values must reach the planner.
+  const taskgrasp::grammar::PlanBlockSpec block;
+  const PlannerParameters planner;
+  EXPECT_EQ(block.rho_a, planner.rho_a);
+  EXPECT_EQ(block.neighbours, planner.neighbours);
+  EXPECT_EQ(block.samples, planner.samples);
+  EXPECT_EQ(block.n_a, planner.n_a);
+  EXPECT_EQ(block.n_h, planner.n_h);
+  EXPECT_EQ(block.pmds, planner.pmds);
+  EXPECT_EQ(block.seed, planner.seed);
+  EXPECT_EQ(block.instances, planner.instances);
+  EXPECT_EQ(block.max_time_s, planner.max_seconds);
+  EXPECT_EQ(block.strategy == taskgrasp::grammar::PlanBlockSpec::Strategy::kSphere, planner.strategy == ArmStrategy::kSphere);
+  TaskSpec task = load<TaskSpec>("specs/tasks/approach/sphere.yaml");
+  const taskgrasp::grammar::PlanBlockSpec& b = *task.stage("plan")->plan;
+  const auto setup = make_approach(task);
+  EXPECT_EQ(setup->parameters.strategy, ArmStrategy::kSphere);
+  EXPECT_EQ(setup->parameters.samples, b.samples);
+  EXPECT_EQ(setup->parameters.rho_a, b.rho_a);
+  EXPECT_EQ(setup->parameters.seed, b.seed);
+  EXPECT_EQ(setup->postures_file, task.hand.postures_file);
+}
+
 TEST(ApproachTask, GraspGoalsAreNearContactAndCaged) {
   // Each of the six goals is a grasp "very close to realizing contact" (thesis sec. 1): the
   // hand within 3-4 mm of the object and free, and caged: the goal's hand carried 60 mm back

@@ -195,8 +195,21 @@ struct PlanGoalSpec {
   bool gives_configuration() const { return !configuration.arm_rad.empty() || palm_in_object.has_value(); }
 };
 
-/// The plan stage's structured parameters, read and checked with the rest of the spec.
+/// The plan stage's parameters, read and checked with the rest of the spec. The defaults are
+/// the language's (docs/spec-language.md), the ones the planner runs with when the block is
+/// silent; planner.yaml prints the values in effect.
 struct PlanBlockSpec {
+  enum class Strategy { kLinear, kSphere };  ///< arm sampling of Alg. 7.1 (sphere: the wrist constraint of §6.2)
+  Strategy strategy = Strategy::kLinear;
+  unsigned seed = 1;
+  double max_time_s = 10.0;
+  long samples = 1000;      ///< N
+  double rho_a = 0.04;      ///< initial hypercube half-size, normalised joint ranges
+  int neighbours = 10;      ///< K
+  int n_a = 10;
+  int n_h = 10;
+  int pmds = 2;             ///< PMDs in the first hand box (besides the thumb base)
+  int instances = 2;        ///< planner instances in the portfolio, each on its own thread and seed
   std::optional<PlanConfigurationSpec> start;
   std::optional<PlanGoalSpec> goal;  ///< absent: the goal comes from a grasp artefact
   std::string postures_file;         ///< absolute, resolved from the file it is written in; else the hand's

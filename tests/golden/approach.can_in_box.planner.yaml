@@ -1,0 +1,75 @@
+# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in
+task: "approach.can_in_box"
+spec: golden
+hand:
+  name: "sah"
+  root: "palm"
+  joints:
+    - "ring.mcp.abduction"
+    - "ring.mcp.flexion"
+    - "ring.pip"
+    - "ring.dip"
+    - "middle.mcp.abduction"
+    - "middle.mcp.flexion"
+    - "middle.pip"
+    - "middle.dip"
+    - "index.mcp.abduction"
+    - "index.mcp.flexion"
+    - "index.pip"
+    - "index.dip"
+    - "thumb.base"
+    - "thumb.mcp.abduction"
+    - "thumb.mcp.flexion"
+    - "thumb.pip"
+    - "thumb.dip"
+object: "can"
+arm:
+  name: "tx90"
+  urdf: "../../specs/arms/tx90.urdf"
+  base_link: "base_link"
+  flange_link: "flange"
+  hand_mount:
+    position_mm: [0, 0, 30]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+scene:
+  name: "can_in_box"
+  object_pose:
+    position_mm: [700, 0, 501]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  arm_base:
+    position_mm: [0, 0, 0]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  obstacles:
+    - {box_mm: [3000, 3000, 20], position_mm: [500, 0, -10], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [800, 1200, 30], position_mm: [900, 0, 485], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [10, 220, 110], position_mm: [595, 0, 556], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [10, 220, 110], position_mm: [805, 0, 556], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [200, 10, 110], position_mm: [700, -105, 556], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [200, 10, 110], position_mm: [700, 105, 556], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+plan:
+  strategy: linear
+  seed: 1
+  max_time_s: 10
+  samples: 100000
+  rho_a: 0.04
+  neighbours: 10
+  n_a: 10
+  n_h: 10
+  pmds: 2
+  instances: 2
+  postures: "../../specs/postures/sah_free_motion.csv"
+  start: {arm_rad: [0.06321233484873062, 0.38349246989445407, 1.3161405716241599, 0.7793104549664921, 1.5578494744036027, 2.972014718136772], hand_rad: {index.mcp.flexion: 0.3490658503988659, index.pip: 0.3490658503988659, middle.mcp.flexion: 0.3490658503988659, middle.pip: 0.3490658503988659, ring.mcp.flexion: 0.3490658503988659, ring.pip: 0.3490658503988659, thumb.base: 0.3490658503988659, thumb.mcp.flexion: 0.17453292519943295, thumb.pip: 0.17453292519943295}}
+  goal: {hand_rad: {index.mcp.flexion: 0.03490658503988659, index.pip: 0.3490658503988659, middle.mcp.flexion: 0.12217304763960307, middle.pip: 0.9075712110370514, ring.mcp.flexion: 1.2915436464758039, ring.pip: 1.2915436464758039, thumb.base: 0, thumb.mcp.flexion: 0.5235987755982988, thumb.pip: 0.06981317007977318}, palm_in_object: {position_mm: [-70.8677, -94.4789, 224.6016], rotation: [[0.9659258262890682, -0.18301270189221958, 0.1830127018922194], [-0.25881904510252096, -0.6830127018922192, 0.6830127018922192], [-1.249000902703301e-16, -0.7071067811865475, -0.7071067811865475]]}}

@@ -1,0 +1,77 @@
+# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in
+task: "approach.cans_on_shelf"
+spec: golden
+hand:
+  name: "sah"
+  root: "palm"
+  joints:
+    - "ring.mcp.abduction"
+    - "ring.mcp.flexion"
+    - "ring.pip"
+    - "ring.dip"
+    - "middle.mcp.abduction"
+    - "middle.mcp.flexion"
+    - "middle.pip"
+    - "middle.dip"
+    - "index.mcp.abduction"
+    - "index.mcp.flexion"
+    - "index.pip"
+    - "index.dip"
+    - "thumb.base"
+    - "thumb.mcp.abduction"
+    - "thumb.mcp.flexion"
+    - "thumb.pip"
+    - "thumb.dip"
+object: "can"
+arm:
+  name: "tx90"
+  urdf: "../../specs/arms/tx90.urdf"
+  base_link: "base_link"
+  flange_link: "flange"
+  hand_mount:
+    position_mm: [0, 0, 30]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+scene:
+  name: "cans_on_shelf"
+  object_pose:
+    position_mm: [760, 0, 501]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  arm_base:
+    position_mm: [0, 0, 0]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  obstacles:
+    - {box_mm: [3000, 3000, 20], position_mm: [500, 0, -10], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [300, 800, 20], position_mm: [800, 0, 490], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [300, 800, 20], position_mm: [800, 0, 810], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [300, 800, 20], position_mm: [800, 0, 1190], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [300, 20, 1200], position_mm: [800, -410, 600], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [300, 20, 1200], position_mm: [800, 410, 600], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [20, 840, 1200], position_mm: [960, 0, 600], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 33, length: 122}, position_mm: [760, -140, 562], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 33, length: 122}, position_mm: [760, 140, 562], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 33, length: 122}, position_mm: [760, 0, 882], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 560], position_mm: [520, 220, 280], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 300, 40], position_mm: [520, 220, 580], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+plan:
+  strategy: linear
+  seed: 1
+  max_time_s: 10
+  samples: 100000
+  rho_a: 0.04
+  neighbours: 10
+  n_a: 10
+  n_h: 10
+  pmds: 2
+  instances: 2
+  postures: "../../specs/postures/sah_free_motion.csv"
+  start: {arm_rad: [1.1027705799093492, 0.634037974676744, 1.356110356824082, -1.3091714719209466, 1.5143872853704399, -2.7223471139682354], hand_rad: {index.pip: 0.17453292519943295, middle.pip: 0.17453292519943295, ring.pip: 0.17453292519943295, thumb.base: 0.3490658503988659, thumb.pip: 0.17453292519943295}}
+  goal: {hand_rad: {index.mcp.flexion: 0.33161255787892263, index.pip: 0.9773843811168246, middle.mcp.flexion: 0.22689280275926285, middle.pip: 0.9075712110370514, ring.mcp.flexion: 0.17453292519943295, ring.pip: 0.8028514559173916, thumb.base: 0, thumb.mcp.flexion: 0.4188790204786391, thumb.pip: 0.33161255787892263}, palm_in_object: {position_mm: [-87.6144, 141.5238, 112.7051], rotation: [[0.9659258262890683, 0.06698729810778066, 0.24999999999999994], [0.25881904510252074, -0.24999999999999978, -0.9330127018922192], [0, 0.9659258262890682, -0.2588190451025205]]}}

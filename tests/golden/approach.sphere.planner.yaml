@@ -1,0 +1,74 @@
+# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in
+task: "approach.sphere"
+spec: golden
+hand:
+  name: "sah"
+  root: "palm"
+  joints:
+    - "ring.mcp.abduction"
+    - "ring.mcp.flexion"
+    - "ring.pip"
+    - "ring.dip"
+    - "middle.mcp.abduction"
+    - "middle.mcp.flexion"
+    - "middle.pip"
+    - "middle.dip"
+    - "index.mcp.abduction"
+    - "index.mcp.flexion"
+    - "index.pip"
+    - "index.dip"
+    - "thumb.base"
+    - "thumb.mcp.abduction"
+    - "thumb.mcp.flexion"
+    - "thumb.pip"
+    - "thumb.dip"
+object: "can"
+arm:
+  name: "tx90"
+  urdf: "../../specs/arms/tx90.urdf"
+  base_link: "base_link"
+  flange_link: "flange"
+  hand_mount:
+    position_mm: [0, 0, 30]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+scene:
+  name: "sphere"
+  object_pose:
+    position_mm: [650, -150, 501]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  arm_base:
+    position_mm: [0, 0, 0]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  obstacles:
+    - {box_mm: [3000, 3000, 20], position_mm: [500, 0, -10], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [800, 1200, 30], position_mm: [900, 0, 485], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 30, length: 400}, position_mm: [560, 10, 701], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 30, length: 400}, position_mm: [600, -320, 701], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 420, 40], position_mm: [580, -155, 820], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+plan:
+  strategy: sphere
+  seed: 1
+  max_time_s: 10
+  samples: 100000
+  rho_a: 0.04
+  neighbours: 10
+  n_a: 10
+  n_h: 10
+  pmds: 2
+  instances: 2
+  postures: "../../specs/postures/sah_free_motion.csv"
+  start: {arm_rad: [-1.522656655366389, 0.43818061667644437, 1.6750064457729739, 1.2183148670498778, 1.640857333628453, 2.5538163760664108], hand_rad: {index.mcp.flexion: 0.3490658503988659, index.pip: 0.3490658503988659, middle.mcp.flexion: 0.3490658503988659, middle.pip: 0.3490658503988659, ring.mcp.flexion: 0.3490658503988659, ring.pip: 0.3490658503988659, thumb.base: 0.3490658503988659, thumb.mcp.flexion: 0.17453292519943295, thumb.pip: 0.17453292519943295}}
+  goal: {hand_rad: {index.mcp.flexion: 0.47123889803846897, index.pip: 0.7853981633974483, middle.mcp.flexion: 0.6108652381980153, middle.pip: 0.8203047484373349, ring.mcp.flexion: 0.7853981633974483, ring.pip: 0.8203047484373349, thumb.base: 0, thumb.mcp.flexion: 0.2792526803190927, thumb.pip: 0.33161255787892263}, palm_in_object: {position_mm: [-117.4567, -101.6499, 108.8229], rotation: [[0.8829918355897886, -0.12148664319653749, 0.45339432485046954], [-0.4693883448508025, -0.22853510372067087, 0.8529046183985676], [-1.1102230246251565e-16, -0.9659258262890682, -0.2588190451025205]]}}

@@ -1,0 +1,77 @@
+# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in
+task: "approach.t_shape"
+spec: golden
+hand:
+  name: "sah"
+  root: "palm"
+  joints:
+    - "ring.mcp.abduction"
+    - "ring.mcp.flexion"
+    - "ring.pip"
+    - "ring.dip"
+    - "middle.mcp.abduction"
+    - "middle.mcp.flexion"
+    - "middle.pip"
+    - "middle.dip"
+    - "index.mcp.abduction"
+    - "index.mcp.flexion"
+    - "index.pip"
+    - "index.dip"
+    - "thumb.base"
+    - "thumb.mcp.abduction"
+    - "thumb.mcp.flexion"
+    - "thumb.pip"
+    - "thumb.dip"
+object: "t_shape"
+arm:
+  name: "tx90"
+  urdf: "../../specs/arms/tx90.urdf"
+  base_link: "base_link"
+  flange_link: "flange"
+  hand_mount:
+    position_mm: [0, 0, 30]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+scene:
+  name: "t_shape"
+  object_pose:
+    position_mm: [720, 0, 501]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  arm_base:
+    position_mm: [0, 0, 0]
+    rotation:
+      - [1, 0, 0]
+      - [0, 1, 0]
+      - [0, 0, 1]
+  obstacles:
+    - {box_mm: [3000, 3000, 20], position_mm: [500, 0, -10], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [800, 1200, 30], position_mm: [900, 0, 485], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [520, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, -580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 40, 470], position_mm: [1280, 580, 235], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [200, 10, 250], position_mm: [550, -90, 626], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [200, 10, 250], position_mm: [550, 90, 626], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [100, 100, 300], position_mm: [740, -200, 651], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {cylinder_mm: {radius: 40, length: 250}, position_mm: [740, 190, 626], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [120, 300, 40], position_mm: [860, 0, 521], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {box_mm: [40, 60, 60], position_mm: [520, -40, 531], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+plan:
+  strategy: linear
+  seed: 1
+  max_time_s: 10
+  samples: 100000
+  rho_a: 0.04
+  neighbours: 10
+  n_a: 10
+  n_h: 10
+  pmds: 2
+  instances: 2
+  postures: "../../specs/postures/sah_free_motion.csv"
+  start: {arm_rad: [0.33295471607370625, 0.02070833157491272, 1.6437964680888113, 0.2110207785416264, 0.44080559187144386, -0.2431906873143859], hand_rad: {index.mcp.flexion: 0.8726646259971648, index.pip: 0.8726646259971648, middle.mcp.flexion: 0.8726646259971648, middle.pip: 0.8726646259971648, ring.mcp.flexion: 0.8726646259971648, ring.pip: 0.8726646259971648, thumb.base: 1.0471975511965976, thumb.mcp.flexion: 0.5235987755982988, thumb.pip: 0.5235987755982988}}
+  goal: {hand_rad: {index.mcp.flexion: 0.12217304763960307, index.pip: 1.0821041362364843, middle.mcp.flexion: 0.12217304763960307, middle.pip: 0.9424777960769379, ring.mcp.flexion: 0.12217304763960307, ring.pip: 1.0821041362364843, thumb.base: 0, thumb.mcp.flexion: 0, thumb.pip: 0.06981317007977318}, palm_in_object: {position_mm: [-122.8942, 0, 297.141], rotation: [[-0.5000000000000002, 2.28522203787226e-16, 0.8660254037844386], [6.123233995736769e-17, 1, -2.28522203787226e-16], [-0.8660254037844386, -6.123233995736769e-17, -0.5000000000000002]]}}
