@@ -1,6 +1,6 @@
 // taskgrasp: the command line. Thin by design: parses arguments, calls the runtime, maps
-// outcomes to exit codes (0 ok, 1 internal error, 2 bad input or usage, 3 proven infeasible,
-// 4 limit reached without an answer) and prints errors once, here.
+// outcomes to exit codes (0 ok, 1 `diff` found a difference, 2 bad input or usage, 3 proven
+// infeasible, 4 limit reached without an answer, 70 internal error) and prints errors once, here.
 #include "taskgrasp/compiler/ir_diff.h"
 #include "taskgrasp/compiler/ir_text.h"
 #include "taskgrasp/compiler/planner_config.h"
@@ -23,7 +23,8 @@ namespace {
 using namespace taskgrasp;
 namespace fs = std::filesystem;
 
-enum Exit { kOk = 0, kInternal = 1, kBadInput = 2, kInfeasible = 3, kLimit = 4 };
+// kInternal is EX_SOFTWARE (sysexits.h), apart from diff's 1 as in diff(1).
+enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInfeasible = 3, kLimit = 4, kInternal = 70 };
 // Errors one spec load reports before it stops (every verb, not only validate).
 constexpr int kMaxErrors = 20;
 
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
       for (const auto& l : d.lines) std::cout << l << "\n";
       if (!d.equal())
         std::cout << d.added << " added, " << d.removed << " removed, " << d.changed << " changed\n";
-      return d.equal() ? kOk : 1;
+      return d.equal() ? kOk : kDifferent;
     }
   } catch (const grammar::SpecError& e) {
     std::cerr << e.report() << "\n";

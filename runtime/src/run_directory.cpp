@@ -187,7 +187,9 @@ RunDirectory::~RunDirectory() {
 void RunDirectory::write(const std::string& name, const std::string& contents) {
   std::ofstream out(staging_ / name, std::ios::binary);
   out << contents;
-  if (!out) throw std::runtime_error("cannot write " + (staging_ / name).string());
+  if (!out)  // a full disk, a quota: the location's problem, like commit's (exit 2)
+    throw UsageError("cannot write " + (staging_ / name).string() + ": " + (errno ? std::strerror(errno) : "write failed") +
+                     "; nothing was written");
   if (std::find(written_.begin(), written_.end(), name) == written_.end()) written_.push_back(name);
 }
 
