@@ -14,12 +14,14 @@ TriangleMesh load_mesh(const std::string& path, double scale, const grammar::Sou
   std::vector<std::vector<std::size_t>> polygons;
   if (!std::filesystem::is_regular_file(path)) throw grammar::SpecError(where, "no such mesh file '" + path + "'");
   bool ok = false;
+  std::string why;
   try {
     ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
     ok = false;
+    why = std::string(": ") + e.what();  // CGAL's reason, e.g. a malformed header
   }
-  if (!ok) throw grammar::SpecError(where, "cannot read mesh '" + path + "' (OFF, OBJ, STL or PLY expected)");
+  if (!ok) throw grammar::SpecError(where, "cannot read mesh '" + path + "' (OFF, OBJ, STL or PLY expected)" + why);
   if (points.empty() || polygons.empty()) throw grammar::SpecError(where, "mesh '" + path + "' has no faces");
   TriangleMesh m;
   m.vertices_mm.reserve(points.size());

@@ -20,12 +20,6 @@ Value* Value::find(std::string_view key) {
   return nullptr;
 }
 
-const Value::Entry* Value::find_entry(std::string_view key) const {
-  for (const auto& e : entries)
-    if (e.key == key) return &e;
-  return nullptr;
-}
-
 void Value::erase(std::string_view key) {
   std::erase_if(entries, [&](const Entry& e) { return e.key == key; });
 }

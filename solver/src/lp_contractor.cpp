@@ -486,10 +486,6 @@ Contraction LpContractor::contract(Box& box) { return impl_->contract(box); }
 const LpStats& LpContractor::stats() const { return impl_->stats; }
 void LpContractor::reset_stats() { impl_->stats = {}; }
 const LpContractorOptions& LpContractor::options() const { return impl_->options; }
-void LpContractor::set_options(const LpContractorOptions& options) {
-  impl_->options = options;
-  impl_->model.scaling(options.scaling);
-}
 int LpContractor::lp_rows() const { return impl_->m; }
 int LpContractor::lp_columns() const { return impl_->n; }
 

@@ -34,7 +34,6 @@ struct Value {
 
   const Value* find(std::string_view key) const;
   Value* find(std::string_view key);
-  const Entry* find_entry(std::string_view key) const;
   void erase(std::string_view key);
   /// "a scalar", "a list", "a map" or "nothing", for messages.
   const char* kind_name() const;

@@ -48,11 +48,6 @@ struct Box {
       if (!(i.lo <= i.hi)) return true;
     return false;
   }
-  double max_width() const {
-    double w = 0;
-    for (const auto& i : x) w = std::max(w, i.hi - i.lo);
-    return w;
-  }
   std::vector<double> midpoint() const {
     std::vector<double> m;
     for (const auto& i : x) m.push_back(0.5 * (i.lo + i.hi));

@@ -111,7 +111,6 @@ class LpContractor : public Contractor {
   const LpStats& stats() const;
   void reset_stats();
   const LpContractorOptions& options() const;
-  void set_options(const LpContractorOptions& options);
   /// LP dimensions (rows include the unused slots of Bernstein hulls).
   int lp_rows() const;
   int lp_columns() const;
