@@ -779,6 +779,24 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
   return c;
 }
 
+// The solve block's values, checked by check_stage_value already.
+SolveBlockSpec read_solve_block(const Value& block) {
+  SolveBlockSpec b;
+  const auto get = [&](const char* key) {
+    const Value* x = block.find(key);
+    return x && !x->is_null() ? x : nullptr;
+  };
+  if (const Value* x = get("sigma")) b.sigma = read_number(*x, "sigma");
+  if (const Value* x = get("order")) b.depth_first = read_string(*x, "order") != "breadth_first";
+  if (const Value* x = get("max_time")) b.max_time_s = read_number(*x, "max_time");
+  if (const Value* x = get("max_boxes")) b.max_boxes = read_int(*x, "max_boxes");
+  if (const Value* x = get("threads")) b.threads = read_int(*x, "threads");
+  if (const Value* x = get("root_attempts")) b.root_attempts = read_int(*x, "root_attempts");
+  if (const Value* x = get("lp")) b.lp = read_bool(*x, "lp");
+  if (const Value* x = get("eliminate_positions")) b.eliminate_positions = read_bool(*x, "eliminate_positions");
+  return b;
+}
+
 // `start`, `goal` and `postures` of the plan block, typed and checked against the task's hand.
 PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
   PlanBlockSpec b;
@@ -864,7 +882,9 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
             s.parameters[e.key] = canonical_text(e.value);
           }
         }
-        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);  // `plan: ~` too: the defaults
+        // `solve: ~` and `plan: ~` too: the defaults.
+        if (s.name == "solve") s.solve = read_solve_block(*sv);
+        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);
         t.stages.push_back(s);
       });
     }

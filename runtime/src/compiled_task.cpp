@@ -28,10 +28,7 @@ CompiledTask compile_task(grammar::LoadedSpec loaded) {
   compiler::CompileOptions co;
   co.tool_version = tool_version();
   co.spec_hash = out.loaded.content_hash;
-  if (const auto* solve = task.stage("solve")) {
-    auto it = solve->parameters.find("eliminate_positions");
-    co.eliminate_positions = it != solve->parameters.end() && (it->second == "true" || it->second == "yes" || it->second == "on");
-  }
+  if (const auto* solve = task.stage("solve"); solve && solve->solve) co.eliminate_positions = solve->solve->eliminate_positions;
   // Every collision mesh must be readable now, not when a later stage first needs it.
   auto check_meshes = [&](const std::vector<grammar::GeometrySpec>& geometry) {
     for (const auto& g : geometry)

@@ -14,13 +14,6 @@
 namespace taskgrasp::runtime {
 namespace {
 
-constexpr int kDefaultSolveThreads = 2;
-
-double param(const grammar::StageSpec* s, const std::string& key, double fallback) {
-  if (!s) return fallback;
-  auto it = s->parameters.find(key);
-  return it == s->parameters.end() ? fallback : std::stod(it->second);
-}
 
 class SolveStage final : public Stage {
  public:
@@ -32,19 +25,15 @@ class SolveStage final : public Stage {
   StageOutcome run(StageContext& ctx) const override {
     const CompiledTask& t = ctx.task;
     const grammar::StageSpec* spec = t.task().stage("solve");
+    const grammar::SolveBlockSpec block = spec && spec->solve ? *spec->solve : grammar::SolveBlockSpec{};
     solver::GraspSolveOptions o;
-    o.search.sigma = param(spec, "sigma", 0.1);
-    o.search.max_seconds = limits_.max_seconds > 0 ? limits_.max_seconds : param(spec, "max_time", 60.0);
-    o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : static_cast<long>(param(spec, "max_boxes", 1e6));
-    if (spec && spec->parameters.count("order")) o.search.depth_first = spec->parameters.at("order") != "breadth_first";
-    // Not the machine's core count: its stats (posture searches) depend on the threads, and a
-    // run must write the same bytes on every machine.
-    o.search.threads = limits_.threads > 0 ? limits_.threads : static_cast<int>(param(spec, "threads", kDefaultSolveThreads));
-    o.root_attempts = static_cast<int>(param(spec, "root_attempts", o.root_attempts));
-    if (spec && spec->parameters.count("lp")) {
-      const std::string& v = spec->parameters.at("lp");
-      o.use_lp = !(v == "false" || v == "no" || v == "off");
-    }
+    o.search.sigma = block.sigma;
+    o.search.max_seconds = limits_.max_seconds > 0 ? limits_.max_seconds : block.max_time_s;
+    o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : block.max_boxes;
+    o.search.depth_first = block.depth_first;
+    o.search.threads = limits_.threads > 0 ? limits_.threads : block.threads;
+    o.root_attempts = block.root_attempts;
+    o.use_lp = block.lp;
     o.seed = stage_seed(ctx, spec);
 
     const bool tty = isatty(fileno(stderr));

@@ -6,6 +6,7 @@
 //    must be proven infeasible (every box discarded), never merely "not found";
 //  - the nine Table 3.2 task files, through the compiled-task path the CLI uses.
 #include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/grammar/loader.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/solver/grasp_solver.h"
@@ -65,6 +66,31 @@ solver::GraspSolveOptions fast_options(std::uint64_t seed) {
   o.search.threads = 1;
   o.search.max_seconds = 20.0;
   return o;
+}
+
+TEST(SolveBlock, TheLanguagesDefaultsAreTheSolversAndABlockSetsThem) {
+  const grammar::SolveBlockSpec block;
+  const solver::GraspSolveOptions solver;
+  EXPECT_EQ(block.sigma, solver.search.sigma);
+  EXPECT_EQ(block.depth_first, solver.search.depth_first);
+  EXPECT_EQ(block.max_time_s, solver.search.max_seconds);
+  EXPECT_EQ(block.max_boxes, solver.search.max_boxes);
+  EXPECT_EQ(block.root_attempts, solver.root_attempts);
+  EXPECT_EQ(block.lp, solver.use_lp);
+  const std::string task = "kind: task\nname: t\nhand: " + testing::source_path("specs/hands/sah.yaml") +
+                           "\nobject: " + testing::source_path("specs/objects/scalpel.yaml") +
+                           "\ncontacts:\n  - {hand: index.tip, object: handle.left}\nstages:\n  solve: {sigma: 0.5, order: breadth_first, "
+                           "max_time: 3, max_boxes: 70, threads: 1, root_attempts: 4, lp: off, eliminate_positions: yes}\n";
+  const auto loaded = grammar::load_spec_text(task, testing::source_path("tests/t.yaml"));
+  const grammar::SolveBlockSpec& b = *std::get<grammar::TaskSpec>(loaded.spec).stage("solve")->solve;
+  EXPECT_EQ(b.sigma, 0.5);
+  EXPECT_FALSE(b.depth_first);
+  EXPECT_EQ(b.max_time_s, 3.0);
+  EXPECT_EQ(b.max_boxes, 70);
+  EXPECT_EQ(b.threads, 1);
+  EXPECT_EQ(b.root_attempts, 4);
+  EXPECT_FALSE(b.lp);
+  EXPECT_TRUE(b.eliminate_positions);
 }
 
 TEST(SolvePlanted, HundredPlantedProblemsAreSolvedAndVerified) {

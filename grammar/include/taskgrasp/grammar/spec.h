@@ -219,10 +219,25 @@ struct PlanBlockSpec {
   bool goal_from_grasp() const { return !goal || !goal->gives_configuration(); }
 };
 
-/// A stage's parameters: scalars as written (after unit conversion) plus nested text.
+/// The solve stage's parameters (thesis §3.3), read and checked with the rest of the spec; the
+/// defaults are the language's (docs/spec-language.md), what the solve stage runs with.
+struct SolveBlockSpec {
+  double sigma = 0.1;              ///< boxes narrower than this in every split variable are not split
+  bool depth_first = true;         ///< order: depth_first (stop at the first solution) | breadth_first
+  double max_time_s = 60.0;
+  long max_boxes = 1'000'000;
+  int threads = 2;                 ///< not the machine's core count: a run writes the same bytes everywhere
+  int root_attempts = 16;          ///< local searches from random postures before the tree search
+  bool lp = true;                  ///< shrink boxes with linear programs
+  bool eliminate_positions = false;
+};
+
+/// A stage's parameters: the canonical text of each value as written, and the typed block of
+/// the stages that have one.
 struct StageSpec {
   std::string name;  ///< "solve", "optimize", "comply", "plan"
   std::map<std::string, std::string> parameters;  ///< canonical text of each value
+  std::optional<SolveBlockSpec> solve;  ///< the solve stage only
   std::optional<PlanBlockSpec> plan;  ///< the plan stage only
   SourceLocation where;
 };
