@@ -875,14 +875,17 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         StageSpec s;
         s.name = name;
         s.where = sv->where;
+        bool values_ok = true;
         if (!sv->is_null()) {
           MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
           for (const auto& e : sv->entries) {
-            recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
+            values_ok &= recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
             s.parameters[e.key] = canonical_text(e.value);
           }
         }
-        // `solve: ~` and `plan: ~` too: the defaults.
+        // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); read once their
+        // values passed, so that a bad value is reported once.
+        if (!values_ok) return;
         if (s.name == "solve") s.solve = read_solve_block(*sv);
         if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);
         t.stages.push_back(s);
