@@ -779,13 +779,16 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
   return c;
 }
 
+// A stage block's value for `key`; null when absent or written as null.
+const Value* given(const Value& block, const char* key) {
+  const Value* x = block.find(key);
+  return x && !x->is_null() ? x : nullptr;
+}
+
 // The solve block's values, checked by check_stage_value already.
 SolveBlockSpec read_solve_block(const Value& block) {
   SolveBlockSpec b;
-  const auto get = [&](const char* key) {
-    const Value* x = block.find(key);
-    return x && !x->is_null() ? x : nullptr;
-  };
+  const auto get = [&](const char* key) { return given(block, key); };
   if (const Value* x = get("sigma")) b.sigma = read_number(*x, "sigma");
   if (const Value* x = get("order")) b.depth_first = read_string(*x, "order") != "breadth_first";
   if (const Value* x = get("max_time")) b.max_time_s = read_number(*x, "max_time");
@@ -801,13 +804,13 @@ SolveBlockSpec read_solve_block(const Value& block) {
 PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
   PlanBlockSpec b;
   // The scalars, checked by check_stage_value already.
-  if (const Value* x = block.find("strategy"); x && !x->is_null())
+  if (const Value* x = given(block, "strategy"))
     b.strategy = read_string(*x, "strategy") == "sphere" ? PlanBlockSpec::Strategy::kSphere : PlanBlockSpec::Strategy::kLinear;
   const auto number = [&](const char* key, double& out) {
-    if (const Value* x = block.find(key); x && !x->is_null()) out = read_number(*x, key);
+    if (const Value* x = given(block, key)) out = read_number(*x, key);
   };
   const auto whole = [&](const char* key, auto& out) {
-    if (const Value* x = block.find(key); x && !x->is_null()) out = static_cast<std::remove_reference_t<decltype(out)>>(read_int(*x, key));
+    if (const Value* x = given(block, key)) out = static_cast<std::remove_reference_t<decltype(out)>>(read_int(*x, key));
   };
   whole("seed", b.seed);
   number("max_time", b.max_time_s);
@@ -818,11 +821,11 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
   whole("n_h", b.n_h);
   whole("pmds", b.pmds);
   whole("instances", b.instances);
-  if (const Value* sv = block.find("start"); sv && !sv->is_null()) {
+  if (const Value* sv = given(block, "start")) {
     MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
     b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
   }
-  if (const Value* gv = block.find("goal"); gv && !gv->is_null()) {
+  if (const Value* gv = given(block, "goal")) {
     MapReader r(*gv, "plan.goal", keys_of("plan.goal"), ctx);
     PlanGoalSpec g;
     g.where = gv->where;
@@ -838,7 +841,7 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
     if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
     b.goal = g;
   }
-  if (const Value* pv = block.find("postures"); pv && !pv->is_null()) {
+  if (const Value* pv = given(block, "postures")) {
     b.postures_file = read_posture_file(*pv, "plan.postures");
     b.postures_where = pv->where;
   } else {
