@@ -2,6 +2,7 @@
 
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/runtime/run_directory.h"
 
 #include "json_text.h"
 
@@ -135,6 +136,30 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
   for (const auto& [k, v] : r.stats) stats[k] = v;
   j["stats"] = stats;
   return detail::json_text(j);
+}
+
+compiler::Configuration read_grasp_json(const std::string& text, const std::string& name) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw UsageError(name + ": not JSON: " + e.what());
+  }
+  compiler::Configuration c;
+  try {
+    if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
+    const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+    if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
+    for (const auto& [k, v] : j.at("joints").items()) c.angles[k] = v.get<double>();
+    const auto& op = j.at("object_pose");
+    for (int i = 0; i < 3; ++i) {
+      c.object_position_mm(i) = op.at("position").at(i).get<double>();
+      for (int k = 0; k < 3; ++k) c.object_rotation(i, k) = op.at("rotation").at(i).at(k).get<double>();
+    }
+  } catch (const json::exception& e) {
+    throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
+  }
+  return c;
 }
 
 }  // namespace taskgrasp::runtime

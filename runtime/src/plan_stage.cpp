@@ -9,6 +9,7 @@
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/planner/approach_task.h"
 #include "taskgrasp/planner/path_check.h"
+#include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/runtime/stage.h"
 
 #include "json_text.h"
@@ -28,26 +29,11 @@ namespace {
 using json = nlohmann::ordered_json;
 
 planner::GraspGoal parse_grasp(const std::string& text, const std::string& name) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw UsageError(name + ": not JSON: " + e.what());
-  }
+  const compiler::Configuration c = read_grasp_json(text, name);
   planner::GraspGoal g;
-  try {
-    if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
-    const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
-    if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
-    for (const auto& [k, v] : j.at("joints").items()) g.hand_rad[k] = v.get<double>();
-    const auto& op = j.at("object_pose");
-    for (int i = 0; i < 3; ++i) {
-      g.object_in_palm.translation()(i) = op.at("position").at(i).get<double>();
-      for (int c = 0; c < 3; ++c) g.object_in_palm.linear()(i, c) = op.at("rotation").at(i).at(c).get<double>();
-    }
-  } catch (const json::exception& e) {
-    throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
-  }
+  g.hand_rad = c.angles;
+  g.object_in_palm.linear() = c.object_rotation;
+  g.object_in_palm.translation() = c.object_position_mm;
   return g;
 }
 

@@ -1,6 +1,7 @@
 // grasp.json and the independent grasp check: planted grasps pass, perturbed ones fail, and
 // the artefact carries the keys downstream tools rely on.
 #include "taskgrasp/runtime/grasp_artefact.h"
+#include "taskgrasp/runtime/run_directory.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -47,6 +48,32 @@ TEST(GraspArtefact, HasTheDocumentedKeysAndIsDeterministic) {
   EXPECT_EQ(j["hand_patches"]["index.tip"]["degree"], nlohmann::json::array({2, 2}));
   EXPECT_EQ(j["hand_patches"]["index.tip"]["control_points"].size(), 3u);
   EXPECT_EQ(j["links"]["palm"]["rotation"][0][0], 1.0);
+}
+
+TEST(GraspArtefact, ReadsBackTheConfigurationItWrote) {
+  // One module writes grasp.json and reads it for the plan stage: joints and object pose
+  // come back bit-exactly (shortest round-trip numbers); other files are clear errors.
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
+  const std::string text = runtime::grasp_json(task, {"feasible", &cfg, "residual", "test", {}});
+  const compiler::Configuration back = runtime::read_grasp_json(text, "grasp.json");
+  for (const auto& [name, q] : back.angles) EXPECT_EQ(q, cfg.angles.count(name) ? cfg.angles.at(name) : 0.0) << name;
+  EXPECT_EQ(back.angles.size(), 17u);
+  EXPECT_EQ(back.object_rotation, cfg.object_rotation);
+  EXPECT_EQ(back.object_position_mm, cfg.object_position_mm);
+  const auto error_of = [](const std::string& t) {
+    try {
+      runtime::read_grasp_json(t, "g.json");
+    } catch (const runtime::UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("[1, 2]"), "g.json: not a grasp artefact (a JSON array, not an object)");
+  EXPECT_EQ(error_of(runtime::grasp_json(task, {"limit", nullptr, "none", "", {}})), "g.json: the grasp is not feasible (status 'limit')");
+  EXPECT_EQ(error_of("{\"status\": \"feasible\"}").rfind("g.json: its joints or object_pose are missing or malformed", 0), 0u);
+  EXPECT_EQ(error_of("{").rfind("g.json: not JSON: ", 0), 0u);
 }
 
 // A patch of grasp.json, as a Bézier patch again.

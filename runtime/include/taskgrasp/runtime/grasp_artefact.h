@@ -39,4 +39,10 @@ struct GraspReport {
 /// The artefact text (stable key order, shortest round-trip numbers).
 std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& report);
 
+/// The configuration of a feasible grasp artefact, as the plan stage takes it: the joint
+/// angles and the object's pose in the palm frame (contact_params is left empty). `name`
+/// names the file in errors: a UsageError (exit 2) when the text is not JSON, not feasible,
+/// or lacks them.
+compiler::Configuration read_grasp_json(const std::string& text, const std::string& name);
+
 }  // namespace taskgrasp::runtime
