@@ -13,10 +13,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace {
 
@@ -27,6 +30,17 @@ namespace fs = std::filesystem;
 enum Exit { kOk = 0, kDifferent = 1, kBadInput = 2, kInfeasible = 3, kLimit = 4, kInternal = 70 };
 // Errors one spec load reports before it stops (every verb, not only validate).
 constexpr int kMaxErrors = 20;
+
+// Progress lines on stderr, each over the last, when stderr is a terminal; none otherwise.
+runtime::Progress terminal_progress() {
+  if (!isatty(fileno(stderr))) return {};
+  return [](const std::string& line) {
+    static std::size_t shown = 0;
+    std::cerr << '\r' << line << std::string(shown > line.size() ? shown - line.size() : 0, ' ') << (line.empty() ? "\r" : "")
+              << std::flush;
+    shown = line.size();
+  };
+}
 
 void print_warnings(const grammar::LoadedSpec& s) {
   for (const auto& w : s.warnings) std::cerr << w.str() << "\n";
@@ -194,7 +208,7 @@ int main(int argc, char** argv) {
         throw runtime::UsageError(spec + ": the plan verb needs a task with `arm:` and `scene:`");
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       stages.push_back(runtime::make_plan_stage(plan_limits));
-      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
+      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed, terminal_progress());
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
       for (const auto& line : r.summaries) std::cout << line << "\n";
@@ -216,7 +230,7 @@ int main(int argc, char** argv) {
         run_plan_limits.max_seconds = limits.max_seconds;
         stages = runtime::available_stages(task.task(), limits, run_plan_limits);
       }
-      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed);
+      const runtime::PipelineResult r = runtime::run_pipeline(task, stages, out, seed, terminal_progress());
       out.commit();
       if (!r.message.empty()) std::cerr << "taskgrasp: " << r.message << "\n";
       for (const auto& line : r.summaries) std::cout << line << "\n";

@@ -19,7 +19,7 @@ unsigned stage_seed(const StageContext& context, const grammar::StageSpec* block
 }
 
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
-                            std::optional<unsigned> seed) {
+                            std::optional<unsigned> seed, Progress progress) {
   nlohmann::ordered_json manifest;
   manifest["tool"] = "taskgrasp";
   manifest["version"] = tool_version();
@@ -39,7 +39,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
 #endif
   nlohmann::ordered_json timings = nlohmann::ordered_json::array();
   PipelineResult result;
-  StageContext ctx{task, out, seed};
+  StageContext ctx{task, out, seed, std::move(progress)};
   for (const auto& stage : stages) {
     const auto t0 = std::chrono::steady_clock::now();
     const StageOutcome o = stage->run(ctx);

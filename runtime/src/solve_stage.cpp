@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace taskgrasp::runtime {
 namespace {
@@ -36,14 +35,15 @@ class SolveStage final : public Stage {
     o.use_lp = block.lp;
     o.seed = stage_seed(ctx, spec);
 
-    const bool tty = isatty(fileno(stderr));
     auto progress = [&](const solver::SearchStats& s, int depth) {
-      if (tty)
-        std::fprintf(stderr, "\rsolve: %ld boxes (%.0f/s), depth %d, %ld discarded   ", s.boxes,
-                     static_cast<double>(s.boxes) / std::max(1e-9, s.seconds), depth, s.discarded);
+      if (!ctx.progress) return;
+      char line[160];
+      std::snprintf(line, sizeof line, "solve: %ld boxes (%.0f/s), depth %d, %ld discarded", s.boxes,
+                    static_cast<double>(s.boxes) / std::max(1e-9, s.seconds), depth, s.discarded);
+      ctx.progress(line);
     };
     const solver::GraspSolveResult res = solver::solve_grasp(t.task(), t.original, t.canonical, o, progress);
-    if (tty) std::fprintf(stderr, "\r%80s\r", "");
+    if (ctx.progress) ctx.progress("");
 
     GraspReport report;
     report.stats = {{"seconds", res.stats.seconds},

@@ -8,6 +8,7 @@
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/run_directory.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,10 +28,16 @@ struct StageOutcome {
   std::optional<unsigned> seed;  ///< the seed the stage used, for stages that draw numbers
 };
 
+/// Where a long stage reports how it is getting on: one line at a time, each replacing the
+/// last; an empty line when it is done. The CLI shows them on a terminal; a library user may
+/// pass none.
+using Progress = std::function<void(const std::string& line)>;
+
 struct StageContext {
   const CompiledTask& task;
   RunDirectory& out;
   std::optional<unsigned> seed;  ///< the command line's --seed: overrides every stage block's
+  Progress progress;             ///< may be empty
 };
 
 /// A stage's seed: the command line's, else its block's `seed`, else 1.
@@ -53,7 +60,7 @@ std::unique_ptr<Stage> make_compile_stage();
 struct SolveLimits {
   double max_seconds = 0.0;
   long max_boxes = 0;
-  int threads = 0;  ///< 0: the machine's hardware threads
+  int threads = 0;  ///< 0: the solve block's (default 2)
 };
 
 /// The solve stage (thesis §3.3): grasp.json.
@@ -92,8 +99,9 @@ struct PipelineResult {
 
 /// Runs `stages` in order into `out`, then writes manifest.json (spec hash, tool and dependency
 /// versions, the command line's seed, per-stage status, seed, timing and outputs). Stops at the
-/// first stage that is not kOk. `seed` is the command line's --seed, if given.
+/// first stage that is not kOk. `seed` is the command line's --seed, if given; `progress`
+/// is passed to every stage.
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,
-                            std::optional<unsigned> seed);
+                            std::optional<unsigned> seed, Progress progress = {});
 
 }  // namespace taskgrasp::runtime
