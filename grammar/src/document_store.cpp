@@ -394,9 +394,15 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
 
 void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const { throw chained(e, doc_file); }
 
+bool same_report(const SpecError& a, const SpecError& b) {
+  return a.where() == b.where() && a.message() == b.message() && a.chain() == b.chain();
+}
+
 void DocumentStore::collect(const SpecError& e) {
+  // A YAML alias or a `for:` item holds the same values again: one report.
+  if (std::any_of(collected_.begin(), collected_.end(), [&](const SpecError& c) { return same_report(c, e); })) return;
+  if (static_cast<int>(collected_.size()) >= options_.max_errors) throw ErrorLimitReached{};  // there are more
   collected_.push_back(e);
-  if (static_cast<int>(collected_.size()) >= options_.max_errors) throw ErrorLimitReached{};
 }
 
 SpecError DocumentStore::chained(const SpecError& e, const std::string& doc_file) const {

@@ -8,6 +8,7 @@
 #include "taskgrasp/grammar/loader.h"
 #include "taskgrasp/grammar/value.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -54,12 +55,18 @@ class DocumentStore {
   /// A load that goes on after errors (options().max_errors > 1) records them here; within()
   /// gives each its chain as an exception passing through would get it.
   bool collecting() const { return options_.max_errors > 1; }
-  /// Records `e`; throws ErrorLimitReached once max_errors are recorded.
+  /// Records `e`; throws ErrorLimitReached instead when max_errors are recorded already.
   void collect(const SpecError& e);
   const std::vector<SpecError>& collected() const { return collected_; }
   std::size_t error_count() const { return collected_.size(); }
   /// Replaces collected error `i` (an override's near miss explains it better).
   void replace_collected(std::size_t i, SpecError e) { collected_[i] = std::move(e); }
+  /// A file whose `units:` key was misspelt (and reported): its values without a unit are not
+  /// reported again, one by one.
+  void note_misspelt_units(const std::string& file) { misspelt_units_.push_back(file); }
+  bool units_misspelt(const std::string& file) const {
+    return std::find(misspelt_units_.begin(), misspelt_units_.end(), file) != misspelt_units_.end();
+  }
 
  private:
   Value raw(const std::filesystem::path& path, std::string_view text, Value* with_out);
@@ -76,7 +83,11 @@ class DocumentStore {
   std::vector<SourceLocation> chain_;  // use sites leading to the current file
   std::map<std::string, std::pair<std::string, SourceLocation>> base_of_;  // file -> (its `use:` base, where)
   std::vector<SpecError> collected_;
+  std::vector<std::string> misspelt_units_;
 };
+
+/// Two reports of the same mistake: where, message and chain alike.
+bool same_report(const SpecError& a, const SpecError& b);
 
 /// Thrown by DocumentStore::collect at the error limit: the load stops and reports what it has.
 struct ErrorLimitReached {};

@@ -49,6 +49,9 @@ std::string hint(const std::string& word, const std::vector<std::string>& names)
   return h.empty() ? "" : " (did you mean '" + h + "'?)";
 }
 
+// "an object", "an arm", "a hand": the document kinds with their article.
+std::string a_or_an(const std::string& kind) { return (kind == "object" || kind == "arm" ? "an " : "a ") + kind; }
+
 // A load that goes on after errors (LoadOptions::max_errors > 1) reads item by item: an error
 // inside `read` is recorded and what `read` would have produced is left out. True when `read`
 // recorded no error; the checks across items run only then, so a left-out item does not make
@@ -65,6 +68,7 @@ bool recover(ReadContext& ctx, F&& read) {
   } catch (const SpecError& e) {
     ctx.store.collect(e);
   } catch (const ItemAbandoned&) {
+    return false;  // for a mistake recorded before `read` began (a misspelt key of its map)
   }
   return ctx.store.error_count() == before;
 }
@@ -328,9 +332,6 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
 
 void validate_hand(HandSpec& h, ReadContext& ctx) {
   (void)ctx;
-  check_unique(h.links, "link");
-  check_unique(h.joints, "joint");
-  check_unique(h.patches, "patch");
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
   auto has_link = [&](const std::string& n) { return std::find(link_names.begin(), link_names.end(), n) != link_names.end(); };
@@ -373,10 +374,7 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
     if (!followers.insert(c.follower).second) throw SpecError(c.where, "joint angle '" + c.follower + "' already follows another coupling");
     if (c.ratio == 0.0) throw SpecError(c.where, "coupling ratio must not be zero");
   }
-  for (const auto& p : h.patches)
-    if (!has_link(p.link)) throw SpecError(p.where, "patch '" + p.name + "' is on unknown link '" + p.link + "'" + hint(p.link, link_names));
-  for (const auto& g : h.collision)
-    if (!has_link(g.link)) throw SpecError(g.where, "collision geometry on unknown link '" + g.link + "'" + hint(g.link, link_names));
+  // Patches and collision geometry name their links: checked item by item, at the name.
 }
 
 // Checks item[key] (a name already read) against `names`, reporting at the name itself.
@@ -528,13 +526,13 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
   if (const Value* ps = r.get("patches")) {
-    ok &= each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
+    each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
       h.patches.push_back(read_patch(p, ctx, true));
       if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
     });
   }
   if (const Value* cs = r.get("collision")) {
-    ok &= each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
+    each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
       h.collision.push_back(read_geometry(g, ctx, true));
       if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
     });
@@ -545,7 +543,12 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
       h.postures_where = pv->where;
     }
   });
-  if (ok) validate_hand(h, ctx);  // across items: only when none was left out
+  // Across items: duplicates among what was read, always; the kinematic tree (links, joints,
+  // couplings) only when none of those was left out.
+  ok &= recover(ctx, [&] { check_unique(h.links, "link"); });
+  ok &= recover(ctx, [&] { check_unique(h.joints, "joint"); });
+  recover(ctx, [&] { check_unique(h.patches, "patch"); });
+  if (ok) validate_hand(h, ctx);
   warn_inward_normals(h.patches, h.collision, ctx);
   return h;
 }
@@ -641,8 +644,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   if (const Value* k = doc.find("kind"); k && k->is_scalar() && k->text != kind) {
     static const std::vector<std::string> kinds = {"hand", "object", "arm", "scene", "task"};
     if (std::find(kinds.begin(), kinds.end(), k->text) != kinds.end())
-      throw SpecError(path->where, "expected a " + kind + " document, but '" + path->text + "' is " +
-                                       (k->text == "object" || k->text == "arm" ? "an " : "a ") + k->text);
+      throw SpecError(path->where, "expected " + a_or_an(kind) + " document, but '" + path->text + "' is " + a_or_an(k->text));
   }
   std::vector<AppendedNearMiss> near_misses;
   if (over) {
@@ -653,8 +655,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   Result out;
   // An override item whose name matches nothing is added as a new item; when the result is
   // then wrong, the likely cause is a misspelt name: say so where the user wrote it.
-  const auto near_miss = [&](const SpecError& e) {
-    const AppendedNearMiss& m = near_misses.front();
+  const auto near_miss = [&](const AppendedNearMiss& m, const SpecError& e) {
     return SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
                                   m.hint + "'?); then, at " + e.where().str() + ": " + e.message());
   };
@@ -665,11 +666,18 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
       out = reader(doc, ctx);
     });
   } catch (const SpecError& e) {
-    if (near_misses.empty() || ctx.store.error_count() > first_error) throw;
-    throw near_miss(e);
+    if (near_misses.empty() || ctx.store.collecting()) throw;
+    throw near_miss(near_misses.front(), e);
   }
-  if (!near_misses.empty() && ctx.store.error_count() > first_error)
-    ctx.store.replace_collected(first_error, near_miss(ctx.store.collected()[first_error]));
+  // Going on after errors, each error on the line of an added item is that item's.
+  for (std::size_t i = first_error; i < ctx.store.error_count(); ++i) {
+    const SpecError& e = ctx.store.collected()[i];
+    for (const AppendedNearMiss& m : near_misses)
+      if (e.where().file == m.where.file && e.where().line == m.where.line) {
+        ctx.store.replace_collected(i, near_miss(m, e));
+        break;
+      }
+  }
   return out;
 }
 
@@ -680,7 +688,7 @@ std::string expect_kind(const Value& doc, const std::string& wanted) {
   static const std::vector<std::string> kinds = {"hand", "object", "arm", "scene", "task"};
   if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
     throw SpecError(k->where, "unknown kind '" + kind + "'" + hint(kind, kinds));
-  if (!wanted.empty() && kind != wanted) throw SpecError(k->where, "expected a " + wanted + " document, found kind '" + kind + "'");
+  if (!wanted.empty() && kind != wanted) throw SpecError(k->where, "expected " + a_or_an(wanted) + " document, found kind '" + kind + "'");
   return kind;
 }
 
@@ -749,17 +757,19 @@ std::map<std::string, double> read_plan_hand(const Value& v, const HandSpec& han
   for (const auto& c : hand.couplings) leader_of[c.follower] = c.leader;
   std::map<std::string, double> out;
   for (const auto& e : v.entries) {
-    const auto it = limits.find(e.key);
-    if (it == limits.end()) throw SpecError(e.key_where, "hand '" + hand.name + "' has no angle '" + e.key + "'" + hint(e.key, names));
-    if (const auto f = leader_of.find(e.key); f != leader_of.end()) {
-      ctx.sink.warn(e.key_where, e.key + " follows " + f->second + " (a coupling of hand '" + hand.name + "'); the value written here is ignored");
-      continue;
-    }
-    const double x = read_angle(e.value, ctx, what + "." + e.key);
-    const Range r = it->second;
-    if (x < r.lo - 1e-9 || x > r.hi + 1e-9)
-      throw SpecError(e.value.where, what + "." + e.key + " is " + degrees(x) + ", outside its limits [" + degrees(r.lo) + ", " + degrees(r.hi) + "]");
-    out[e.key] = x;
+    recover(ctx, [&] {
+      const auto it = limits.find(e.key);
+      if (it == limits.end()) throw SpecError(e.key_where, "hand '" + hand.name + "' has no angle '" + e.key + "'" + hint(e.key, names));
+      if (const auto f = leader_of.find(e.key); f != leader_of.end()) {
+        ctx.sink.warn(e.key_where, e.key + " follows " + f->second + " (a coupling of hand '" + hand.name + "'); the value written here is ignored");
+        return;
+      }
+      const double x = read_angle(e.value, ctx, what + "." + e.key);
+      const Range r = it->second;
+      if (x < r.lo - 1e-9 || x > r.hi + 1e-9)
+        throw SpecError(e.value.where, what + "." + e.key + " is " + degrees(x) + ", outside its limits [" + degrees(r.lo) + ", " + degrees(r.hi) + "]");
+      out[e.key] = x;
+    });
   }
   return out;
 }
@@ -768,14 +778,18 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
                                               const std::string& what) {
   PlanConfigurationSpec c;
   c.where = v.where;
-  if (const Value* a = r.get("arm")) {
-    c.arm_where = a->where;
-    if (!a->is_sequence() || a->items.size() != 6)
-      throw SpecError(a->where, what + ".arm must list the arm's 6 joint angles, not " +
-                                    (a->is_sequence() ? std::to_string(a->items.size()) : std::string(a->kind_name())));
-    for (const auto& q : a->items) c.arm_rad.push_back(read_angle(q, ctx, what + ".arm"));
-  }
-  if (const Value* h = r.get("hand")) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
+  recover(ctx, [&] {
+    if (const Value* a = r.get("arm")) {
+      c.arm_where = a->where;
+      if (!a->is_sequence() || a->items.size() != 6)
+        throw SpecError(a->where, what + ".arm must list the arm's 6 joint angles, not " +
+                                      (a->is_sequence() ? std::to_string(a->items.size()) : std::string(a->kind_name())));
+      for (const auto& q : a->items) c.arm_rad.push_back(read_angle(q, ctx, what + ".arm"));
+    }
+  });
+  recover(ctx, [&] {
+    if (const Value* h = r.get("hand")) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
+  });
   return c;
 }
 
@@ -800,10 +814,30 @@ SolveBlockSpec read_solve_block(const Value& block) {
   return b;
 }
 
-// `start`, `goal` and `postures` of the plan block, typed and checked against the task's hand.
-PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx) {
+void read_plan_scalars(const Value& block, PlanBlockSpec& b);
+void read_plan_ends(const Value& block, const HandSpec& hand, ReadContext& ctx, PlanBlockSpec& b);
+
+// The plan block, typed, its `start`, `goal` and `postures` checked against the task's hand;
+// its scalars only when check_stage_value passed them (`scalars_ok`), so that a bad value is
+// reported once.
+PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx, bool scalars_ok) {
   PlanBlockSpec b;
-  // The scalars, checked by check_stage_value already.
+  if (scalars_ok) read_plan_scalars(block, b);
+  recover(ctx, [&] { read_plan_ends(block, hand, ctx, b); });
+  recover(ctx, [&] {
+    if (const Value* pv = given(block, "postures")) {
+      b.postures_file = read_posture_file(*pv, "plan.postures");
+      b.postures_where = pv->where;
+    } else {
+      b.postures_file = hand.postures_file;
+      b.postures_where = hand.postures_where;
+    }
+  });
+  return b;
+}
+
+// The plan block's scalars, checked by check_stage_value already.
+void read_plan_scalars(const Value& block, PlanBlockSpec& b) {
   if (const Value* x = given(block, "strategy"))
     b.strategy = read_string(*x, "strategy") == "sphere" ? PlanBlockSpec::Strategy::kSphere : PlanBlockSpec::Strategy::kLinear;
   const auto number = [&](const char* key, double& out) {
@@ -821,6 +855,10 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
   whole("n_h", b.n_h);
   whole("pmds", b.pmds);
   whole("instances", b.instances);
+}
+
+// The plan block's start and goal.
+void read_plan_ends(const Value& block, const HandSpec& hand, ReadContext& ctx, PlanBlockSpec& b) {
   if (const Value* sv = given(block, "start")) {
     MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
     b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
@@ -841,14 +879,6 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadCont
     if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
     b.goal = g;
   }
-  if (const Value* pv = given(block, "postures")) {
-    b.postures_file = read_posture_file(*pv, "plan.postures");
-    b.postures_where = pv->where;
-  } else {
-    b.postures_file = hand.postures_file;
-    b.postures_where = hand.postures_where;
-  }
-  return b;
 }
 
 void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
@@ -886,11 +916,11 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
             s.parameters[e.key] = canonical_text(e.value);
           }
         }
-        // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); read once their
-        // values passed, so that a bad value is reported once.
+        // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); their scalars read
+        // once their values passed, so that a bad value is reported once.
+        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx, values_ok);
         if (!values_ok) return;
         if (s.name == "solve") s.solve = read_solve_block(*sv);
-        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx);
         t.stages.push_back(s);
       });
     }
@@ -987,9 +1017,10 @@ Spec read_document(const Value& doc, ReadContext& ctx) {
 }
 
 // The errors of a load that went on after errors, as a reader of the top file meets them:
-// by where each is in it (its own place, or the `use:` that leads to it), then by place within
-// each other file, else in the order found (reading order puts a map's unknown keys first).
-std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found) {
+// by where each is in it (its own place if it is in it, an override say, else the `use:` that
+// leads to it), then by place within each other file, else in the order found (reading order
+// puts a map's unknown keys first).
+std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found, const std::string& top_file) {
   struct Key {
     int anchor_line, anchor_column;
     std::size_t file_rank;
@@ -1000,7 +1031,7 @@ std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecEr
   std::map<std::pair<int, int>, std::vector<std::string>> files_under;  // anchor -> files, first seen first
   for (std::size_t i = 0; i < found.size(); ++i) {
     const SpecError& e = found[i];
-    const SourceLocation& anchor = e.chain().empty() ? e.where() : e.chain().front();
+    const SourceLocation& anchor = e.chain().empty() || e.where().file == top_file ? e.where() : e.chain().front();
     auto& files = files_under[{anchor.line, anchor.column}];
     auto f = std::find(files.begin(), files.end(), e.where().file);
     if (f == files.end()) f = files.insert(files.end(), e.where().file);
@@ -1023,13 +1054,18 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
     try {
       store.collect(e);  // the error that ended the load comes last
     } catch (const ErrorLimitReached&) {
+      stopped = true;
     }
   } catch (const ErrorLimitReached&) {
     stopped = true;
   } catch (const ItemAbandoned&) {  // the document itself misses a misspelt key: reported
   }
   if (!store.collected().empty()) {
-    std::vector<SpecError> errors = in_reading_order_of_the_top_file(store.collected());
+    // One report per mistake: a YAML alias or a `for:` item repeats the values it names.
+    std::vector<SpecError> unique;
+    for (const auto& e : store.collected())
+      if (std::none_of(unique.begin(), unique.end(), [&](const SpecError& u) { return same_report(u, e); })) unique.push_back(e);
+    std::vector<SpecError> errors = in_reading_order_of_the_top_file(unique, file);
     SpecError first = errors.front();
     first.set_more({errors.begin() + 1, errors.end()}, stopped);
     throw first;

@@ -15,11 +15,16 @@ MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> 
     bool ok = false;
     for (const auto& a : allowed) ok |= a == e.key;
     if (!ok) {
-      const std::string hint = closest_match(e.key, allowed);
+      // Near misses among the keys not given already: {s: .., u: ..} means t, not s.
+      std::vector<std::string> absent;
+      for (const auto& a : allowed)
+        if (!v.find(a)) absent.push_back(a);
+      const std::string hint = closest_match(e.key, absent);
       SpecError error(e.key_where, "unknown key '" + e.key + "' in " + what_ + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       if (!store || !store->collecting()) throw error;
       store->collect(error);
       if (!hint.empty()) misspelt_.push_back(hint);
+      if (hint == "units") store->note_misspelt_units(e.key_where.file);
     }
   }
 }
@@ -98,6 +103,7 @@ double length_in_mm(const Value& v, const ReadContext& ctx, const std::string& w
   auto [x, unit] = split_quantity(v, what);
   if (unit.empty()) {
     const double f = ctx.store.units(v.where.file).to_mm;
+    if (f == 0.0 && ctx.store.units_misspelt(v.where.file)) throw ItemAbandoned{};  // that is the mistake, reported
     if (f == 0.0)
       throw SpecError(v.where, what + " has no unit: write e.g. '" + format_number(x) +
                                    " mm' or declare 'units: {length: mm}' at the top of the file");
@@ -114,6 +120,7 @@ double angle_in_rad(const Value& v, const ReadContext& ctx, const std::string& w
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (unit.empty()) {
     const double f = ctx.store.units(v.where.file).to_rad;
+    if (f == 0.0 && ctx.store.units_misspelt(v.where.file)) throw ItemAbandoned{};
     if (f == 0.0)
       throw SpecError(v.where, what + " has no unit: write e.g. '" + format_number(x) +
                                    " deg' or declare 'units: {angle: deg}' at the top of the file");

@@ -575,6 +575,50 @@ TEST_F(Loader, AMisspeltKeyIsReportedAloneNotWithWhatItsAbsenceBreaks) {
   }
 }
 
+TEST_F(Loader, WhatAMistakeBreaksIsNotReportedAgain) {
+  write("h.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                      "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("block.yaml", kPointBlock);
+  const auto report_of = [&](const std::string& file, const std::string& text) {
+    write(file, text);
+    try {
+      load_spec_file(dir_ / file, going_on());
+    } catch (const SpecError& e) {
+      return e.report();
+    }
+    return std::string("no error");
+  };
+  const std::string task = "kind: task\nname: t\n";
+  // A misspelt `hand:` leaves the task without a hand: its patches and angles are not missing.
+  EXPECT_EQ(report_of("a.yaml", task + "units: {length: mm, angle: deg}\nhadn: h.yaml\nobject: block.yaml\ncontacts:\n"
+                                        "  - {hand: tip, object: top}\nstages:\n  plan: {start: {hand: {knuckle: 10}}}\n"),
+            (dir_ / "a.yaml").string() + ":4:1: error: unknown key 'hadn' in a task (did you mean 'hand'?)");
+  // A misspelt `units:` leaves every bare value without a unit: one error, not one per value.
+  EXPECT_EQ(report_of("b.yaml", task + "unit: {length: mm, angle: deg}\nhand: h.yaml\nobject: block.yaml\ncontacts:\n"
+                                        "  - {hand: tip, object: top}\nstages:\n  plan: {start: {hand: {knuckle: 10}}}\n"),
+            (dir_ / "b.yaml").string() + ":3:1: error: unknown key 'unit' in a task (did you mean 'units'?)");
+  // A YAML alias repeats a mistake's values, not the mistake.
+  EXPECT_EQ(report_of("c.yaml", task + "hand: h.yaml\nobject: block.yaml\ncontacts:\n  - &c {hand: tip, object: tpo}\n  - *c\n"),
+            (dir_ / "c.yaml").string() + ":6:28: error: object 'block' has no patch 'tpo' (did you mean 'top'?)");
+  // Each value of a plan block's start is its own mistake; a bad strategy hides none of them.
+  EXPECT_EQ(report_of("d.yaml", task + "units: {length: mm, angle: deg}\nhand: h.yaml\nobject: block.yaml\ncontacts:\n"
+                                        "  - {hand: tip, object: top}\nstages:\n  plan:\n    strategy: linaer\n"
+                                        "    start: {arm: [0, 0, 0, 0, 0], hand: {knuckle: 200, knuckel: 3}}\n"),
+            (dir_ / "d.yaml").string() + ":10:15: error: unknown sampling strategy 'linaer' (did you mean 'linear'?)\n" +
+                (dir_ / "d.yaml").string() + ":11:18: error: plan.start.arm must list the arm's 6 joint angles, not 5\n" +
+                (dir_ / "d.yaml").string() + ":11:51: error: plan.start.hand.knuckle is 200 deg, outside its limits [0 deg, 90 deg]\n" +
+                (dir_ / "d.yaml").string() + ":11:56: error: hand 'mini' has no angle 'knuckel' (did you mean 'knuckle'?)");
+  // Two override items with misspelt names: each added item's error carries its own hint,
+  // and the other's independent error stands alone.
+  EXPECT_EQ(report_of("e.yaml", task + "units: {length: mm, angle: deg}\nhand:\n  use: h.yaml\n  override:\n    joints:\n      - {name: knuckel, limits: [0, 45]}\n"
+                                        "      - {name: knuckle, limits: [90, 0]}\nobject: block.yaml\ncontacts:\n"
+                                        "  - {hand: tip, object: top}\n"),
+            (dir_ / "e.yaml").string() + ":8:16: error: override names 'knuckel', which matches nothing here, so it was added as a new "
+                                         "item (did you mean 'knuckle'?); then, at " + (dir_ / "e.yaml").string() +
+                ":8:9: a joint is missing required key 'type'\n" + (dir_ / "e.yaml").string() +
+                ":9:33: error: empty joint range: lower limit 90 > upper limit 0\n  included from " + (dir_ / "e.yaml").string() + ":5:8");
+}
+
 TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
   std::string contacts;
   for (int i = 0; i < 5; ++i) contacts += "  - {hand: nail" + std::to_string(i) + ", object: top}\n";
@@ -590,6 +634,14 @@ TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
     EXPECT_TRUE(e.stopped());
     const std::string report = e.report();
     EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: stopped after 3 errors");
+  }
+  // As many errors as the limit: all reported, and nothing stopped.
+  try {
+    load_spec_file(dir_ / "t.yaml", going_on(5));
+    FAIL() << "expected errors";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.more().size(), 4u);
+    EXPECT_FALSE(e.stopped());
   }
 }
 
