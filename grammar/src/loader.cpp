@@ -451,7 +451,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
   h.where = v.where;
   h.source_file = v.where.file;
   bool ok = recover(ctx, [&] { read_common(r, h.name, nullptr); });
-  bool links_ok = true;
+  bool links_ok = true, angles_ok = true, patches_ok = true;
   if (const Value* u = r.get("urdf")) {
     for (const char* k : {"links", "joints", "couplings"})
       if (const Value* x = r.get(k)) throw SpecError(x->where, std::string("a URDF hand takes its ") + k + " from the URDF file");
@@ -489,7 +489,6 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     for (const auto& l : h.links) link_names.push_back(l.name);
     if (links_ok) ok &= recover(ctx, [&] { check_name_at(r.value(), "root", link_names, "root link", " is not among the links"); });
     std::vector<std::string> angle_names;
-    bool angles_ok = true;
     if (const Value* js = r.get("joints")) {
       angles_ok = each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
         JointSpec joint = read_joint(j, ctx);
@@ -526,7 +525,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
   if (const Value* ps = r.get("patches")) {
-    each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
+    patches_ok = each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
       h.patches.push_back(read_patch(p, ctx, true));
       if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
     });
@@ -548,7 +547,9 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
   ok &= recover(ctx, [&] { check_unique(h.links, "link"); });
   ok &= recover(ctx, [&] { check_unique(h.joints, "joint"); });
   recover(ctx, [&] { check_unique(h.patches, "patch"); });
-  if (ok) validate_hand(h, ctx);
+  if (ok) recover(ctx, [&] { validate_hand(h, ctx); });
+  ctx.patches_complete = patches_ok;
+  ctx.angles_complete = angles_ok;
   warn_inward_normals(h.patches, h.collision, ctx);
   return h;
 }
@@ -559,11 +560,13 @@ ObjectSpec read_object(const Value& v, ReadContext& ctx) {
   o.where = v.where;
   o.source_file = v.where.file;
   recover(ctx, [&] { read_common(r, o.name, nullptr); });
-  each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
+  const bool patches_ok =
+      each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
   if (const Value* cs = r.get("collision"))
     each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
   check_unique(o.patches, "patch");
   warn_inward_normals(o.patches, o.collision, ctx);
+  ctx.patches_complete = patches_ok;
   return o;
 }
 
@@ -891,9 +894,19 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
   t.where = v.where;
   t.source_file = v.where.file;
   recover(ctx, [&] { read_common(r, t.name, &t.description); });
-  // What a left-out hand or object would have held is not checked against.
-  const bool hand_ok = recover(ctx, [&] { t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand); });
-  const bool object_ok = recover(ctx, [&] { t.object = read_reference(r.require("object"), ctx, "object", read_object); });
+  // What a hand or object left out would have held is not looked up: those read with other
+  // errors are, where their patches (and the hand's angles) are complete.
+  bool hand_read = false, object_read = false;
+  recover(ctx, [&] {
+    t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand);
+    hand_read = true;
+  });
+  const bool hand_ok = hand_read && ctx.patches_complete, hand_angles_ok = hand_read && ctx.angles_complete;
+  recover(ctx, [&] {
+    t.object = read_reference(r.require("object"), ctx, "object", read_object);
+    object_read = true;
+  });
+  const bool object_ok = object_read && ctx.patches_complete;
   std::vector<std::string> hand_patches, object_patches;
   for (const auto& p : t.hand.patches) hand_patches.push_back(p.name);
   for (const auto& p : t.object.patches) object_patches.push_back(p.name);
@@ -918,7 +931,7 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         }
         // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); their scalars read
         // once their values passed, so that a bad value is reported once.
-        if (s.name == "plan" && hand_ok) s.plan = read_plan_block(*sv, t.hand, ctx, values_ok);
+        if (s.name == "plan" && hand_angles_ok) s.plan = read_plan_block(*sv, t.hand, ctx, values_ok);
         if (!values_ok) return;
         if (s.name == "solve") s.solve = read_solve_block(*sv);
         t.stages.push_back(s);

@@ -19,6 +19,11 @@ namespace taskgrasp::grammar::detail {
 struct ReadContext {
   DocumentStore& store;
   DiagnosticSink& sink;
+  /// Set by the hand and object readers of a load that goes on after errors: whether the
+  /// document just read holds every patch, and (hands) every joint angle, it was written with,
+  /// so that names looked up in them may be reported as missing.
+  bool patches_complete = true;
+  bool angles_complete = true;
 };
 
 class MapReader {

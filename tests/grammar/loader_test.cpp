@@ -619,6 +619,27 @@ TEST_F(Loader, WhatAMistakeBreaksIsNotReportedAgain) {
                 ":9:33: error: empty joint range: lower limit 90 > upper limit 0\n  included from " + (dir_ / "e.yaml").string() + ":5:8");
 }
 
+TEST_F(Loader, AHandWithOtherErrorsStillHasItsPatchesLookedUp) {
+  // The knuckle's limits are wrong; its patches are all there, so a contact naming none of
+  // them is a mistake of its own. With a patch left out, the contact may have meant it.
+  const std::string joint_error = hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[90, 0]");
+  write("h1.yaml", joint_error + "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("h2.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                       "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n"
+                       "  - {name: pad, link: finger, degree: [9, 99], control_points: []}\n");
+  write("block.yaml", kPointBlock);
+  for (const auto& [hand, reported] : {std::pair{"h1.yaml", true}, std::pair{"h2.yaml", false}}) {
+    write("t.yaml", std::string("kind: task\nname: t\nhand: ") + hand + "\nobject: block.yaml\ncontacts:\n  - {hand: pda, object: top}\n");
+    try {
+      load_spec_file(dir_ / "t.yaml", going_on());
+      ADD_FAILURE() << hand << ": expected errors";
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.more().size(), reported ? 1u : 0u) << e.report();
+      EXPECT_EQ(e.report().find("has no patch 'pda'") != std::string::npos, reported) << e.report();
+    }
+  }
+}
+
 TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
   std::string contacts;
   for (int i = 0; i < 5; ++i) contacts += "  - {hand: nail" + std::to_string(i) + ", object: top}\n";
