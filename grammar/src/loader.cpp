@@ -986,6 +986,21 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
   });
 }
 
+// Force closure (thesis §4.3) with a linearised friction cone: `mu`, the friction coefficient
+// (positive), and `cone_generators`, its edges (a whole number, at least 2: a planar cone).
+void check_force_closure_parameters(const Value& ps) {
+  static const std::vector<std::string> known = {"mu", "cone_generators"};
+  for (const auto& e : ps.entries) {
+    if (std::find(known.begin(), known.end(), e.key) == known.end()) {
+      const std::string h = hint(e.key, known);
+      throw SpecError(e.key_where, "force_closure has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
+    }
+    if (e.key == "mu" && !(read_number(e.value, "mu") > 0)) throw SpecError(e.value.where, "the friction coefficient mu must be positive");
+    if (e.key == "cone_generators" && read_int(e.value, "cone_generators") < 2)
+      throw SpecError(e.value.where, "cone_generators must be a whole number of at least 2");
+  }
+}
+
 void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
   if (const Value* q = r.get("quality")) {
     MapReader qr(*q, "the quality block", keys_of("quality"), ctx);
@@ -1008,6 +1023,7 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
         if (const Value* ps = ir.get("parameters")) {
           if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
           for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
+          if (s.index == "force_closure") check_force_closure_parameters(*ps);
         }
         if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
         if (const Value* x = ir.get("weight")) {
