@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -51,6 +52,16 @@ class Loader : public testing::Test {
   template <typename T>
   T text_as(const std::string& text) {
     return std::get<T>(load_spec_text(text, dir_ / "inline.yaml").spec);
+  }
+  /// The error that loading `rel` throws (a test failure, and none, when it loads).
+  std::optional<SpecError> error_of(const std::string& rel, const LoadOptions& options = {}) {
+    try {
+      load_spec_file(dir_ / rel, options);
+    } catch (const SpecError& e) {
+      return e;
+    }
+    ADD_FAILURE() << rel << " loaded without error";
+    return std::nullopt;
   }
 
   fs::path dir_;
@@ -526,12 +537,11 @@ TEST_F(Loader, GoingOnAfterErrorsReportsEachOnceInTheOrderOfTheFile) {
   write("tasks/t.yaml", "kind: task\nname: t\nhand: ../hands/h.yaml\nobject: ../objects/block.yaml\ncontacts:\n"
                         "  - {hand: nail, object: tpo}\n  - {hand: nail, objcet: top}\n"
                         "stages:\n  solve: {sigma: 0, order: sideways}\n");
-  try {
-    load_spec_file(dir_ / "tasks/t.yaml", going_on());
-    FAIL() << "expected errors";
-  } catch (const SpecError& e) {
+  {
+    const auto e = error_of("tasks/t.yaml", going_on());
+    ASSERT_TRUE(e);
     const std::string hand = (dir_ / "hands/h.yaml").string(), task = (dir_ / "tasks/t.yaml").string();
-    EXPECT_EQ(e.report(), hand + ":6:91: error: empty joint range: lower limit 90 > upper limit 0\n" +
+    EXPECT_EQ(e->report(), hand + ":6:91: error: empty joint range: lower limit 90 > upper limit 0\n" +
                               "  included from " + task + ":3:7\n" +  //
                               hand + ":9:23: error: patch 'pad' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
                               "  included from " + task + ":3:7\n" +  //
@@ -539,18 +549,15 @@ TEST_F(Loader, GoingOnAfterErrorsReportsEachOnceInTheOrderOfTheFile) {
                               task + ":7:18: error: unknown key 'objcet' in a contact (did you mean 'object'?)\n" +
                               task + ":9:18: error: solve.sigma must be positive\n" +  //
                               task + ":9:28: error: unknown search order 'sideways'");
-    EXPECT_EQ(e.more().size(), 5u);
-    EXPECT_FALSE(e.stopped());
+    EXPECT_EQ(e->more().size(), 5u);
+    EXPECT_FALSE(e->stopped());
   }
   // Stopping at the first error reports the same first error, alone.
-  try {
-    load_spec_file(dir_ / "tasks/t.yaml");
-    FAIL() << "expected an error";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.where().line, 6);
-    EXPECT_EQ(e.where().column, 91);
-    EXPECT_TRUE(e.more().empty());
-  }
+  const auto first = error_of("tasks/t.yaml");
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->where().line, 6);
+  EXPECT_EQ(first->where().column, 91);
+  EXPECT_TRUE(first->more().empty());
 }
 
 TEST_F(Loader, AMisspeltKeyIsReportedAloneNotWithWhatItsAbsenceBreaks) {
@@ -563,15 +570,12 @@ TEST_F(Loader, AMisspeltKeyIsReportedAloneNotWithWhatItsAbsenceBreaks) {
   for (const auto& [file, line, column, message] :
        {std::tuple{"h.yaml", 5, 1, "unknown key 'jionts' in a hand (did you mean 'joints'?)"},
         std::tuple{"j.yaml", 6, 83, "unknown key 'limmits' in a joint (did you mean 'limits'?)"}}) {
-    try {
-      load_spec_file(dir_ / file, going_on());
-      ADD_FAILURE() << file << ": expected an error";
-    } catch (const SpecError& e) {
-      EXPECT_EQ(e.where().line, line) << file;
-      EXPECT_EQ(e.where().column, column) << file;
-      EXPECT_EQ(e.message(), message);
-      EXPECT_TRUE(e.more().empty()) << e.report();
-    }
+    const auto e = error_of(file, going_on());
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->where().line, line) << file;
+    EXPECT_EQ(e->where().column, column) << file;
+    EXPECT_EQ(e->message(), message);
+    EXPECT_TRUE(e->more().empty()) << e->report();
   }
 }
 
@@ -581,12 +585,8 @@ TEST_F(Loader, WhatAMistakeBreaksIsNotReportedAgain) {
   write("block.yaml", kPointBlock);
   const auto report_of = [&](const std::string& file, const std::string& text) {
     write(file, text);
-    try {
-      load_spec_file(dir_ / file, going_on());
-    } catch (const SpecError& e) {
-      return e.report();
-    }
-    return std::string("no error");
+    const auto e = error_of(file, going_on());
+    return e ? e->report() : "";
   };
   const std::string task = "kind: task\nname: t\n";
   // A misspelt `hand:` leaves the task without a hand: its patches and angles are not missing.
@@ -630,13 +630,10 @@ TEST_F(Loader, AHandWithOtherErrorsStillHasItsPatchesLookedUp) {
   write("block.yaml", kPointBlock);
   for (const auto& [hand, reported] : {std::pair{"h1.yaml", true}, std::pair{"h2.yaml", false}}) {
     write("t.yaml", std::string("kind: task\nname: t\nhand: ") + hand + "\nobject: block.yaml\ncontacts:\n  - {hand: pda, object: top}\n");
-    try {
-      load_spec_file(dir_ / "t.yaml", going_on());
-      ADD_FAILURE() << hand << ": expected errors";
-    } catch (const SpecError& e) {
-      EXPECT_EQ(e.more().size(), reported ? 1u : 0u) << e.report();
-      EXPECT_EQ(e.report().find("has no patch 'pda'") != std::string::npos, reported) << e.report();
-    }
+    const auto e = error_of("t.yaml", going_on());
+    ASSERT_TRUE(e) << hand;
+    EXPECT_EQ(e->more().size(), reported ? 1u : 0u) << e->report();
+    EXPECT_EQ(e->report().find("has no patch 'pda'") != std::string::npos, reported) << e->report();
   }
 }
 
@@ -647,23 +644,17 @@ TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
                       "patches:\n  - {name: nail, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
   write("block.yaml", kPointBlock);
   write("t.yaml", "kind: task\nname: t\nhand: h.yaml\nobject: block.yaml\ncontacts:\n" + contacts);
-  try {
-    load_spec_file(dir_ / "t.yaml", going_on(3));
-    FAIL() << "expected errors";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.more().size(), 2u);
-    EXPECT_TRUE(e.stopped());
-    const std::string report = e.report();
-    EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: stopped after 3 errors");
-  }
+  const auto at_three = error_of("t.yaml", going_on(3));
+  ASSERT_TRUE(at_three);
+  EXPECT_EQ(at_three->more().size(), 2u);
+  EXPECT_TRUE(at_three->stopped());
+  const std::string report = at_three->report();
+  EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: stopped after 3 errors");
   // As many errors as the limit: all reported, and nothing stopped.
-  try {
-    load_spec_file(dir_ / "t.yaml", going_on(5));
-    FAIL() << "expected errors";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.more().size(), 4u);
-    EXPECT_FALSE(e.stopped());
-  }
+  const auto at_five = error_of("t.yaml", going_on(5));
+  ASSERT_TRUE(at_five);
+  EXPECT_EQ(at_five->more().size(), 4u);
+  EXPECT_FALSE(at_five->stopped());
 }
 
 TEST_F(Loader, ErrorsInTemplateArgumentsPointAtTheArgument) {
