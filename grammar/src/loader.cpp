@@ -491,13 +491,19 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     std::vector<std::string> angle_names;
     if (const Value* js = r.get("joints")) {
       angles_ok = each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
-        JointSpec joint = read_joint(j, ctx);
-        for (const auto& a : joint.angles) angle_names.push_back(a.name);
-        h.joints.push_back(std::move(joint));
-        const JointSpec& js_ = h.joints.back();
-        if (!links_ok) return;
-        check_name_at(j, "parent", link_names, "joint '" + js_.name + "': unknown parent link");
-        check_name_at(j, "child", link_names, "joint '" + js_.name + "': unknown child link");
+        // Its links are looked up even when the joint itself is left out: another mistake.
+        const Value* name = j.is_map() ? j.find("name") : nullptr;
+        const std::string joint_name = name && name->is_scalar() ? name->text : "";
+        const bool read = recover(ctx, [&] {
+          JointSpec joint = read_joint(j, ctx);
+          for (const auto& a : joint.angles) angle_names.push_back(a.name);
+          h.joints.push_back(std::move(joint));
+        });
+        const bool linked = !links_ok || recover(ctx, [&] {
+          check_name_at(j, "parent", link_names, "joint '" + joint_name + "': unknown parent link");
+          check_name_at(j, "child", link_names, "joint '" + joint_name + "': unknown child link");
+        });
+        if (!read || !linked) throw ItemAbandoned{};  // reported
       });
     }
     ok &= angles_ok;
@@ -965,21 +971,32 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
     if (s.hand_patch == s.object_patch)
       throw SpecError(ov.where, "contact pairs patch '" + s.hand_patch + "' with itself ('object' must name a patch of object '" +
                                     t.object.name + "')");
-    if (hand_ok && std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
-      const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
-      throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
-                                    (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
-    }
-    if (object_ok && std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
-      const bool other_side = std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
-      throw SpecError(ov.where, "object '" + t.object.name + "' has no patch '" + s.object_patch + "'" +
-                                    (other_side ? " (it is a hand patch)" : hint(s.object_patch, object_patches)));
-    }
-    if (const Value* reg = cr.get("region")) {
-      MapReader rr(*reg, "a contact region", keys_of("region"), ctx);
-      if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
-      if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
-    }
+    // The two patches and the region are separate mistakes, each reported; but sides written
+    // the wrong way round are one mistake, reported at the hand's.
+    bool swapped = false;
+    bool ok = recover(ctx, [&] {
+      if (hand_ok && std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
+        const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
+        swapped = other_side && std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
+        throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
+                                      (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
+      }
+    });
+    ok &= swapped || recover(ctx, [&] {
+      if (object_ok && std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
+        const bool other_side = std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
+        throw SpecError(ov.where, "object '" + t.object.name + "' has no patch '" + s.object_patch + "'" +
+                                      (other_side ? " (it is a hand patch)" : hint(s.object_patch, object_patches)));
+      }
+    });
+    ok &= recover(ctx, [&] {
+      if (const Value* reg = cr.get("region")) {
+        MapReader rr(*reg, "a contact region", keys_of("region"), ctx);
+        if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
+        if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
+      }
+    });
+    if (!ok) throw ItemAbandoned{};  // reported
     auto [pos, fresh] = seen.emplace(s.name(), s.where);
     if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' (first at " + pos->second.str() + ")");
     t.contacts.push_back(s);
@@ -1025,11 +1042,16 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
           for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
           if (s.index == "force_closure") check_force_closure_parameters(*ps);
         }
-        if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
-        if (const Value* x = ir.get("weight")) {
-          s.weight = read_number(*x, "weight");
-          if (s.weight < 0) throw SpecError(x->where, "weight must not be negative");
-        }
+        bool ok = recover(ctx, [&] {
+          if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
+        });
+        ok &= recover(ctx, [&] {
+          if (const Value* x = ir.get("weight")) {
+            s.weight = read_number(*x, "weight");
+            if (s.weight < 0) throw SpecError(x->where, "weight must not be negative");
+          }
+        });
+        if (!ok) throw ItemAbandoned{};  // reported
         t.quality.criteria.push_back(s);
       });
     }
