@@ -17,6 +17,11 @@ std::string vec(const Eigen::Vector3d& v) {
   return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
 }
 
+// A rotation on one line, by rows: [[..], [..], [..]].
+std::string rows(const Eigen::Matrix3d& r) {
+  return "[" + vec(r.row(0).transpose()) + ", " + vec(r.row(1).transpose()) + ", " + vec(r.row(2).transpose()) + "]";
+}
+
 void pose(std::ostringstream& o, const std::string& indent, const grammar::Pose& p) {
   o << indent << "position_mm: " << vec(p.position_mm) << "\n";
   o << indent << "rotation:\n";
@@ -38,9 +43,7 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
     case Shape::kMesh: shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", scale: " + format_number(g.mesh_scale); break;
     case Shape::kPatches: shape = "patches: true"; break;
   }
-  std::string rot;
-  for (int i = 0; i < 3; ++i) rot += std::string(i ? ", " : "") + vec(g.pose.rotation.row(i).transpose());
-  return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: [" + rot + "]}";
+  return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: " + rows(g.pose.rotation) + "}";
 }
 
 // A plan block configuration on one line, without its closing brace: {arm_rad: [...], hand_rad: {name: x, ...}.
@@ -72,9 +75,7 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   const grammar::PlanGoalSpec& g = *b.goal;
   std::string goal = configuration_line(g.configuration);
   if (g.palm_in_object) {
-    std::string rot;
-    for (int i = 0; i < 3; ++i) rot += std::string(i ? ", " : "") + vec(g.palm_in_object->rotation.row(i).transpose());
-    goal += ", palm_in_object: {position_mm: " + vec(g.palm_in_object->position_mm) + ", rotation: [" + rot + "]}";
+    goal += ", palm_in_object: {position_mm: " + vec(g.palm_in_object->position_mm) + ", rotation: " + rows(g.palm_in_object->rotation) + "}";
   }
   if (g.retreat_mm) goal += ", retreat_mm: " + format_number(*g.retreat_mm);
   if (g.interest_point_world_mm) goal += ", interest_point_world_mm: " + vec(*g.interest_point_world_mm);

@@ -13,7 +13,6 @@
 namespace taskgrasp::runtime {
 namespace {
 
-
 class SolveStage final : public Stage {
  public:
   explicit SolveStage(SolveLimits limits) : limits_(limits) {}
