@@ -21,7 +21,7 @@ std::string SpecError::report() const {
     out += "\n  included from " + it->str();
   }
   for (const auto& e : more_) out += "\n" + e.report();
-  if (stopped_) out += "\n" + where_.file + ": note: stopped after " + std::to_string(1 + more_.size()) + " errors";
+  if (stopped_) out += "\n" + where_.file + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size());
   return out;
 }
 

@@ -401,7 +401,9 @@ bool same_report(const SpecError& a, const SpecError& b) {
 void DocumentStore::collect(const SpecError& e) {
   // A YAML alias or a `for:` item holds the same values again: one report.
   if (std::any_of(collected_.begin(), collected_.end(), [&](const SpecError& c) { return same_report(c, e); })) return;
-  if (static_cast<int>(collected_.size()) >= options_.max_errors) throw ErrorLimitReached{};  // there are more
+  // Reading order is not the file's: collect a margin beyond the limit, so that the first
+  // max_errors by place are among them.
+  if (static_cast<int>(collected_.size()) >= std::max(5 * options_.max_errors, 100)) throw ErrorLimitReached{};
   collected_.push_back(e);
 }
 

@@ -55,7 +55,8 @@ class DocumentStore {
   /// A load that goes on after errors (options().max_errors > 1) records them here; within()
   /// gives each its chain as an exception passing through would get it.
   bool collecting() const { return options_.max_errors > 1; }
-  /// Records `e`; throws ErrorLimitReached instead when max_errors are recorded already.
+  /// Records `e`; throws ErrorLimitReached instead when a margin beyond max_errors is recorded
+  /// already (finish() reports the first max_errors by place).
   void collect(const SpecError& e);
   const std::vector<SpecError>& collected() const { return collected_; }
   std::size_t error_count() const { return collected_.size(); }

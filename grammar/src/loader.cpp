@@ -81,6 +81,16 @@ bool each_item(ReadContext& ctx, const Value& list, F&& read) {
   return ok;
 }
 
+// A section of a document (its links, its patches, ...) under recover(), so that a mistake in
+// finding it (a misspelt key it needs) leaves out that section only; `read` returns whether
+// its items were all read. True when the whole section was.
+template <typename F>
+bool section(ReadContext& ctx, F&& read) {
+  bool items_ok = true;
+  const bool ok = recover(ctx, [&] { items_ok = read(); });
+  return ok && items_ok;
+}
+
 Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::string& what) {
   Eigen::Vector3d a = read_vector(v, what);
   const double n = a.stableNorm();  // no overflow for [1e300, 1e300, 0]
@@ -473,24 +483,27 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     ok &= recover(ctx, [&] {
       if (const Value* root = r.get("root")) h.root = read_string(*root, "root");
     });
-    links_ok = each_item(ctx, require_sequence(r.require("links"), "links"), [&](const Value& l) {
-      LinkSpec link;
-      link.where = l.where;
-      if (l.is_map()) {
-        MapReader lr(l, "a link", keys_of("link"), ctx);
-        link.name = read_identifier(lr.require("name"), "link name");
-      } else {
-        link.name = read_identifier(l, "link name");
-      }
-      h.links.push_back(link);
+    links_ok = section(ctx, [&] {
+      return each_item(ctx, require_sequence(r.require("links"), "links"), [&](const Value& l) {
+        LinkSpec link;
+        link.where = l.where;
+        if (l.is_map()) {
+          MapReader lr(l, "a link", keys_of("link"), ctx);
+          link.name = read_identifier(lr.require("name"), "link name");
+        } else {
+          link.name = read_identifier(l, "link name");
+        }
+        h.links.push_back(link);
+      });
     });
     if (h.links.empty() && links_ok) throw SpecError(r.require("links").where, "a hand needs at least one link (its root, the palm)");
     std::vector<std::string> link_names;
     for (const auto& l : h.links) link_names.push_back(l.name);
     if (links_ok) ok &= recover(ctx, [&] { check_name_at(r.value(), "root", link_names, "root link", " is not among the links"); });
     std::vector<std::string> angle_names;
-    if (const Value* js = r.get("joints")) {
-      angles_ok = each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
+    angles_ok = section(ctx, [&] {
+      const Value* js = r.get("joints");
+      return !js || each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
         // Its links are looked up even when the joint itself is left out: another mistake.
         const Value* name = j.is_map() ? j.find("name") : nullptr;
         const std::string joint_name = name && name->is_scalar() ? name->text : "";
@@ -505,10 +518,11 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
         });
         if (!read || !linked) throw ItemAbandoned{};  // reported
       });
-    }
+    });
     ok &= angles_ok;
-    if (const Value* cs = r.get("couplings")) {
-      ok &= each_item(ctx, require_sequence(*cs, "couplings"), [&](const Value& c) {
+    ok &= section(ctx, [&] {
+      const Value* cs = r.get("couplings");
+      return !cs || each_item(ctx, require_sequence(*cs, "couplings"), [&](const Value& c) {
         MapReader cr(c, "a coupling", keys_of("coupling"), ctx);
         if (angles_ok) {
           check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
@@ -525,23 +539,25 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
         if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
         h.couplings.push_back(s);
       });
-    }
+    });
   }
   ok &= links_ok;
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
-  if (const Value* ps = r.get("patches")) {
-    patches_ok = each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
+  patches_ok = section(ctx, [&] {
+    const Value* ps = r.get("patches");
+    return !ps || each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
       h.patches.push_back(read_patch(p, ctx, true));
       if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
     });
-  }
-  if (const Value* cs = r.get("collision")) {
-    each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
+  });
+  section(ctx, [&] {
+    const Value* cs = r.get("collision");
+    return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
       h.collision.push_back(read_geometry(g, ctx, true));
       if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
     });
-  }
+  });
   recover(ctx, [&] {
     if (const Value* pv = r.get("postures")) {
       h.postures_file = read_posture_file(*pv, "postures");
@@ -566,10 +582,13 @@ ObjectSpec read_object(const Value& v, ReadContext& ctx) {
   o.where = v.where;
   o.source_file = v.where.file;
   recover(ctx, [&] { read_common(r, o.name, nullptr); });
-  const bool patches_ok =
-      each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
-  if (const Value* cs = r.get("collision"))
-    each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
+  const bool patches_ok = section(ctx, [&] {
+    return each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
+  });
+  section(ctx, [&] {
+    const Value* cs = r.get("collision");
+    return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
+  });
   check_unique(o.patches, "patch");
   warn_inward_normals(o.patches, o.collision, ctx);
   ctx.patches_complete = patches_ok;
@@ -596,8 +615,10 @@ SceneSpec read_scene(const Value& v, ReadContext& ctx) {
   s.where = v.where;
   s.source_file = v.where.file;
   recover(ctx, [&] { read_common(r, s.name, nullptr); });
-  if (const Value* obs = r.get("obstacles"))
-    each_item(ctx, require_sequence(*obs, "obstacles"), [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
+  section(ctx, [&] {
+    const Value* obs = r.get("obstacles");
+    return !obs || each_item(ctx, require_sequence(*obs, "obstacles"), [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
+  });
   recover(ctx, [&] {
     if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
   });
@@ -783,8 +804,9 @@ std::map<std::string, double> read_plan_hand(const Value& v, const HandSpec& han
   return out;
 }
 
-PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r, const HandSpec& hand, ReadContext& ctx,
-                                              const std::string& what) {
+// `hand_known`: the hand was read with all its angles, so that the names may be looked up.
+PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r, const HandSpec& hand, bool hand_known,
+                                              ReadContext& ctx, const std::string& what) {
   PlanConfigurationSpec c;
   c.where = v.where;
   recover(ctx, [&] {
@@ -797,7 +819,7 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
     }
   });
   recover(ctx, [&] {
-    if (const Value* h = r.get("hand")) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
+    if (const Value* h = r.get("hand"); h && hand_known) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
   });
   return c;
 }
@@ -824,15 +846,15 @@ SolveBlockSpec read_solve_block(const Value& block) {
 }
 
 void read_plan_scalars(const Value& block, PlanBlockSpec& b);
-void read_plan_ends(const Value& block, const HandSpec& hand, ReadContext& ctx, PlanBlockSpec& b);
+void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, PlanBlockSpec& b);
 
-// The plan block, typed, its `start`, `goal` and `postures` checked against the task's hand;
-// its scalars only when check_stage_value passed them (`scalars_ok`), so that a bad value is
-// reported once.
-PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, ReadContext& ctx, bool scalars_ok) {
+// The plan block, typed, its `start`, `goal` and `postures` checked against the task's hand
+// (its angle names only when `hand_known`: read with all its angles); its scalars only when
+// check_stage_value passed them (`scalars_ok`), so that a bad value is reported once.
+PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, bool scalars_ok) {
   PlanBlockSpec b;
   if (scalars_ok) read_plan_scalars(block, b);
-  recover(ctx, [&] { read_plan_ends(block, hand, ctx, b); });
+  recover(ctx, [&] { read_plan_ends(block, hand, hand_known, ctx, b); });
   recover(ctx, [&] {
     if (const Value* pv = given(block, "postures")) {
       b.postures_file = read_posture_file(*pv, "plan.postures");
@@ -867,16 +889,16 @@ void read_plan_scalars(const Value& block, PlanBlockSpec& b) {
 }
 
 // The plan block's start and goal.
-void read_plan_ends(const Value& block, const HandSpec& hand, ReadContext& ctx, PlanBlockSpec& b) {
+void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, PlanBlockSpec& b) {
   if (const Value* sv = given(block, "start")) {
     MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
-    b.start = read_plan_configuration(*sv, r, hand, ctx, "plan.start");
+    b.start = read_plan_configuration(*sv, r, hand, hand_known, ctx, "plan.start");
   }
   if (const Value* gv = given(block, "goal")) {
     MapReader r(*gv, "plan.goal", keys_of("plan.goal"), ctx);
     PlanGoalSpec g;
     g.where = gv->where;
-    g.configuration = read_plan_configuration(*gv, r, hand, ctx, "plan.goal");
+    g.configuration = read_plan_configuration(*gv, r, hand, hand_known, ctx, "plan.goal");
     if (const Value* pv = r.get("palm")) {
       if (r.get("arm")) throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one");
       g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
@@ -937,7 +959,7 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         }
         // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); their scalars read
         // once their values passed, so that a bad value is reported once.
-        if (s.name == "plan" && hand_angles_ok) s.plan = read_plan_block(*sv, t.hand, ctx, values_ok);
+        if (s.name == "plan") s.plan = read_plan_block(*sv, t.hand, hand_angles_ok, ctx, values_ok);
         if (!values_ok) return;
         if (s.name == "solve") s.solve = read_solve_block(*sv);
         t.stages.push_back(s);
@@ -1021,12 +1043,14 @@ void check_force_closure_parameters(const Value& ps) {
 void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
   if (const Value* q = r.get("quality")) {
     MapReader qr(*q, "the quality block", keys_of("quality"), ctx);
-    if (const Value* c = qr.get("combination")) {
-      const std::string s = read_string(*c, "combination");
-      if (s == "serial") t.quality.combination = QualitySpec::Combination::kSerial;
-      else if (s == "parallel") t.quality.combination = QualitySpec::Combination::kParallel;
-      else throw SpecError(c->where, "unknown combination '" + s + "'" + hint(s, {"serial", "parallel"}));
-    }
+    recover(ctx, [&] {
+      if (const Value* c = qr.get("combination")) {
+        const std::string s = read_string(*c, "combination");
+        if (s == "serial") t.quality.combination = QualitySpec::Combination::kSerial;
+        else if (s == "parallel") t.quality.combination = QualitySpec::Combination::kParallel;
+        else throw SpecError(c->where, "unknown combination '" + s + "'" + hint(s, {"serial", "parallel"}));
+      }
+    });
     if (const Value* cr = qr.get("criteria")) {
       static const std::vector<std::string> indices = {"force_closure", "manipulability", "isotropy", "grasp_volume"};
       each_item(ctx, require_sequence(*cr, "criteria"), [&](const Value& c) {
@@ -1067,30 +1091,27 @@ Spec read_document(const Value& doc, ReadContext& ctx) {
   return read_task(doc, ctx);
 }
 
-// The errors of a load that went on after errors, as a reader of the top file meets them:
-// by where each is in it (its own place if it is in it, an override say, else the `use:` that
-// leads to it), then by place within each other file, else in the order found (reading order
-// puts a map's unknown keys first).
-std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found, const std::string& top_file) {
-  struct Key {
-    int anchor_line, anchor_column;
-    std::size_t file_rank;
-    int line, column;
-    auto operator<=>(const Key&) const = default;
-  };
-  std::vector<std::pair<Key, std::size_t>> order;
-  std::map<std::pair<int, int>, std::vector<std::string>> files_under;  // anchor -> files, first seen first
+// The errors of a load that went on after errors, as a reader meets them: by their place in
+// the top file (the `use:` or reference that leads to an error in another file), then in the
+// next file along the chain, and so on down to the error's own place; an error written in a
+// file of its chain (an override's value, say) is at its own place there. Ties keep the order
+// found.
+std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found) {
+  using Path = std::vector<std::pair<int, int>>;
+  std::vector<std::pair<Path, std::size_t>> order;
   for (std::size_t i = 0; i < found.size(); ++i) {
     const SpecError& e = found[i];
-    const SourceLocation& anchor = e.chain().empty() || e.where().file == top_file ? e.where() : e.chain().front();
-    auto& files = files_under[{anchor.line, anchor.column}];
-    auto f = std::find(files.begin(), files.end(), e.where().file);
-    if (f == files.end()) f = files.insert(files.end(), e.where().file);
-    order.push_back({{anchor.line, anchor.column, static_cast<std::size_t>(f - files.begin()), e.where().line, e.where().column}, i});
+    Path path;
+    for (const auto& link : e.chain()) {
+      if (link.file == e.where().file) break;
+      path.push_back({link.line, link.column});
+    }
+    path.push_back({e.where().line, e.where().column});
+    order.push_back({std::move(path), i});
   }
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<SpecError> out;
-  for (const auto& [key, i] : order) out.push_back(found[i]);
+  for (const auto& [path, i] : order) out.push_back(found[i]);
   return out;
 }
 
@@ -1116,7 +1137,11 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
     std::vector<SpecError> unique;
     for (const auto& e : store.collected())
       if (std::none_of(unique.begin(), unique.end(), [&](const SpecError& u) { return same_report(u, e); })) unique.push_back(e);
-    std::vector<SpecError> errors = in_reading_order_of_the_top_file(unique, file);
+    std::vector<SpecError> errors = in_reading_order_of_the_top_file(unique);
+    if (static_cast<int>(errors.size()) > store.options().max_errors) {
+      errors.erase(errors.begin() + store.options().max_errors, errors.end());
+      stopped = true;
+    }
     SpecError first = errors.front();
     first.set_more({errors.begin() + 1, errors.end()}, stopped);
     throw first;

@@ -15,10 +15,13 @@ MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> 
     bool ok = false;
     for (const auto& a : allowed) ok |= a == e.key;
     if (!ok) {
-      // Near misses among the keys not given already: {s: .., u: ..} means t, not s.
+      // Near misses among the keys not written already beside it: {s: .., u: ..} means t, not
+      // s (a key a base document gave still counts: `jionts` may mean to override `joints`).
       std::vector<std::string> absent;
       for (const auto& a : allowed)
-        if (!v.find(a)) absent.push_back(a);
+        if (std::none_of(v.entries.begin(), v.entries.end(),
+                         [&](const Value::Entry& x) { return x.key == a && x.key_where.file == e.key_where.file; }))
+          absent.push_back(a);
       const std::string hint = closest_match(e.key, absent);
       SpecError error(e.key_where, "unknown key '" + e.key + "' in " + what_ + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       if (!store || !store->collecting()) throw error;

@@ -657,6 +657,40 @@ TEST_F(Loader, TheIndependentFieldsOfAnItemAreEachTheirOwnMistake) {
                              ":9:39: error: weight must not be negative\n" + t + ":9:54: error: threshold must be a number, not 'x'");
 }
 
+TEST_F(Loader, AMisspeltSectionLeavesOutThatSectionOnly) {
+  // `jionts:` leaves the hand without joints (so the finger is not connected: not reported),
+  // but its patches, collision geometry and the plan block's hand-free values are still read.
+  write("h.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njionts: []\n"
+                  "patches:\n  - {name: tip, link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n"
+                  "collision:\n  - {link: finger, box: [1, -1, 1]}\n");
+  write("block.yaml", kPointBlock);
+  write("t.yaml", "kind: task\nname: t\nunits: {length: mm, angle: deg}\nhand: h.yaml\nobject: block.yaml\ncontacts:\n"
+                  "  - {hand: tip, object: top}\nstages:\n  plan: {start: {arm: [0, 0, 0], hand: {knuckle: 500}}}\n");
+  const auto e = error_of("t.yaml", going_on());
+  ASSERT_TRUE(e);
+  const std::string h = (dir_ / "h.yaml").string(), t = (dir_ / "t.yaml").string();
+  EXPECT_EQ(e->report(), h + ":5:1: error: unknown key 'jionts' in a hand (did you mean 'joints'?)\n  included from " + t + ":4:7\n" + h +
+                             ":7:23: error: patch 'tip' is on unknown link 'fingr' (did you mean 'finger'?)\n  included from " + t +
+                             ":4:7\n" + h + ":9:25: error: box edges must be positive\n  included from " + t + ":4:7\n" + t +
+                             ":9:23: error: plan.start.arm must list the arm's 6 joint angles, not 3");
+}
+
+TEST_F(Loader, TheLimitKeepsTheFirstErrorsOfTheFile) {
+  // The stage block is read after the contacts, but its mistake is written before them.
+  write("h.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") +
+                      "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("block.yaml", kPointBlock);
+  std::string contacts;
+  for (int i = 0; i < 6; ++i) contacts += "  - {hand: tip, object: bad" + std::to_string(i) + "}\n";
+  write("t.yaml", "kind: task\nname: t\nhand: h.yaml\nobject: block.yaml\nstages:\n  solve: {sigma: -1}\ncontacts:\n" + contacts);
+  const auto e = error_of("t.yaml", going_on(3));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message(), "solve.sigma must be positive");
+  ASSERT_EQ(e->more().size(), 2u);
+  EXPECT_EQ(e->more()[1].where().line, 9);  // bad1
+  EXPECT_TRUE(e->stopped());
+}
+
 TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
   std::string contacts;
   for (int i = 0; i < 5; ++i) contacts += "  - {hand: nail" + std::to_string(i) + ", object: top}\n";
@@ -669,7 +703,7 @@ TEST_F(Loader, GoingOnAfterErrorsStopsAtTheLimitAndSaysSo) {
   EXPECT_EQ(at_three->more().size(), 2u);
   EXPECT_TRUE(at_three->stopped());
   const std::string report = at_three->report();
-  EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: stopped after 3 errors");
+  EXPECT_EQ(report.substr(report.rfind('\n') + 1), (dir_ / "t.yaml").string() + ": note: there are more errors; these are the first 3");
   // As many errors as the limit: all reported, and nothing stopped.
   const auto at_five = error_of("t.yaml", going_on(5));
   ASSERT_TRUE(at_five);

@@ -40,8 +40,9 @@ class SpecError : public std::runtime_error {
   /// link; then the same for each of more(), and a note if the load stopped at its limit.
   std::string report() const;
 
-  /// The errors found after this one in the same load, in the order found (empty unless the
-  /// load went on after errors). `stopped`: the load gave up at its limit, so there may be more.
+  /// The errors after this one in the same load, in the order of the file (empty unless the
+  /// load went on after errors). `stopped`: there were more than the load's limit; these are
+  /// the first by place.
   const std::vector<SpecError>& more() const { return more_; }
   bool stopped() const { return stopped_; }
   void set_more(std::vector<SpecError> more, bool stopped);
