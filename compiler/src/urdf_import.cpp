@@ -356,7 +356,8 @@ class Importer {
     if (!model_->getLink(hand_.root)) {
       std::vector<std::string> names;
       for (const auto& [name, link] : model_->links_) names.push_back(name);
-      fail("root link '" + hand_.root + "' is not a link of URDF file '" + file_ + "'" + did_you_mean(hand_.root, names));
+      throw SpecError(request_.root_where.file.empty() ? request_.where : request_.root_where,
+                      request_.root_key + " '" + hand_.root + "' is not a link of URDF file '" + file_ + "'" + did_you_mean(hand_.root, names));
     }
   }
 

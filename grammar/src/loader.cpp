@@ -469,7 +469,10 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     UrdfRequest req;
     req.path = ctx.store.resolve(read_string(*u, "urdf path"), u->where.file, u->where);
     req.where = u->where;
-    if (const Value* root = r.get("root")) req.root = read_string(*root, "root");
+    if (const Value* root = r.get("root")) {
+      req.root = read_string(*root, "root");
+      req.root_where = root->where;
+    }
     if (const Value* uni = r.get("universal"))
       for (const auto& x : require_sequence(*uni, "universal").items) req.universal.push_back(read_string(x, "universal joint name"));
     HandSpec imported = ctx.store.options().urdf_importer(req);
@@ -601,11 +604,33 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
   a.where = v.where;
   a.source_file = v.where.file;
   read_common(r, a.name, nullptr);
+  recover(ctx, [&] {
+    if (const Value* m = r.get("hand_mount")) a.hand_mount = read_pose(*m, ctx, "hand_mount");
+  });
+  const Value& base = r.require("base_link");
+  const Value& flange = r.require("flange_link");
+  a.base_link = read_string(base, "base_link");
+  a.flange_link = read_string(flange, "flange_link");
+  a.base_link_where = base.where;
+  a.flange_link_where = flange.where;
   const Value& u = r.require("urdf");
   a.urdf_path = ctx.store.resolve(read_string(u, "urdf path"), u.where.file, u.where).string();
-  a.base_link = read_string(r.require("base_link"), "base_link");
-  a.flange_link = read_string(r.require("flange_link"), "flange_link");
-  if (const Value* m = r.get("hand_mount")) a.hand_mount = read_pose(*m, ctx, "hand_mount");
+  // Both links must be in the URDF, with the flange below the base: checked here, where
+  // `validate` sees it, with the importer that reads hands (the plan stage reads it again).
+  if (const auto& import = ctx.store.options().urdf_importer) {
+    UrdfRequest req;
+    req.path = a.urdf_path;
+    req.where = u.where;
+    req.root = a.base_link;
+    req.root_where = base.where;
+    req.root_key = "base_link";
+    const HandSpec chain = import(req);
+    std::vector<std::string> below;
+    for (const auto& l : chain.links) below.push_back(l.name);
+    if (std::find(below.begin(), below.end(), a.flange_link) == below.end())
+      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link below base_link '" + a.base_link + "' in '" +
+                                        u.text + "'" + hint(a.flange_link, below));
+  }
   return a;
 }
 

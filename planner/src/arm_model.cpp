@@ -33,6 +33,8 @@ ArmModel ArmModel::from_spec(const grammar::ArmSpec& arm) {
   request.path = arm.urdf_path;
   request.root = arm.base_link;
   request.where = arm.where;
+  request.root_where = arm.base_link_where;
+  request.root_key = "base_link";
   const grammar::HandSpec urdf = compiler::import_urdf_hand(request);
   const std::string what = "arm '" + arm.name + "' (" + arm.urdf_path + ")";
 
@@ -41,7 +43,7 @@ ArmModel ArmModel::from_spec(const grammar::ArmSpec& arm) {
   std::set<std::string> link_names;
   for (const auto& l : urdf.links) link_names.insert(l.name);
   if (!link_names.count(arm.flange_link))
-    throw SpecError(arm.where, what + ": flange_link '" + arm.flange_link + "' is not a link below base_link '" +
+    throw SpecError(arm.flange_link_where.file.empty() ? arm.where : arm.flange_link_where, what + ": flange_link '" + arm.flange_link + "' is not a link below base_link '" +
                                    arm.base_link + "'");
 
   // The chain, base to flange.

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+
+#include <unistd.h>
 #include <random>
 #include <sstream>
 #include <string>
@@ -331,6 +333,32 @@ TEST(UrdfImport, SahUrdfYamlLoadsAsSahYaml) {
     EXPECT_EQ(via_urdf.patches[k].link, yaml.patches[k].link);
     EXPECT_EQ(via_urdf.patches[k].patch, yaml.patches[k].patch);
   }
+}
+
+TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
+  // `validate` reads the arm's URDF too: a base_link or flange_link that is not there is an
+  // error at its value, as the hand's `root:` is.
+  const fs::path dir = fs::temp_directory_path() / ("tg_arm_links_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string urdf = (fs::path(TASKGRASP_SOURCE_DIR) / "specs/arms/tx90.urdf").string();
+  const auto error_of = [&](const std::string& base, const std::string& flange) {
+    std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: " << urdf << "\nbase_link: " << base << "\nflange_link: " << flange << "\n";
+    taskgrasp::grammar::LoadOptions options;
+    options.urdf_importer = import_urdf_hand;
+    try {
+      taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
+    } catch (const taskgrasp::grammar::SpecError& e) {
+      return e.report();
+    }
+    return std::string("ok");
+  };
+  const std::string arm = (dir / "arm.yaml").string();
+  EXPECT_EQ(error_of("base_link", "flange"), "ok");
+  EXPECT_EQ(error_of("base_lnk", "flange"),
+            arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + urdf + "' (did you mean 'base_link'?)");
+  EXPECT_EQ(error_of("base_link", "flang"),
+            arm + ":5:14: error: flange_link 'flang' is not a link below base_link 'base_link' in '" + urdf + "' (did you mean 'flange'?)");
+  fs::remove_all(dir);
 }
 
 TEST(UrdfImport, ElementsPointAtTheirUrdfLines) {

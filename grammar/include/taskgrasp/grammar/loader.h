@@ -23,6 +23,8 @@ struct UrdfRequest {
   std::string root;                     ///< palm link name (empty: the URDF root link)
   std::vector<std::string> universal;   ///< joint names J to fuse from URDF joints "J.<a1>", "J.<a2>"
   SourceLocation where;                 ///< the `urdf:` key, for errors
+  SourceLocation root_where;            ///< where `root` is written (empty: `where`), for its errors
+  std::string root_key = "root";        ///< its name there, for messages (an arm's is "base_link")
 };
 
 /// Builds links, joints, couplings and collision geometry of a hand from URDF. The importer

@@ -127,6 +127,7 @@ struct ArmSpec {
   std::string urdf_path;  ///< absolute, when given as URDF
   std::string base_link;
   std::string flange_link;
+  SourceLocation base_link_where, flange_link_where;
   Pose hand_mount;  ///< palm frame in the flange frame
   std::string source_file;
   SourceLocation where;
