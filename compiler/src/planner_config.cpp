@@ -46,12 +46,12 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
   return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: " + rows(g.pose.rotation) + "}";
 }
 
-// A plan block configuration on one line, without its closing brace: {arm_rad: [...], hand_rad: {name: x, ...}.
-std::string configuration_line(const grammar::PlanConfigurationSpec& c) {
+// A plan block configuration's keys on one line: arm_rad: [...], hand_rad: {name: x, ...}
+std::string configuration_keys(const grammar::PlanConfigurationSpec& c) {
   std::string arm, hand;
   for (const double q : c.arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
   for (const auto& [name, q] : c.hand_rad) hand += (hand.empty() ? "" : ", ") + name + ": " + format_number(q);
-  return "{" + (c.arm_rad.empty() ? std::string() : "arm_rad: [" + arm + "], ") + "hand_rad: {" + hand + "}";
+  return (c.arm_rad.empty() ? std::string() : "arm_rad: [" + arm + "], ") + "hand_rad: {" + hand + "}";
 }
 
 void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const std::filesystem::path& artefact_dir) {
@@ -67,19 +67,19 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   o << "  pmds: " << b.pmds << "\n";
   o << "  instances: " << b.instances << "\n";
   o << "  postures: " << (b.postures_file.empty() ? "null" : quote(artefact_path(b.postures_file, artefact_dir))) << "\n";
-  o << "  start: " << (b.start ? configuration_line(*b.start) + "}" : "null  # the arm's zero, the hand's angles at 0 within their limits") << "\n";
+  o << "  start: " << (b.start ? "{" + configuration_keys(*b.start) + "}" : "null  # the arm's zero, the hand's angles at 0 within their limits") << "\n";
   if (!b.goal) {
     o << "  goal: null  # from grasp.json\n";
     return;
   }
   const grammar::PlanGoalSpec& g = *b.goal;
-  std::string goal = configuration_line(g.configuration);
+  std::string goal = configuration_keys(g.configuration);
   if (g.palm_in_object) {
     goal += ", palm_in_object: {position_mm: " + vec(g.palm_in_object->position_mm) + ", rotation: " + rows(g.palm_in_object->rotation) + "}";
   }
   if (g.retreat_mm) goal += ", retreat_mm: " + format_number(*g.retreat_mm);
   if (g.interest_point_world_mm) goal += ", interest_point_world_mm: " + vec(*g.interest_point_world_mm);
-  o << "  goal: " << goal << "}" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
+  o << "  goal: {" << goal << "}" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
 }
 }  // namespace
 

@@ -394,13 +394,11 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
 
 void DocumentStore::rethrow_with_chain(const SpecError& e, const std::string& doc_file) const { throw chained(e, doc_file); }
 
-bool same_report(const SpecError& a, const SpecError& b) {
-  return a.where() == b.where() && a.message() == b.message() && a.chain() == b.chain();
-}
-
 void DocumentStore::collect(const SpecError& e) {
-  // A YAML alias or a `for:` item holds the same values again: one report.
-  if (std::any_of(collected_.begin(), collected_.end(), [&](const SpecError& c) { return same_report(c, e); })) return;
+  // A YAML alias or a `for:` item holds the same values again: one report. (Repeats are met in
+  // the same document, so they have the same chain, given on the way out of it.)
+  const auto same = [&](const SpecError& c) { return c.where() == e.where() && c.message() == e.message() && c.chain() == e.chain(); };
+  if (std::any_of(collected_.begin(), collected_.end(), same)) return;
   // Reading order is not the file's: collect a margin beyond the limit, so that the first
   // max_errors by place are among them.
   if (static_cast<int>(collected_.size()) >= std::max(5 * options_.max_errors, 100)) throw ErrorLimitReached{};

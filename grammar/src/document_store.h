@@ -87,8 +87,6 @@ class DocumentStore {
   std::vector<std::string> misspelt_units_;
 };
 
-/// Two reports of the same mistake: where, message and chain alike.
-bool same_report(const SpecError& a, const SpecError& b);
 
 /// Thrown by DocumentStore::collect at the error limit: the load stops and reports what it has.
 struct ErrorLimitReached {};

@@ -1121,7 +1121,7 @@ Spec read_document(const Value& doc, ReadContext& ctx) {
 // next file along the chain, and so on down to the error's own place; an error written in a
 // file of its chain (an override's value, say) is at its own place there. Ties keep the order
 // found.
-std::vector<SpecError> in_reading_order_of_the_top_file(const std::vector<SpecError>& found) {
+std::vector<SpecError> in_file_order(const std::vector<SpecError>& found) {
   using Path = std::vector<std::pair<int, int>>;
   std::vector<std::pair<Path, std::size_t>> order;
   for (std::size_t i = 0; i < found.size(); ++i) {
@@ -1158,11 +1158,7 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
   } catch (const ItemAbandoned&) {  // the document itself misses a misspelt key: reported
   }
   if (!store.collected().empty()) {
-    // One report per mistake: a YAML alias or a `for:` item repeats the values it names.
-    std::vector<SpecError> unique;
-    for (const auto& e : store.collected())
-      if (std::none_of(unique.begin(), unique.end(), [&](const SpecError& u) { return same_report(u, e); })) unique.push_back(e);
-    std::vector<SpecError> errors = in_reading_order_of_the_top_file(unique);
+    std::vector<SpecError> errors = in_file_order(store.collected());  // one report per mistake already
     if (static_cast<int>(errors.size()) > store.options().max_errors) {
       errors.erase(errors.begin() + store.options().max_errors, errors.end());
       stopped = true;

@@ -131,9 +131,9 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
       if (!fs::is_directory(target_abs_)) throw UsageError(target_.string() + " exists and is not a directory");
       // One run at a time into an existing target: two --force runs would interleave their
       // files. The lock is on the directory itself, which a commit keeps, and ends with us.
-      lock_fd_ = ::open(target_abs_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-      if (lock_fd_ < 0) throw fs::filesystem_error("cannot open", target_abs_, std::error_code(errno, std::generic_category()));
-      if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      lock_.fd = ::open(target_abs_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (lock_.fd < 0) throw fs::filesystem_error("cannot open", target_abs_, std::error_code(errno, std::generic_category()));
+      if (::flock(lock_.fd, LOCK_EX | LOCK_NB) != 0) {
         if (errno == EWOULDBLOCK)
           throw UsageError(target_.string() + " is being written by another taskgrasp run; wait for it or choose another output directory");
         throw fs::filesystem_error("cannot lock", target_abs_, std::error_code(errno, std::generic_category()));
@@ -153,13 +153,8 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
     std::random_device rd;
     staging_ = parent / (staging_prefix(target_abs_) + std::to_string(::getpid()) + "-" + std::to_string(rd()));
     fs::create_directory(staging_);
-  } catch (...) {
-    release_lock();
-    try {
-      throw;
-    } catch (const fs::filesystem_error& e) {
-      throw UsageError("cannot write to " + target_.string() + ": " + e.code().message());
-    }
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError("cannot write to " + target_.string() + ": " + e.code().message());
   }
   if (!g_cleanup.armed.load()) {  // one run directory per process is covered; the CLI has one
     const std::vector<std::string> names = artefact_names();
@@ -170,13 +165,11 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
   }
 }
 
-void RunDirectory::release_lock() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // closing the last descriptor releases the flock
-  lock_fd_ = -1;
+RunDirectory::Lock::~Lock() {
+  if (fd >= 0) ::close(fd);  // closing the last descriptor releases the flock
 }
 
 RunDirectory::~RunDirectory() {
-  release_lock();
   if (owns_cleanup_) g_cleanup.armed = false;
   if (!committed_) {
     std::error_code ec;

@@ -50,8 +50,15 @@ class RunDirectory {
   bool existed_ = false;  ///< the target existed when the run began (empty, or a run to replace)
   bool committed_ = false;
   bool owns_cleanup_ = false;
-  int lock_fd_ = -1;  ///< an existing target, opened and flock()ed for the whole run
-  void release_lock();
+  /// An existing target, opened and flock()ed for the whole run; a member, so that it is
+  /// released when the constructor throws too.
+  struct Lock {
+    int fd = -1;
+    Lock() = default;
+    Lock(const Lock&) = delete;
+    Lock& operator=(const Lock&) = delete;
+    ~Lock();
+  } lock_;
 };
 
 /// Misuse of the command line or of the output location: exit status 2.
