@@ -325,8 +325,7 @@ void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* n
         }
       }
       if (!merged) {
-        if (near_misses)
-          if (std::string h = closest_match(name.text, names); !h.empty()) near_misses->push_back({name.text, h, name.where});
+        if (near_misses && !names.empty()) near_misses->push_back({name.text, closest_match(name.text, names), names, name.where, base.where});
         base.items.push_back(item);
       }
     }

@@ -95,14 +95,17 @@ struct ErrorLimitReached {};
 struct ItemAbandoned {};
 
 /// An item of a named list in `over` whose name no item of the base list has, so it was
-/// appended, while a base item's name is close to it: a likely misspelling (`hint`).
+/// appended: a likely misspelling when a base item's name is close to it (`hint`), or when
+/// the list then has the wrong number of items (reported at `list`).
 struct AppendedNearMiss {
-  std::string name, hint;
-  SourceLocation where;  ///< the item's `name:` value
+  std::string name, hint;          ///< hint: empty when no base name is close
+  std::vector<std::string> names;  ///< the base list's names, in order
+  SourceLocation where;            ///< the item's `name:` value
+  SourceLocation list;             ///< the list it was appended to
 };
 
 /// Deep merge of `over` into `base` (maps by key, named lists by name, else replace).
-/// `near_misses`, if given, collects the appended items that look like misspelt names.
+/// `near_misses`, if given, collects the items appended to a non-empty base list.
 void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* near_misses = nullptr);
 
 }  // namespace taskgrasp::grammar::detail

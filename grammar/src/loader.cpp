@@ -52,6 +52,19 @@ std::string hint(const std::string& word, const std::vector<std::string>& names)
 // "an object", "an arm", "a hand": the document kinds with their article.
 std::string a_or_an(const std::string& kind) { return (kind == "object" || kind == "arm" ? "an " : "a ") + kind; }
 
+// "'a', 'b' and 'c'"; past eight names, the first eight and how many more.
+std::string quoted_list(const std::vector<std::string>& names) {
+  constexpr std::size_t kShown = 8;
+  std::string out;
+  const std::size_t shown = std::min(names.size(), kShown);
+  for (std::size_t i = 0; i < shown; ++i) {
+    if (i > 0) out += i + 1 == shown && names.size() <= kShown ? " and " : ", ";
+    out += "'" + names[i] + "'";
+  }
+  if (names.size() > kShown) out += " and " + std::to_string(names.size() - kShown) + " more";
+  return out;
+}
+
 // A load that goes on after errors (LoadOptions::max_errors > 1) reads item by item: an error
 // inside `read` is recorded and what `read` would have produced is left out. True when `read`
 // recorded no error; the checks across items run only then, so a left-out item does not make
@@ -709,10 +722,20 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   using Result = decltype(reader(doc, ctx));
   Result out;
   // An override item whose name matches nothing is added as a new item; when the result is
-  // then wrong, the likely cause is a misspelt name: say so where the user wrote it.
+  // then wrong, the likely cause is a misspelt name: say so where the user wrote it. An error
+  // on the added item's line is its own when its name is close to one there; an error at the
+  // list it was added to (a count of items) is its own whatever its name.
+  const auto cause = [&](const SpecError& e) -> const AppendedNearMiss* {
+    for (const AppendedNearMiss& m : near_misses)
+      if ((!m.hint.empty() && e.where().file == m.where.file && e.where().line == m.where.line) || e.where() == m.list) return &m;
+    return nullptr;
+  };
   const auto near_miss = [&](const AppendedNearMiss& m, const SpecError& e) {
-    return SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (did you mean '" +
-                                  m.hint + "'?); then, at " + e.where().str() + ": " + e.message());
+    std::string guess;
+    if (!m.hint.empty()) guess = "did you mean '" + m.hint + "'?";
+    else guess = "the names there are " + quoted_list(m.names);
+    return SpecError(m.where, "override names '" + m.name + "', which matches nothing here, so it was added as a new item (" + guess +
+                                  "); then, at " + e.where().str() + ": " + e.message());
   };
   const std::size_t first_error = ctx.store.error_count();
   try {
@@ -721,18 +744,16 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
       out = reader(doc, ctx);
     });
   } catch (const SpecError& e) {
-    if (near_misses.empty() || ctx.store.collecting()) throw;
-    throw near_miss(near_misses.front(), e);
-  }
-  // Going on after errors, each error on the line of an added item is that item's.
-  for (std::size_t i = first_error; i < ctx.store.error_count(); ++i) {
-    const SpecError& e = ctx.store.collected()[i];
+    if (ctx.store.collecting()) throw;
+    if (const AppendedNearMiss* m = cause(e)) throw near_miss(*m, e);
+    // Stopping at the first error, a close name elsewhere is still the likeliest cause.
     for (const AppendedNearMiss& m : near_misses)
-      if (e.where().file == m.where.file && e.where().line == m.where.line) {
-        ctx.store.replace_collected(i, near_miss(m, e));
-        break;
-      }
+      if (!m.hint.empty()) throw near_miss(m, e);
+    throw;
   }
+  // Going on after errors, each error is matched to its added item by place.
+  for (std::size_t i = first_error; i < ctx.store.error_count(); ++i)
+    if (const AppendedNearMiss* m = cause(ctx.store.collected()[i])) ctx.store.replace_collected(i, near_miss(*m, ctx.store.collected()[i]));
   return out;
 }
 

@@ -619,6 +619,31 @@ TEST_F(Loader, WhatAMistakeBreaksIsNotReportedAgain) {
                 ":9:33: error: empty joint range: lower limit 90 > upper limit 0\n  included from " + (dir_ / "e.yaml").string() + ":5:8");
 }
 
+TEST_F(Loader, AnOverrideItemAddedToANestedListIsNamedAsTheCause) {
+  // A universal joint's angles, overridden by a misspelt name: the added third angle fails the
+  // base's count check, reported at the base's list; the report names the override item, with
+  // a hint when a name is close and the names there when none is.
+  write("u.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njoints:\n"
+                  "  - {name: knuckle, type: universal, parent: palm, child: finger, point: [0, 0, 0], axis: [1, 0, 0],\n"
+                  "     child_axis: [0, 1, 0], angles: [{name: abduction, limits: [-15, 15]}, {name: flexion, limits: [0, 90]}]}\n"
+                  "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  write("block.yaml", kPointBlock);
+  for (const auto& [name, guess] : {std::pair{"flexon", "did you mean 'flexion'?"},
+                                    std::pair{"flx", "the names there are 'abduction' and 'flexion'"}}) {
+    write("t.yaml", std::string("kind: task\nname: t\nunits: {length: mm, angle: deg}\nhand:\n  use: u.yaml\n  override:\n"
+                                "    joints: [{name: knuckle, angles: [{name: ") + name + ", limits: [0, 60]}]}]\n"
+                                "object: block.yaml\ncontacts:\n  - {hand: tip, object: top}\n");
+    const std::string expected = (dir_ / "t.yaml").string() + ":7:46: error: override names '" + name +
+                                 "', which matches nothing here, so it was added as a new item (" + guess + "); then, at " +
+                                 (dir_ / "u.yaml").string() + ":7:37: a universal joint has exactly two angles";
+    for (const LoadOptions& options : {LoadOptions{}, going_on()}) {
+      const auto e = error_of("t.yaml", options);
+      ASSERT_TRUE(e) << name;
+      EXPECT_EQ(e->report(), expected) << name << " max_errors " << options.max_errors;
+    }
+  }
+}
+
 TEST_F(Loader, AHandWithOtherErrorsStillHasItsPatchesLookedUp) {
   // The knuckle's limits are wrong; its patches are all there, so a contact naming none of
   // them is a mistake of its own. With a patch left out, the contact may have meant it.
