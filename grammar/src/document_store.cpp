@@ -564,6 +564,9 @@ Value DocumentStore::finish(Value tree, const Value* with, const SourceLocation&
   Scope scope;
   scope.parameters = &params;
   substitute(tree, scope);
+  // A parameter no value uses is still checked: a cycle or a bad expression in it is a
+  // mistake whether or not anything uses it yet.
+  for (const auto& e : params.entries) scope.resolved(e.key, e.value.where);
   return tree;
 }
 

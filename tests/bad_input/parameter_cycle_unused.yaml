@@ -1,0 +1,10 @@
+kind: object
+name: block
+units: {length: mm, angle: deg}
+parameters: {width: 10, spare: "${2 * spare}"}
+patches:
+  - name: top
+    degree: [1, 1]
+    control_points:
+      - [[0, 0, 10], [0, "${width}", 10]]
+      - [[10, 0, 10], [10, 10, 10]]
