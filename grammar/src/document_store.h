@@ -62,6 +62,13 @@ class DocumentStore {
   std::size_t error_count() const { return collected_.size(); }
   /// Replaces collected error `i` (an override's near miss explains it better).
   void replace_collected(std::size_t i, SpecError e) { collected_[i] = std::move(e); }
+  /// Forgets collected error `i` (the same mistake, reported already).
+  void drop_collected(std::size_t i) { collected_.erase(collected_.begin() + static_cast<std::ptrdiff_t>(i)); }
+  /// True when one of collected errors [from, to) is at e's place, with e's chain.
+  bool has_error_at(const SpecError& e, std::size_t from, std::size_t to) const {
+    return std::any_of(collected_.begin() + static_cast<std::ptrdiff_t>(from), collected_.begin() + static_cast<std::ptrdiff_t>(to),
+                       [&](const SpecError& c) { return c.where() == e.where() && c.chain() == e.chain(); });
+  }
   /// A file whose `units:` key was misspelt (and reported): its values without a unit are not
   /// reported again, one by one.
   void note_misspelt_units(const std::string& file) { misspelt_units_.push_back(file); }

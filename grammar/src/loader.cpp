@@ -86,11 +86,25 @@ bool recover(ReadContext& ctx, F&& read) {
   return ctx.store.error_count() == before;
 }
 
-// Each item of a list, under recover(); true when none had an error.
+// Each item of a list, under recover(); true when none had an error. Items made from the same
+// text (a `for:` item's expansions, a YAML alias) share their place: an error of a later one
+// at a place where an earlier one already had an error is that mistake again, and is not
+// reported again, even when its message names the item ('pad2' after 'pad1').
 template <typename F>
 bool each_item(ReadContext& ctx, const Value& list, F&& read) {
   bool ok = true;
-  for (const auto& item : list.items) ok &= recover(ctx, [&] { read(item); });
+  std::vector<std::pair<SourceLocation, std::size_t>> first_errors;  // (item's place, first error of its first copy)
+  for (const auto& item : list.items) {
+    const std::size_t before = ctx.store.error_count();
+    ok &= recover(ctx, [&] { read(item); });
+    const auto earlier = std::find_if(first_errors.begin(), first_errors.end(), [&](const auto& f) { return f.first == item.where; });
+    if (earlier == first_errors.end()) {
+      first_errors.push_back({item.where, before});
+      continue;
+    }
+    for (std::size_t i = ctx.store.error_count(); i-- > before;)
+      if (ctx.store.has_error_at(ctx.store.collected()[i], earlier->second, before)) ctx.store.drop_collected(i);
+  }
   return ok;
 }
 

@@ -644,6 +644,23 @@ TEST_F(Loader, AnOverrideItemAddedToANestedListIsNamedAsTheCause) {
   }
 }
 
+TEST_F(Loader, ItemsMadeFromTheSameTextReportAMistakeOnce) {
+  // Four patches from one `for:` item on a misspelt link: one report, for the first, though
+  // each message names its own patch. Four more whose degree grows with i: the first is
+  // right, the second's mistake is reported, and the third's and fourth's at the same place
+  // are that mistake again.
+  write("h.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njoints:\n"
+                  "  - {name: knuckle, type: revolute, parent: palm, child: finger, point: [0, 0, 0], axis: [0, 1, 0], limits: [0, 90]}\n"
+                  "patches:\n  - for: {i: [1, 4]}\n"
+                  "    item: {name: \"pad${i}\", link: fingr, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n"
+                  "  - for: {i: [1, 4]}\n"
+                  "    item: {name: \"dot${i}\", link: finger, degree: [\"${i - 1}\", 0], control_points: [[[0, 0, 0]]]}\n");
+  const auto e = error_of("h.yaml", going_on());
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->report(), (dir_ / "h.yaml").string() + ":9:35: error: patch 'pad1' is on unknown link 'fingr' (did you mean 'finger'?)\n" +
+                             (dir_ / "h.yaml").string() + ":11:84: error: a degree [1, 0] patch needs 2 rows of control points, not 1");
+}
+
 TEST_F(Loader, AHandWithOtherErrorsStillHasItsPatchesLookedUp) {
   // The knuckle's limits are wrong; its patches are all there, so a contact naming none of
   // them is a mistake of its own. With a patch left out, the contact may have meant it.
