@@ -269,6 +269,7 @@ const char* urdf_type_name(int type) {
 /// One fused universal joint: its name and the two URDF joints, in kinematic order.
 struct Fusion {
   std::string name;
+  SourceLocation where;              ///< its name in the hand's `universal:` list
   urdf::JointConstSharedPtr first;   ///< parent -> cross
   urdf::JointConstSharedPtr second;  ///< cross -> child
   bool emitted = false;
@@ -290,8 +291,8 @@ class Importer {
     add_couplings();
     for (const auto& fusion : fusions_) {
       if (!fusion.emitted) {
-        fail("universal joint '" + fusion.name + "': its URDF joints '" + fusion.first->name + "' and '" +
-             fusion.second->name + "' are not below the root link '" + hand_.root + "'");
+        throw SpecError(fusion.where, "universal joint '" + fusion.name + "': its URDF joints '" + fusion.first->name + "' and '" +
+                                          fusion.second->name + "' are not below the root link '" + hand_.root + "'");
       }
     }
     hand_.name = model_->getName();
@@ -363,7 +364,11 @@ class Importer {
 
   void prepare_fusions() {
     std::set<std::string> seen;
-    for (const std::string& name : request_.universal) {
+    for (std::size_t i = 0; i < request_.universal.size(); ++i) {
+      const std::string& name = request_.universal[i];
+      // A fusion's mistakes are reported at its name in `universal:`.
+      const SourceLocation where = i < request_.universal_where.size() ? request_.universal_where[i] : request_.where;
+      const auto fail = [&](const std::string& message) { throw SpecError(where, message); };
       if (!seen.insert(name).second) fail("universal joint '" + name + "' is listed twice");
       if (model_->joints_.count(name) != 0) {
         fail("universal joint '" + name + "' has the name of " + describe_joint(name) +
@@ -393,7 +398,7 @@ class Importer {
              ".<angle>' (parent -> intermediate link -> child), found " + std::to_string(pair.size()) +
              (found.empty() ? std::string() : ": " + join(found, ", ")) + hint);
       }
-      Fusion fusion{name, pair[0], pair[1]};
+      Fusion fusion{name, where, pair[0], pair[1]};
       if (pair[0]->child_link_name == pair[1]->parent_link_name) {
         // already in order
       } else if (pair[1]->child_link_name == pair[0]->parent_link_name) {

@@ -501,7 +501,10 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
       req.root_where = root->where;
     }
     if (const Value* uni = r.get("universal"))
-      for (const auto& x : require_sequence(*uni, "universal").items) req.universal.push_back(read_string(x, "universal joint name"));
+      for (const auto& x : require_sequence(*uni, "universal").items) {
+        req.universal.push_back(read_string(x, "universal joint name"));
+        req.universal_where.push_back(x.where);
+      }
     HandSpec imported = ctx.store.options().urdf_importer(req);
     h.root = imported.root;
     h.links = std::move(imported.links);

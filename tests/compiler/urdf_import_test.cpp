@@ -361,6 +361,26 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
   fs::remove_all(dir);
 }
 
+TEST(UrdfImport, AUniversalJointsMistakeIsReportedAtItsName) {
+  // A misspelt name in `universal:` is an error at that name, not at the `urdf:` key.
+  const fs::path dir = fs::temp_directory_path() / ("tg_universal_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string urdf = fs::absolute(kHands / "sah.urdf").lexically_normal().string();
+  std::ofstream(dir / "hand.yaml") << "kind: hand\nname: h\nurdf: " << urdf << "\nroot: palm\n"
+                                   << "universal: [ring.mcp, middle.mcp,\n            index.mpc, thumb.mcp]\n";
+  taskgrasp::grammar::LoadOptions options;
+  options.urdf_importer = import_urdf_hand;
+  std::string report = "ok";
+  try {
+    taskgrasp::grammar::load_spec_file(dir / "hand.yaml", options);
+  } catch (const taskgrasp::grammar::SpecError& e) {
+    report = e.report();
+  }
+  EXPECT_EQ(report.substr(0, report.find(" error:")), (dir / "hand.yaml").string() + ":6:13:") << report;
+  EXPECT_NE(report.find("universal joint 'index.mpc' needs exactly two URDF joints"), std::string::npos) << report;
+  fs::remove_all(dir);
+}
+
 TEST(UrdfImport, ElementsPointAtTheirUrdfLines) {
   const HandSpec urdf = import_urdf_hand(sah_request());
   const fs::path file = fs::absolute(kHands / "sah.urdf").lexically_normal();

@@ -22,6 +22,7 @@ struct UrdfRequest {
   std::filesystem::path path;           ///< absolute path of the .urdf file
   std::string root;                     ///< palm link name (empty: the URDF root link)
   std::vector<std::string> universal;   ///< joint names J to fuse from URDF joints "J.<a1>", "J.<a2>"
+  std::vector<SourceLocation> universal_where;  ///< where each is written (missing: `where`), for its errors
   SourceLocation where;                 ///< the `urdf:` key, for errors
   SourceLocation root_where;            ///< where `root` is written (empty: `where`), for its errors
   std::string root_key = "root";        ///< its name there, for messages (an arm's is "base_link")
