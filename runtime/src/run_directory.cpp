@@ -3,6 +3,8 @@
 #include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include <nlohmann/json.hpp>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -16,6 +18,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -57,13 +60,31 @@ void remove_stale_staging(const fs::path& target_abs) {
   }
 }
 
-// The entries of an existing target that taskgrasp did not write, sorted.
-std::vector<std::string> foreign_entries(const fs::path& dir) {
-  std::vector<std::string> foreign;
+// The files an earlier run wrote into `dir`, as its manifest.json records them (its stages'
+// outputs, and itself); nothing when `dir` holds no manifest.json of taskgrasp's. Only these
+// may be replaced: a file of the same name that the manifest does not list is the user's.
+std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
+  std::ifstream in(dir / "manifest.json", std::ios::binary);
+  if (!in) return std::nullopt;
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!m.is_object() || m.value("tool", nlohmann::json()) != "taskgrasp" || !m.contains("stages") || !m["stages"].is_array())
+    return std::nullopt;
+  std::vector<std::string> files{"manifest.json"};
   const std::vector<std::string> ours = artefact_names();
+  for (const auto& stage : m["stages"]) {
+    if (!stage.is_object() || !stage.contains("outputs") || !stage["outputs"].is_array()) continue;
+    for (const auto& o : stage["outputs"])
+      if (o.is_string() && std::find(ours.begin(), ours.end(), o.get<std::string>()) != ours.end()) files.push_back(o.get<std::string>());
+  }
+  return files;
+}
+
+// The entries of an existing target that its earlier run did not write, sorted.
+std::vector<std::string> foreign_entries(const fs::path& dir, const std::vector<std::string>& recorded) {
+  std::vector<std::string> foreign;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (!e.is_regular_file() || std::find(ours.begin(), ours.end(), n) == ours.end()) foreign.push_back(n);
+    if (!e.is_regular_file() || std::find(recorded.begin(), recorded.end(), n) == recorded.end()) foreign.push_back(n);
   }
   std::sort(foreign.begin(), foreign.end());
   return foreign;
@@ -138,15 +159,17 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
           throw UsageError(target_.string() + " is being written by another taskgrasp run; wait for it or choose another output directory");
         throw fs::filesystem_error("cannot lock", target_abs_, std::error_code(errno, std::generic_category()));
       }
-      const bool ours = fs::exists(target_abs_ / "manifest.json") || fs::exists(target_abs_ / "summary.json");
+      const auto recorded = recorded_files(target_abs_);
       const bool empty = fs::is_empty(target_abs_);
-      if (!empty && !ours)
-        throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory; refusing to write into it");
-      if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
-      // --force replaces what taskgrasp wrote, never a file the user added to the run.
-      if (const auto foreign = foreign_entries(target_abs_); !foreign.empty())
+      if (!empty && !recorded)
+        throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory (it has no manifest.json of taskgrasp's); " +
+                         "refusing to write into it");
+      if (recorded) recorded_ = *recorded;
+      // --force replaces what the earlier run wrote, never a file the user added to the run.
+      if (const auto foreign = foreign_entries(target_abs_, recorded_); !foreign.empty())
         throw UsageError(target_.string() + " holds files taskgrasp did not write (" + joined(foreign) +
                          "); move them away or choose another output directory");
+      if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
     }
     const fs::path parent = target_abs_.parent_path();
     fs::create_directories(parent);
@@ -212,7 +235,7 @@ void RunDirectory::commit() {
       // An existing target (empty, or an earlier run and --force) keeps its directory: a shell
       // may sit in it, and its permissions are the user's. Its files move aside, the new ones
       // in, and the earlier ones are removed only then; on a failure they are put back.
-      if (const auto foreign = foreign_entries(target_abs_); !foreign.empty())
+      if (const auto foreign = foreign_entries(target_abs_, recorded_); !foreign.empty())
         throw UsageError(target_.string() + " gained files taskgrasp did not write while this run was writing (" + joined(foreign) +
                          "); nothing was written");
       const fs::path earlier = staging_.string() + ".earlier";

@@ -25,6 +25,14 @@ struct TempDir {
   }
 };
 
+// Commits `out` as a pipeline would: with a manifest.json that lists what it wrote.
+void commit_run(runtime::RunDirectory& out) {
+  std::string outputs;
+  for (const auto& n : out.written()) outputs += (outputs.empty() ? "\"" : ", \"") + n + "\"";
+  out.write("manifest.json", "{\"tool\": \"taskgrasp\", \"stages\": [{\"stage\": \"compile\", \"outputs\": [" + outputs + "]}]}");
+  out.commit();
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -48,7 +56,7 @@ TEST(RunDirectory, ATrailingSeparatorNamesTheSameDirectory) {
     runtime::RunDirectory out((tmp.path / "x").string() + "/", /*force=*/true);
     EXPECT_EQ(out.target(), tmp.path / "x");
     out.write("summary.json", std::to_string(round));
-    out.commit();
+    commit_run(out);
     EXPECT_EQ(slurp(tmp.path / "x/summary.json"), std::to_string(round));
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()), 1) << "no staging left behind";
@@ -67,7 +75,7 @@ TEST(RunDirectory, AnUncommittedRunLeavesNothingAndKeepsTheEarlierOne) {
   {
     runtime::RunDirectory out(tmp.path / "r", false);
     out.write("summary.json", "earlier");
-    out.commit();
+    commit_run(out);
   }
   {
     runtime::RunDirectory out(tmp.path / "r", true);
@@ -86,7 +94,7 @@ TEST(RunDirectory, RefusesTheUsersDirectoriesAndAnEarlierRunWithoutForce) {
   {
     runtime::RunDirectory out(tmp.path / "r", false);
     out.write("summary.json", "{}");
-    out.commit();
+    commit_run(out);
   }
   EXPECT_THROW(runtime::RunDirectory(tmp.path / "r", false), runtime::UsageError);
   EXPECT_THROW(runtime::RunDirectory("/", true), runtime::UsageError);
@@ -96,9 +104,8 @@ TEST(RunDirectory, ForceNeverRemovesAFileTheUserAddedToARun) {
   TempDir tmp;
   {
     runtime::RunDirectory out(tmp.path / "r", false);
-    out.write("manifest.json", "{}");
     out.write("path.json", "{}");
-    out.commit();
+    commit_run(out);
   }
   std::ofstream(tmp.path / "r/notes.txt") << "mine";
   try {
@@ -114,6 +121,40 @@ TEST(RunDirectory, ForceNeverRemovesAFileTheUserAddedToARun) {
   EXPECT_NO_THROW(runtime::RunDirectory(tmp.path / "r", true));  // its own artefacts only: replaceable
 }
 
+TEST(RunDirectory, OnlyAManifestOfTaskgraspsMakesARunAndOnlyItsFilesAreReplaced) {
+  // A manifest.json of the user's own is not a run; nor does a taskgrasp manifest make a file
+  // it does not list (the user's own system.eqs) replaceable.
+  TempDir tmp;
+  fs::create_directories(tmp.path / "mine");
+  std::ofstream(tmp.path / "mine/manifest.json") << "{\"name\": \"other\"}";
+  try {
+    runtime::RunDirectory out(tmp.path / "mine", true);
+    ADD_FAILURE() << "took the user's directory for a run";
+  } catch (const runtime::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), (tmp.path / "mine").string() +
+                                         " is not empty and is not a taskgrasp run directory (it has no manifest.json of taskgrasp's); "
+                                         "refusing to write into it");
+  }
+  EXPECT_EQ(slurp(tmp.path / "mine/manifest.json"), "{\"name\": \"other\"}");
+  {
+    runtime::RunDirectory out(tmp.path / "r", false);
+    out.write("summary.json", "{}");
+    commit_run(out);
+  }
+  std::ofstream(tmp.path / "r/system.eqs") << "mine";
+  for (const bool force : {false, true}) {
+    try {
+      runtime::RunDirectory again(tmp.path / "r", force);
+      ADD_FAILURE() << "would replace the user's system.eqs, force " << force;
+    } catch (const runtime::UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
+                                           " holds files taskgrasp did not write (system.eqs); move them away or choose another "
+                                           "output directory");
+    }
+  }
+  EXPECT_EQ(slurp(tmp.path / "r/system.eqs"), "mine");
+}
+
 TEST(RunDirectory, AnExistingTargetKeepsItsDirectory) {
   // -o . from an empty directory: a shell sitting in it must see the files, so the directory
   // itself (its inode) stays and only its contents change, also when --force replaces a run.
@@ -124,7 +165,7 @@ TEST(RunDirectory, AnExistingTargetKeepsItsDirectory) {
   for (int round = 0; round < 2; ++round) {
     runtime::RunDirectory out(tmp.path / "here", /*force=*/true);
     out.write("summary.json", std::to_string(round));
-    out.commit();
+    commit_run(out);
     struct stat after {};
     ASSERT_EQ(::stat((tmp.path / "here").c_str(), &after), 0);
     EXPECT_EQ(after.st_ino, before.st_ino) << "round " << round;
@@ -139,7 +180,7 @@ TEST(RunDirectory, ARunNeverReplacesWhatAnotherWroteMeanwhile) {
   runtime::RunDirectory a(tmp.path / "r", false), b(tmp.path / "r", false);
   a.write("summary.json", "a");
   b.write("summary.json", "b");
-  a.commit();
+  commit_run(a);
   try {
     b.commit();
     ADD_FAILURE() << "the second run replaced the first";
@@ -157,7 +198,7 @@ TEST(RunDirectory, TwoRunsIntoOneExistingTargetDoNotInterleave) {
   {
     runtime::RunDirectory first(tmp.path / "r", false);
     first.write("summary.json", "0");
-    first.commit();
+    commit_run(first);
   }
   {
     runtime::RunDirectory a(tmp.path / "r", /*force=*/true);
@@ -169,12 +210,12 @@ TEST(RunDirectory, TwoRunsIntoOneExistingTargetDoNotInterleave) {
       EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
                                            " is being written by another taskgrasp run; wait for it or choose another output directory");
     }
-    a.commit();
+    commit_run(a);
   }
   EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "a");
   runtime::RunDirectory c(tmp.path / "r", /*force=*/true);
   c.write("summary.json", "c");
-  c.commit();
+  commit_run(c);
   EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "c");
 }
 

@@ -3,8 +3,9 @@
 // Files are written into a hidden staging directory next to the target and moved into place
 // only by commit(), so a failed run leaves no partial artefacts. A new target appears whole
 // (one rename, which fails rather than replace what another run wrote meanwhile). An existing
-// target is written into only if it is empty, or is a taskgrasp run directory (manifest.json
-// or summary.json) holding nothing but taskgrasp's artefacts and the user passed --force; its
+// target is written into only if it is empty, or is a taskgrasp run directory (a manifest.json
+// of taskgrasp's) holding nothing but the files its manifest says it wrote, and the user
+// passed --force; its
 // directory stays, its files are replaced, and a second run into it meanwhile is refused (an
 // advisory lock on the directory, held from the checks to the end of the run). Anything else
 // is never touched. Problems with the location are UsageErrors (exit 2). Files that artefacts
@@ -48,6 +49,7 @@ class RunDirectory {
   std::filesystem::path staging_;
   std::vector<std::string> written_;
   bool existed_ = false;  ///< the target existed when the run began (empty, or a run to replace)
+  std::vector<std::string> recorded_;  ///< the files the earlier run's manifest.json says it wrote, with itself
   bool committed_ = false;
   bool owns_cleanup_ = false;
   /// An existing target, opened and flock()ed for the whole run; a member, so that it is
