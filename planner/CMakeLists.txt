@@ -14,10 +14,16 @@ add_library(taskgrasp_planner
   src/approach_planner.cpp
   src/approach_task.cpp
   src/baselines.cpp
+  src/hand_arm_sampling.cpp
   src/hand_arm_space.cpp
+  src/lift.cpp
+  src/palm_ik.cpp
   src/path_check.cpp
+  src/path_finder.cpp
   src/pmd.cpp
   src/portfolio.cpp
+  src/race.cpp
+  src/roadmap.cpp
   src/bounding_volumes.cpp
 )
 add_library(taskgrasp::planner ALIAS taskgrasp_planner)
