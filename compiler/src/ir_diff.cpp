@@ -85,6 +85,19 @@ SystemDiff diff_systems(const System& before, const System& after) {
       d.lines.push_back("+ " + eb.at(e.tag));
       ++d.added;
     }
+  // The same system in another order (contacts listed the other way round, say) is a
+  // different search: the branch-and-prune splits and samples in variable order, so the
+  // grasp it finds first may differ. Said once, when nothing else differs.
+  if (d.equal()) {
+    const auto same_order = [](const auto& a, const auto& b, const auto& key) {
+      return std::equal(a.begin(), a.end(), b.begin(), b.end(), [&](const auto& x, const auto& y) { return key(x) == key(y); });
+    };
+    if (!same_order(before.variables, after.variables, [](const Variable& v) { return v.name; }) ||
+        !same_order(before.equations, after.equations, [](const Equation& e) { return e.tag; })) {
+      d.lines.push_back("~ order: the same variables and equations in another order (the solver's search follows it, so the grasp it finds may differ)");
+      ++d.changed;
+    }
+  }
   return d;
 }
 

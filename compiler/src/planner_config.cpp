@@ -81,14 +81,65 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   if (g.interest_point_world_mm) goal += ", interest_point_world_mm: " + vec(*g.interest_point_world_mm);
   o << "  goal: {" << goal << "}" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
 }
+void solve_block(std::ostringstream& o, const StageSettings& s) {
+  if (!s.solve_runs) {
+    o << "solve: null  # the plan block gives its goal, so the solve stage does not run\n";
+    return;
+  }
+  const grammar::SolveBlockSpec& b = s.solve;
+  o << "solve:\n";
+  o << "  sigma: " << format_number(b.sigma) << "\n";
+  o << "  order: " << (b.depth_first ? "depth_first" : "breadth_first") << "\n";
+  o << "  seed: " << s.solve_seed << "\n";
+  o << "  max_time_s: " << format_number(b.max_time_s) << "\n";
+  o << "  max_boxes: " << b.max_boxes << "\n";
+  o << "  threads: " << b.threads << "\n";
+  o << "  root_attempts: " << b.root_attempts << "\n";
+  o << "  lp: " << (b.lp ? "true" : "false") << "\n";
+  o << "  eliminate_positions: " << (b.eliminate_positions ? "true" : "false") << "\n";
+}
+
+// One line per criterion, so that changing one is a one-line diff.
+void quality_block(std::ostringstream& o, const grammar::QualitySpec& q) {
+  if (q.criteria.empty()) {
+    o << "quality: null\n";
+    return;
+  }
+  o << "quality:  # read by no stage yet (the optimize stage, thesis ch.4, has not landed)\n";
+  o << "  combination: " << (q.combination == grammar::QualitySpec::Combination::kParallel ? "parallel" : "serial") << "\n";
+  o << "  criteria:\n";
+  for (const auto& c : q.criteria) {
+    std::string params;
+    for (const auto& [k, v] : c.parameters) params += (params.empty() ? "" : ", ") + k + ": " + format_number(v);
+    o << "    - {index: " << c.index << ", parameters: {" << params << "}, threshold: " << format_number(c.threshold)
+      << ", weight: " << format_number(c.weight) << "}\n";
+  }
+}
 }  // namespace
 
+StageSettings stage_settings(const grammar::TaskSpec& task) {
+  StageSettings s;
+  if (const grammar::StageSpec* b = task.stage("solve")) {
+    if (b->solve) s.solve = *b->solve;
+    if (const auto it = b->parameters.find("seed"); it != b->parameters.end())
+      s.solve_seed = static_cast<unsigned>(std::stoul(it->second));  // checked by the grammar
+  }
+  if (const grammar::StageSpec* b = task.stage("plan")) {
+    if (b->plan) s.plan = *b->plan;
+    s.plan_runs = task.arm && task.scene;
+    s.solve_runs = !s.plan_runs || s.plan.goal_from_grasp();
+  }
+  return s;
+}
+
 std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_hash,
-                         const std::filesystem::path& artefact_dir) {
+                         const std::filesystem::path& artefact_dir, const StageSettings& settings) {
   std::ostringstream o;
-  o << "# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in\n";
+  o << "# taskgrasp stage configuration: what each stage runs with, defaults and the command line's values filled in\n";
   o << "task: " << quote(task.name) << "\n";
   o << "spec: " << spec_hash << "\n";
+  solve_block(o, settings);
+  quality_block(o, task.quality);
   o << "hand:\n  name: " << quote(task.hand.name) << "\n  root: " << quote(task.hand.root) << "\n  joints:\n";
   for (const auto& n : angle_names(task.hand)) o << "    - " << quote(n) << "\n";
   o << "object: " << quote(task.object.name) << "\n";
@@ -110,8 +161,10 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   } else {
     o << "scene: null\n";
   }
-  if (const grammar::StageSpec* plan = task.stage("plan"); plan && plan->plan)
-    plan_block(o, *plan->plan, artefact_dir);
+  if (settings.plan_runs)
+    plan_block(o, settings.plan, artefact_dir);
+  else if (task.stage("plan"))
+    o << "plan: null  # the task has no " << (task.arm ? "scene" : "arm") << ", so its plan stage does not run\n";
   else
     o << "plan: null  # the task has no plan stage\n";
   return o.str();

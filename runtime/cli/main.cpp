@@ -80,7 +80,7 @@ DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bo
   runtime::CompiledTask t = runtime::compile_task(std::move(loaded));
   print_warnings(t.loaded);
   // Paths in it relative to the working directory, the same for both sides.
-  std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, fs::current_path());
+  std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, fs::current_path(), compiler::stage_settings(t.task()));
   return {canonical ? t.canonical : t.original, std::move(yaml)};
 }
 

@@ -25,6 +25,7 @@ nlohmann::ordered_json system_summary(const compiler::System& s) {
 
 class CompileStage final : public Stage {
  public:
+  CompileStage(SolveLimits solve, PlanLimits plan) : solve_(solve), plan_(std::move(plan)) {}
   std::string name() const override { return "compile"; }
   std::vector<std::string> inputs() const override { return {}; }
   std::vector<std::string> outputs() const override {
@@ -34,7 +35,8 @@ class CompileStage final : public Stage {
     const CompiledTask& t = ctx.task;
     ctx.out.write("system.eqs", compiler::print_system(t.original));
     ctx.out.write("system.canonical.eqs", compiler::print_system(t.canonical));
-    ctx.out.write("planner.yaml", compiler::planner_yaml(t.task(), t.loaded.content_hash, ctx.out.target()));
+    ctx.out.write("planner.yaml", compiler::planner_yaml(t.task(), t.loaded.content_hash, ctx.out.target(),
+                                                         settings_in_effect(t.task(), ctx.seed, solve_, plan_)));
     nlohmann::ordered_json j;
     j["task"] = t.task().name;
     j["spec_hash"] = t.loaded.content_hash;
@@ -46,15 +48,19 @@ class CompileStage final : public Stage {
     ctx.out.write("summary.json", detail::json_text(j));
     return {};
   }
+
+ private:
+  SolveLimits solve_;
+  PlanLimits plan_;
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> make_compile_stage() { return std::make_unique<CompileStage>(); }
+std::unique_ptr<Stage> make_compile_stage(SolveLimits solve, PlanLimits plan) { return std::make_unique<CompileStage>(solve, std::move(plan)); }
 
 std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
   std::vector<std::unique_ptr<Stage>> s;
-  s.push_back(make_compile_stage());
+  s.push_back(make_compile_stage(limits));
   s.push_back(make_solve_stage(limits));
   return s;
 }
@@ -82,7 +88,7 @@ bool has_plan_stage(const grammar::TaskSpec& task) {
 std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan) {
   if (!has_plan_stage(task)) return available_stages(limits);
   std::vector<std::unique_ptr<Stage>> s;
-  s.push_back(make_compile_stage());
+  s.push_back(make_compile_stage(limits, plan));
   const grammar::StageSpec* p = task.stage("plan");
   if (!p->plan || p->plan->goal_from_grasp()) s.push_back(make_solve_stage(limits));  // the goal comes from grasp.json
 #ifdef TASKGRASP_HAS_PLANNER

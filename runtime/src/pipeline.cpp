@@ -9,13 +9,15 @@
 
 namespace taskgrasp::runtime {
 
-unsigned stage_seed(const StageContext& context, const grammar::StageSpec* block) {
-  if (context.seed) return *context.seed;
-  if (block) {
-    const auto it = block->parameters.find("seed");
-    if (it != block->parameters.end()) return static_cast<unsigned>(std::stoul(it->second));  // checked by the grammar
-  }
-  return 1;
+compiler::StageSettings settings_in_effect(const grammar::TaskSpec& task, std::optional<unsigned> seed, const SolveLimits& solve,
+                                           const PlanLimits& plan) {
+  compiler::StageSettings s = compiler::stage_settings(task);
+  if (seed) s.solve_seed = s.plan.seed = *seed;
+  if (solve.max_seconds > 0) s.solve.max_time_s = solve.max_seconds;
+  if (solve.max_boxes > 0) s.solve.max_boxes = solve.max_boxes;
+  if (solve.threads > 0) s.solve.threads = solve.threads;
+  if (plan.max_seconds > 0) s.plan.max_time_s = plan.max_seconds;
+  return s;
 }
 
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,

@@ -61,8 +61,9 @@ class PlanStage final : public Stage {
     }
     const auto setup = planner::make_approach(task, grasp);
     planner::PlannerParameters p = setup->parameters;
-    p.seed = stage_seed(ctx, spec);
-    if (limits_.max_seconds > 0) p.max_seconds = limits_.max_seconds;
+    const compiler::StageSettings settings = settings_in_effect(task, ctx.seed, {}, limits_);
+    p.seed = settings.plan.seed;
+    p.max_seconds = settings.plan.max_time_s;
     const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
 
     json j;

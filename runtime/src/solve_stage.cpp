@@ -22,17 +22,17 @@ class SolveStage final : public Stage {
 
   StageOutcome run(StageContext& ctx) const override {
     const CompiledTask& t = ctx.task;
-    const grammar::StageSpec* spec = t.task().stage("solve");
-    const grammar::SolveBlockSpec block = spec && spec->solve ? *spec->solve : grammar::SolveBlockSpec{};
+    const compiler::StageSettings settings = settings_in_effect(t.task(), ctx.seed, limits_, {});
+    const grammar::SolveBlockSpec& block = settings.solve;
     solver::GraspSolveOptions o;
     o.search.sigma = block.sigma;
-    o.search.max_seconds = limits_.max_seconds > 0 ? limits_.max_seconds : block.max_time_s;
-    o.search.max_boxes = limits_.max_boxes > 0 ? limits_.max_boxes : block.max_boxes;
+    o.search.max_seconds = block.max_time_s;
+    o.search.max_boxes = block.max_boxes;
     o.search.depth_first = block.depth_first;
-    o.search.threads = limits_.threads > 0 ? limits_.threads : block.threads;
+    o.search.threads = block.threads;
     o.root_attempts = block.root_attempts;
     o.use_lp = block.lp;
-    o.seed = stage_seed(ctx, spec);
+    o.seed = settings.solve_seed;
 
     auto progress = [&](const solver::SearchStats& s, int depth) {
       if (!ctx.progress) return;

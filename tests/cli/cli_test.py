@@ -88,6 +88,20 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
     check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")
 
+    # diff sees what changes a run: the solve block (each key a line), and the same contacts
+    # listed the other way round (the search follows the order).
+    base = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+    (tmp / "d0.yaml").write_text(base)
+    (tmp / "d1.yaml").write_text(base.replace("solve: {sigma: 0.1, order: depth_first}", "solve: {sigma: 5, order: depth_first}"))
+    contacts = "  - {hand: index.tip, object: handle.left}\n  - {hand: thumb.tip, object: handle.right}\n"
+    check(contacts in base, "the default example lists its two contacts")
+    swapped = "".join(reversed(contacts.splitlines(keepends=True)))
+    (tmp / "d2.yaml").write_text(base.replace(contacts, swapped))
+    r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d1.yaml")], capture_output=True, text=True)
+    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml:   sigma: 0.1", "+ planner.yaml:   sigma: 5"],
+          f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
+    r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
+    check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
     # Interrupted: SIGTERM / SIGINT during a solve leave no staging directory and no run.
     import signal, time
     for sig in (signal.SIGTERM, signal.SIGINT):

@@ -76,6 +76,11 @@ with tempfile.TemporaryDirectory() as tmp:
     r4 = run_verb("run", "specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c2", "--seed", "7")
     j4 = json.loads((tmp / "c2/path.json").read_text())
     check(r4.returncode == 0 and j4["seed"] == 7 and without_times(j4) == without_times(j3), "run --seed 7 plans plan --seed 7's path")
+    # planner.yaml says what ran: the command line's seed and time limit, not the block's.
+    r5 = run_verb("run", "specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c3", "--seed", "7", "--max-time", "3")
+    plan_lines = (tmp / "c3/planner.yaml").read_text().split("\nplan:\n", 1)[-1].splitlines()
+    check(r5.returncode == 0 and "  seed: 7" in plan_lines and "  max_time_s: 3" in plan_lines,
+          f"planner.yaml gives the plan stage's seed 7 and max_time 3 ({plan_lines[:4]})")
     # Without --seed, the block's seed; the manifest's own seed is null (each stage has its own).
     m = json.loads((tmp / "a/manifest.json").read_text())
     check(m["seed"] is None and m["stages"][0]["seed"] == 1, f"no --seed: the block's seed 1 ({m['seed']}, {m['stages'][0]})")

@@ -49,20 +49,23 @@ TEST_P(Golden, OriginalAndCanonicalSystemsMatchTheGoldenFiles) {
   }
 }
 
-// The planner configurations of the approach tasks (thesis ch.7): a change in the arm, the
-// scene, the plan block or its defaults shows up as a diff of tests/golden/<task>.planner.yaml.
+// The stage configurations (planner.yaml): of the approach tasks (thesis ch.7), where a change
+// in the arm, the scene, the plan block or its defaults shows up as a diff of
+// tests/golden/<task>.planner.yaml, and of a grasp task, with its solve and quality blocks.
 TEST(GoldenPlanner, ApproachConfigurationsMatchTheGoldenFiles) {
-  for (const char* task : {"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"}) {
-    const auto compiled =
-        runtime::compile_task_file(testing::source_path(std::string("specs/tasks/approach/") + task + ".yaml"), runtime::default_load_options());
+  for (const std::string task : {"approach/can_on_table", "approach/cans_on_desk", "approach/can_in_box", "approach/cans_on_shelf",
+                                 "approach/t_shape", "approach/sphere", "scalpel/upholding"}) {
+    const auto compiled = runtime::compile_task_file(testing::source_path("specs/tasks/" + task + ".yaml"), runtime::default_load_options());
     // As written into <source>/out/x: the files it names are relative to that, the same on every checkout.
-    const std::string text = compiler::planner_yaml(compiled.task(), "golden", testing::source_path("out/x"));
-    const std::string path = testing::source_path(std::string("tests/golden/approach.") + task + ".planner.yaml");
+    const std::string text = compiler::planner_yaml(compiled.task(), "golden", testing::source_path("out/x"), compiler::stage_settings(compiled.task()));
+    std::string stem = task;
+    stem[stem.find('/')] = '.';
+    const std::string path = testing::source_path("tests/golden/" + stem + ".planner.yaml");
     if (std::getenv("TASKGRASP_UPDATE_GOLDEN")) {
       std::ofstream(path) << text;
       continue;
     }
-    EXPECT_EQ(text, slurp(path)) << "the planner configuration differs from " << path
+    EXPECT_EQ(text, slurp(path)) << "the stage configuration differs from " << path
                                  << "; review the change, then regenerate with TASKGRASP_UPDATE_GOLDEN=1";
   }
 }
@@ -72,8 +75,8 @@ TEST_P(Golden, CompilingTwiceGivesTheSameText) {
   const auto a = runtime::compile_task_file(path, runtime::default_load_options());
   const auto b = runtime::compile_task_file(path, runtime::default_load_options());
   EXPECT_EQ(compiler::print_system(a.canonical), compiler::print_system(b.canonical));
-  EXPECT_EQ(compiler::planner_yaml(a.task(), a.loaded.content_hash, "out/x"),
-            compiler::planner_yaml(b.task(), b.loaded.content_hash, "out/x"));
+  EXPECT_EQ(compiler::planner_yaml(a.task(), a.loaded.content_hash, "out/x", compiler::stage_settings(a.task())),
+            compiler::planner_yaml(b.task(), b.loaded.content_hash, "out/x", compiler::stage_settings(b.task())));
 }
 
 INSTANTIATE_TEST_SUITE_P(ThesisTable32, Golden, ::testing::ValuesIn(kTasks), [](const auto& test_info) {

@@ -76,6 +76,21 @@ TEST(Diff, EqualSystemsHaveAnEmptyDiff) {
   EXPECT_EQ(d.added + d.removed, 0);
 }
 
+TEST(Diff, TheSameSystemInAnotherOrderIsOneChange) {
+  // Contacts listed the other way round: the same equations, but the search follows the
+  // order, so the diff must not call the two equal.
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  grammar::TaskSpec t = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
+  const auto a = compiler::build_system(t, {}).system;
+  std::swap(t.contacts[0], t.contacts[1]);
+  const auto b = compiler::build_system(t, {}).system;
+  const auto d = compiler::diff_systems(a, b);
+  ASSERT_EQ(d.lines.size(), 1u);
+  EXPECT_EQ(d.lines[0].rfind("~ order: the same variables and equations in another order", 0), 0u) << d.lines[0];
+  EXPECT_EQ(d.changed, 1);
+}
+
 TEST(Diff, ARangeThatMovesByLittleStillPrintsAChange) {
   const Pair p = tasks_differing_by_one_contact("ring.tip");
   const auto a = compiler::build_system(p.with, {}).system;

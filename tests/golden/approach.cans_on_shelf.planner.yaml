@@ -1,6 +1,8 @@
-# taskgrasp planner configuration (thesis ch.7): the plan stage as it runs, defaults filled in
+# taskgrasp stage configuration: what each stage runs with, defaults and the command line's values filled in
 task: "approach.cans_on_shelf"
 spec: golden
+solve: null  # the plan block gives its goal, so the solve stage does not run
+quality: null
 hand:
   name: "sah"
   root: "palm"

@@ -5,6 +5,7 @@
 // never call each other; the pipeline runs them in order and records their timings.
 #pragma once
 
+#include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/run_directory.h"
 
@@ -40,8 +41,6 @@ struct StageContext {
   Progress progress;             ///< may be empty
 };
 
-/// A stage's seed: the command line's, else its block's `seed`, else 1.
-unsigned stage_seed(const StageContext& context, const grammar::StageSpec* block);
 
 class Stage {
  public:
@@ -53,9 +52,6 @@ class Stage {
 };
 
 
-/// The compile stage: system.eqs, system.canonical.eqs, planner.yaml, summary.json.
-std::unique_ptr<Stage> make_compile_stage();
-
 /// Command-line limits of the solve stage; 0 means "the spec's value (or the default)".
 struct SolveLimits {
   double max_seconds = 0.0;
@@ -63,17 +59,28 @@ struct SolveLimits {
   int threads = 0;  ///< 0: the solve block's (default 2)
 };
 
-/// The solve stage (thesis §3.3): grasp.json.
-std::unique_ptr<Stage> make_solve_stage(SolveLimits limits = {});
-
-/// The stages that exist, in pipeline order.
-std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
-
 /// Command-line settings of the plan stage.
 struct PlanLimits {
   double max_seconds = 0.0;  ///< 0: the spec's max_time (or 10 s)
   std::string grasp_file;    ///< a grasp.json for the goal (else the run's own, if any)
 };
+
+/// The settings a run's stages use: the task's blocks (compiler::stage_settings) with the
+/// command line's values over them (`seed` over every block's). The compile stage prints
+/// them in planner.yaml and the solve and plan stages run with them, so the file says what
+/// ran.
+compiler::StageSettings settings_in_effect(const grammar::TaskSpec& task, std::optional<unsigned> seed, const SolveLimits& solve,
+                                           const PlanLimits& plan);
+
+/// The compile stage: system.eqs, system.canonical.eqs, planner.yaml (with the settings in
+/// effect for these limits), summary.json.
+std::unique_ptr<Stage> make_compile_stage(SolveLimits solve = {}, PlanLimits plan = {});
+
+/// The solve stage (thesis §3.3): grasp.json.
+std::unique_ptr<Stage> make_solve_stage(SolveLimits limits = {});
+
+/// The stages that exist, in pipeline order.
+std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
 
 /// The plan stage (thesis ch.7): path.json, a ROS-JointTrajectory-like approach path from the
 /// task's start to its goal (given in the plan block, or from grasp.json), with statistics.
