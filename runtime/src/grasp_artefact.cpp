@@ -74,6 +74,8 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
   json j;
   j["status"] = r.status;
   j["task"] = task.name;
+  j["hand"] = task.hand.name;
+  j["object"] = task.object.name;
   if (r.config) {
     const auto& cfg = *r.config;
     json joints = json::object();
@@ -133,12 +135,16 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
   }
   j["certificate"] = {{"kind", r.certificate}, {"detail", r.certificate_detail}};
   json stats = json::object();
-  for (const auto& [k, v] : r.stats) stats[k] = v;
+  // Counts as integers; only times are fractional.
+  for (const auto& [k, v] : r.stats) {
+    if (k != "seconds" && std::floor(v) == v && std::abs(v) < 9e15) stats[k] = static_cast<long long>(v);
+    else stats[k] = v;
+  }
   j["stats"] = stats;
   return detail::json_text(j);
 }
 
-compiler::Configuration read_grasp_json(const std::string& text, const std::string& name) {
+compiler::Configuration read_grasp_json(const std::string& text, const std::string& name, const grammar::TaskSpec* for_task) {
   json j;
   try {
     j = json::parse(text);
@@ -150,6 +156,17 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
     if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
     const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
     if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
+    if (for_task) {
+      // Another hand's or object's grasp would put the hand somewhere meaningless.
+      for (const auto& [key, mine] : {std::pair<std::string, std::string>{"hand", for_task->hand.name}, {"object", for_task->object.name}})
+        if (j.contains(key) && j[key].is_string() && j[key].get<std::string>() != mine)
+          throw UsageError(name + ": a grasp of " + key + " '" + j[key].get<std::string>() + "', but task '" + for_task->name + "' has " +
+                           key + " '" + mine + "'");
+      const std::vector<std::string> angles = compiler::angle_names(for_task->hand);
+      for (const auto& [k, v] : j.at("joints").items())
+        if (std::find(angles.begin(), angles.end(), k) == angles.end())
+          throw UsageError(name + ": its joint '" + k + "' is not an angle of hand '" + for_task->hand.name + "'");
+    }
     for (const auto& [k, v] : j.at("joints").items()) c.angles[k] = v.get<double>();
     const auto& op = j.at("object_pose");
     for (int i = 0; i < 3; ++i) {

@@ -28,8 +28,8 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-planner::GraspGoal parse_grasp(const std::string& text, const std::string& name) {
-  const compiler::Configuration c = read_grasp_json(text, name);
+planner::GraspGoal parse_grasp(const std::string& text, const std::string& name, const grammar::TaskSpec& task) {
+  const compiler::Configuration c = read_grasp_json(text, name, &task);
   planner::GraspGoal g;
   g.hand_rad = c.angles;
   g.object_in_palm.linear() = c.object_rotation;
@@ -54,10 +54,14 @@ class PlanStage final : public Stage {
         if (!in) throw UsageError("cannot read " + limits_.grasp_file);
         std::ostringstream ss;
         ss << in.rdbuf();
-        grasp = parse_grasp(ss.str(), limits_.grasp_file);
+        grasp = parse_grasp(ss.str(), limits_.grasp_file, task);
       } else if (ctx.out.has("grasp.json")) {
-        grasp = parse_grasp(ctx.out.read("grasp.json"), "grasp.json");
+        grasp = parse_grasp(ctx.out.read("grasp.json"), "grasp.json", task);
       }
+    } else if (!limits_.grasp_file.empty()) {
+      throw UsageError("--grasp " + limits_.grasp_file + ": task '" + task.name +
+                       "' gives its goal's configuration in its plan block, so a grasp would not be used; leave out --grasp, or the "
+                       "goal's arm angles or palm pose");
     }
     const auto setup = planner::make_approach(task, grasp);
     planner::PlannerParameters p = setup->parameters;

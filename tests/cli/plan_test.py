@@ -158,6 +158,15 @@ with tempfile.TemporaryDirectory() as tmp:
         if r.returncode == 0:
             j2 = json.loads((tmp / "h2/path.json").read_text())
             check(j2["goal_source"] == "grasp.json" and j2["points"] == j["points"], "the same path as without the goal block")
+    # A grasp of another object, or --grasp for a task that gives its goal: refused, not ignored.
+    (tmp / "other_grasp.json").write_text(json.dumps(dict(grasp, object="scalpel")))
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h3"), "--grasp", str(tmp / "other_grasp.json")], capture_output=True, text=True)
+    check(r.returncode == 2 and "a grasp of object 'scalpel'" in r.stderr and not (tmp / "h3").exists(),
+          f"--grasp of another object's grasp: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
+    r = subprocess.run([exe, "plan", str(root / "specs/tasks/approach/can_on_table.yaml"), "-o", str(tmp / "h4"), "--grasp",
+                        str(tmp / "grasp.json")], capture_output=True, text=True)
+    check(r.returncode == 2 and "gives its goal's configuration in its plan block" in r.stderr and not (tmp / "h4").exists(),
+          f"--grasp for a task that gives its goal: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
     grasp["status"] = "limit"
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)

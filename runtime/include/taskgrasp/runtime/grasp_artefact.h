@@ -42,7 +42,8 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& report)
 /// The configuration of a feasible grasp artefact, as the plan stage takes it: the joint
 /// angles and the object's pose in the palm frame (contact_params is left empty). `name`
 /// names the file in errors: a UsageError (exit 2) when the text is not JSON, not feasible,
-/// or lacks them.
-compiler::Configuration read_grasp_json(const std::string& text, const std::string& name);
+/// or lacks them, and, given `for_task`, when it is a grasp of another hand or object (its
+/// `hand` and `object`, or a joint that is not an angle of the task's hand).
+compiler::Configuration read_grasp_json(const std::string& text, const std::string& name, const grammar::TaskSpec* for_task = nullptr);
 
 }  // namespace taskgrasp::runtime
