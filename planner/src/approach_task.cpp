@@ -50,7 +50,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   if (!task.arm) throw SpecError(where, "the plan stage needs an `arm:`");
   if (!task.scene) throw SpecError(where, "the plan stage needs a `scene:`");
   auto s = std::make_unique<ApproachSetup>(ApproachSetup{ArmModel::from_spec(*task.arm), task.hand, *task.scene, task.object,
-                                                          nullptr, nullptr, std::nullopt, "", {}, {}, "", -1});
+                                                          nullptr, nullptr, std::nullopt, "", {}, {}, "", -1, ""});
   s->model = std::make_unique<CollisionModel>(s->arm, s->hand, s->scene, &s->object);
   s->space = std::make_unique<HandArmSpace>(s->arm, s->hand, *s->model);
   s->problem.world_base = to_isometry(s->scene.arm_base);
@@ -118,7 +118,12 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     palm_world.translation() -= retreat * palm_world.linear().col(0);
     const ArmIk ik(s->arm);
     const auto sols = ik.solve_palm(s->problem.world_base.inverse() * palm_world, IkOptions{true, true});
-    if (sols.empty()) throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)");
+    const bool from_grasp = s->goal_source == "grasp.json";
+    if (sols.empty()) {
+      if (!from_grasp) throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)");
+      s->unreachable = "the grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x, is out of the arm's reach (no IK solution within limits)";
+      return s;
+    }
     const Eigen::VectorXd xi = s->space->to_unit(s->problem.start);
     double best = std::numeric_limits<double>::infinity();
     for (const auto& sol : sols) {
@@ -138,8 +143,10 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
         x.arm_rad = sols.front().q_rad;
         return s->model->colliding_pairs(x);
       }();
-      throw SpecError(goal_where, "plan.goal: every IK solution of the palm pose is in collision" +
-                                 (pairs.empty() ? std::string() : " (e.g. " + pairs.front().first + " / " + pairs.front().second + ")"));
+      const std::string why = "every IK solution of the " + (from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x," : std::string("palm pose")) + " is in collision" +
+                              (pairs.empty() ? std::string() : " (e.g. " + pairs.front().first + " / " + pairs.front().second + ")");
+      if (!from_grasp) throw SpecError(goal_where, "plan.goal: " + why);
+      s->unreachable = why;
     }
   }
   return s;

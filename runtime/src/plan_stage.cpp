@@ -68,6 +68,19 @@ class PlanStage final : public Stage {
     const compiler::StageSettings settings = settings_in_effect(task, ctx.seed, {}, limits_);
     p.seed = settings.plan.seed;
     p.max_seconds = settings.plan.max_time_s;
+    if (!setup->unreachable.empty()) {
+      // The grasp's goal configuration itself cannot be had (the IK is complete): no path
+      // exists. Said in path.json beside the grasp, so both can be looked at.
+      const std::string source = limits_.grasp_file.empty() ? "grasp.json" : limits_.grasp_file;
+      json j;
+      j["status"] = "infeasible";
+      j["task"] = task.name;
+      j["seed"] = p.seed;
+      j["goal_source"] = setup->goal_source;
+      j["reason"] = "the goal from " + source + " cannot be reached: " + setup->unreachable;
+      ctx.out.write("path.json", detail::json_text(j));
+      return {StageStatus::kInfeasible, "plan: " + j["reason"].get<std::string>(), p.seed};
+    }
     const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
 
     json j;

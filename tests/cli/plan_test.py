@@ -167,6 +167,14 @@ with tempfile.TemporaryDirectory() as tmp:
                         str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and "gives its goal's configuration in its plan block" in r.stderr and not (tmp / "h4").exists(),
           f"--grasp for a task that gives its goal: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
+    # A grasp the arm cannot reach is an outcome, not bad input: exit 3, path.json says why,
+    # beside the grasp.
+    far = dict(grasp, object_pose={"position": [p * 40 for p in inv_pos], "rotation": Rt})
+    (tmp / "far_grasp.json").write_text(json.dumps(far))
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h5"), "--grasp", str(tmp / "far_grasp.json")], capture_output=True, text=True)
+    far_path = json.loads((tmp / "h5/path.json").read_text()) if (tmp / "h5/path.json").exists() else {}
+    check(r.returncode == 3 and far_path.get("status") == "infeasible" and "out of the arm's reach" in far_path.get("reason", ""),
+          f"an unreachable grasp: exit 3 and path.json says why ({r.returncode}: {r.stderr.strip()}, {far_path})")
     grasp["status"] = "limit"
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)

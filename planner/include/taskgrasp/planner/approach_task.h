@@ -47,11 +47,16 @@ struct ApproachSetup {
   PlannerParameters parameters;
   std::string goal_source;  ///< "joints", "palm pose", "grasp.json"
   int goal_ik_branch = -1;  ///< IkBranch::index() of the chosen goal (palm goals)
+  /// Why a goal from a grasp cannot be reached (out of reach, or every IK solution in
+  /// collision); empty otherwise. The grasp is an answer, not the spec's mistake: the plan
+  /// stage reports it as its outcome.
+  std::string unreachable;
 };
 
 /// Builds the approach problem. Throws grammar::SpecError, at the value concerned, for a task
 /// without arm or scene, arm angles outside the URDF's limits, an unreachable or colliding
-/// goal, a colliding start and a bad posture file; `grasp` is used when the block has no goal.
+/// goal the block gives, a colliding start and a bad posture file; `grasp` is used when the
+/// block has no goal, and if it cannot be reached, `unreachable` says why.
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp = {});
 
 }  // namespace taskgrasp::planner
