@@ -1,9 +1,11 @@
 #include "taskgrasp/grammar/value.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace taskgrasp::grammar {
@@ -117,6 +119,52 @@ int tab_in_indentation(std::string_view text, int line) {
   return 0;
 }
 
+// Parser events of one document: where it starts, and whether it holds anything (an empty
+// document, as after a trailing `---`, is a single null).
+struct DocumentEvents : YAML::EventHandler {
+  bool started = false;
+  YAML::Mark start;
+  int nodes = 0;
+  bool null_only = true;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    started = true;
+    start = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { ++nodes; }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { content(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { content(); }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { content(); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { content(); }
+  void OnMapEnd() override {}
+  void content() {
+    ++nodes;
+    null_only = false;
+  }
+};
+
+// yaml-cpp's Load reads the first document of a stream and drops the rest without a word: a
+// spec file holds one document, so a second one (after `---`, or after `...` and more text) is
+// an error at its start, whatever it holds. A leading `---` and a trailing `...` start and end
+// the one document.
+void reject_second_document(std::string_view text, const std::string& file) {
+  std::istringstream in{std::string(text)};
+  YAML::Parser parser(in);
+  DocumentEvents first, second;
+  try {
+    if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second)) return;
+  } catch (const YAML::Exception&) {
+    // The first document parsed already (by Load), so a syntax error here is in the second,
+    // which started at second.start.
+    if (!second.started) return;
+  }
+  const SourceLocation where{file, second.start.line + 1, second.start.column + 1};
+  if (second.nodes <= 1 && second.null_only)
+    throw SpecError(where, "a spec file holds one document; a second, empty one starts here (remove this '---')");
+  throw SpecError(where, "a spec file holds one document; a second one starts here (split it into its own file)");
+}
+
 }  // namespace
 
 Value parse_yaml(std::string_view text, const std::string& file) {
@@ -137,6 +185,7 @@ Value parse_yaml(std::string_view text, const std::string& file) {
     else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";
     throw SpecError(where, "YAML syntax: " + msg);
   }
+  reject_second_document(text, file);
   Converter c{file, 0, {}};
   try {
     return c.convert(root, 0);

@@ -841,6 +841,31 @@ stages:
   EXPECT_EQ(t.stage("comply"), nullptr);
 }
 
+TEST_F(Loader, AFileHoldsOneDocument) {
+  // yaml-cpp reads a stream's first document: the others were dropped without a word, even an
+  // invalid one. A leading `---` and a trailing `...` still frame the one document.
+  write("leading.yaml", std::string("---\n") + kPointBlock);
+  write("trailing.yaml", std::string(kPointBlock) + "...\n");
+  write("framed.yaml", std::string("--- # the block\n") + kPointBlock + "...\n# nothing after the end\n");
+  for (const char* f : {"leading.yaml", "trailing.yaml", "framed.yaml"}) EXPECT_EQ(load_as<ObjectSpec>(f).name, "block") << f;
+  const std::string second = "a spec file holds one document; a second one starts here (split it into its own file)";
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"second.yaml", std::string(kPointBlock) + "---\nkind: object\nname: other\n", ":6:1: error: " + second},
+      {"invalid_second.yaml", std::string(kPointBlock) + "--- {unclosed: [\n", ":6:1: error: " + second},
+      {"after_end.yaml", std::string(kPointBlock) + "...\nname: other\n", ":7:1: error: " + second},
+      {"empty_second.yaml", std::string(kPointBlock) + "---\n",
+       ":6:1: error: a spec file holds one document; a second, empty one starts here (remove this '---')"},
+  };
+  for (const auto& [rel, text, expected] : cases) {
+    write(rel, text);
+    for (const LoadOptions& options : {LoadOptions{}, going_on()}) {
+      const auto e = error_of(rel, options);
+      ASSERT_TRUE(e) << rel;
+      EXPECT_EQ(e->report(), (dir_ / rel).string() + expected) << rel;
+    }
+  }
+}
+
 TEST_F(Loader, MissingTopLevelFileIsASpecError) {
   try {
     load_spec_file(dir_ / "nope.yaml");
