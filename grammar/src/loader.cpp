@@ -818,7 +818,7 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
            key == "instances")
     positive(read_int(v, key));
   else if (key == "seed") {
-    if (read_int(v, key) < 0) throw SpecError(v.where, "seed must not be negative");
+    read_seed(v, key);
   } else if (key == "order") {
     const std::string o = read_string(v, key);
     if (o != "depth_first" && o != "breadth_first")
@@ -940,7 +940,7 @@ void read_plan_scalars(const Value& block, PlanBlockSpec& b) {
   const auto whole = [&](const char* key, auto& out) {
     if (const Value* x = given(block, key)) out = static_cast<std::remove_reference_t<decltype(out)>>(read_int(*x, key));
   };
-  whole("seed", b.seed);
+  if (const Value* x = given(block, "seed")) b.seed = read_seed(*x, "seed");
   number("max_time", b.max_time_s);
   whole("samples", b.samples);
   number("rho_a", b.rho_a);
@@ -1016,8 +1016,11 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         if (!sv->is_null()) {
           MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
           for (const auto& e : sv->entries) {
-            values_ok &= recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
-            s.parameters[e.key] = canonical_text(e.value);
+            const bool value_ok = recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
+            values_ok &= value_ok;
+            // A seed in full decimal: the stages read it back with stoul, and the canonical
+            // text of 1000000000 is "1e+09".
+            s.parameters[e.key] = e.key == "seed" && value_ok ? std::to_string(read_seed(e.value, "seed")) : canonical_text(e.value);
           }
         }
         // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); their scalars read

@@ -79,6 +79,13 @@ int read_int(const Value& v, const std::string& what) {
   return static_cast<int>(x);
 }
 
+std::uint32_t read_seed(const Value& v, const std::string& what) {
+  const double x = read_number(v, what);
+  if (x != std::floor(x) || x < 0 || x > 4294967295.0)
+    throw SpecError(v.where, what + " must be a whole number from 0 to 4294967295, not '" + v.text + "'");
+  return static_cast<std::uint32_t>(x);
+}
+
 bool read_bool(const Value& v, const std::string& what) {
   if (v.is_scalar() && !v.quoted) {
     if (v.text == "true" || v.text == "yes" || v.text == "on") return true;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ std::string read_string(const Value& v, const std::string& what);
 std::string read_identifier(const Value& v, const std::string& what);
 double read_number(const Value& v, const std::string& what);
 int read_int(const Value& v, const std::string& what);
+/// A random seed: a whole number from 0 to 4294967295, as the command line's --seed, so that a
+/// seed recorded in a run's manifest.json can be written in a spec.
+std::uint32_t read_seed(const Value& v, const std::string& what);
 bool read_bool(const Value& v, const std::string& what);
 double read_length(const Value& v, const ReadContext& ctx, const std::string& what);
 double read_angle(const Value& v, const ReadContext& ctx, const std::string& what);

@@ -866,6 +866,32 @@ TEST_F(Loader, AFileHoldsOneDocument) {
   }
 }
 
+TEST_F(Loader, ASeedIsAnyUnsigned32BitNumber) {
+  // The command line's --seed takes 0 to 4294967295 and manifest.json records it: a spec must
+  // be able to give that seed back. The stages read the seed's text as a decimal number.
+  write("hand.yaml", kTemplateHand);
+  write("object.yaml", kPointBlock);
+  const auto task = [&](const std::string& stages) {
+    return "kind: task\nname: t\nhand: hand.yaml\nobject: object.yaml\ncontacts:\n  - {hand: finger.tip, object: top}\n"
+           "stages:\n" + stages;
+  };
+  write("max.yaml", task("  solve: {seed: 4294967295}\n  plan: {seed: 4294967295}\n"));
+  const auto max = load_as<TaskSpec>("max.yaml");
+  EXPECT_EQ(max.stage("solve")->parameters.at("seed"), "4294967295");
+  EXPECT_EQ(max.stage("plan")->parameters.at("seed"), "4294967295");
+  EXPECT_EQ(max.stage("plan")->plan->seed, 4294967295u);
+  write("round.yaml", task("  solve: {seed: 1000000000}\n  plan: {seed: 0}\n"));
+  const auto round = load_as<TaskSpec>("round.yaml");
+  EXPECT_EQ(round.stage("solve")->parameters.at("seed"), "1000000000");  // not "1e+09", which reads back as 1
+  EXPECT_EQ(round.stage("plan")->plan->seed, 0u);
+  for (const char* bad : {"4294967296", "-1", "1.5", "1e10"}) {
+    write("bad.yaml", task(std::string("  solve: {seed: ") + bad + "}\n"));
+    const auto e = error_of("bad.yaml");
+    ASSERT_TRUE(e) << bad;
+    EXPECT_EQ(e->report(), (dir_ / "bad.yaml").string() + ":8:17: error: seed must be a whole number from 0 to 4294967295, not '" + bad + "'");
+  }
+}
+
 TEST_F(Loader, MissingTopLevelFileIsASpecError) {
   try {
     load_spec_file(dir_ / "nope.yaml");

@@ -55,6 +55,7 @@ MUST_REJECT = [
     "name_not_string.yaml",
     "negative_sigma.yaml",
     "negative_weight.yaml",
+    "seed_too_large.yaml",
     "region_outside.yaml",
     "object_patch_with_link.yaml",
     "hand_collision_without_link.yaml",
