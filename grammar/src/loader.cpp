@@ -978,6 +978,7 @@ void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, R
 void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
                    const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx);
 void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx);
+void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx);
 
 TaskSpec read_task(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a task", keys_of("task"), ctx);
@@ -1038,7 +1039,28 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
   recover(ctx, [&] {
     if (const Value* s = r.get("scene")) t.scene = read_reference(*s, ctx, "scene", read_scene);
   });
+  if (const Value* st = given(v, "stages"); st && st->is_map()) warn_idle_stages(v, *st, t, ctx);
   return t;
+}
+
+// Stage blocks that the pipeline will not run are legal but likely a surprise: each warns at
+// its key. `taskgrasp run` plans only with an arm and a scene, and then skips solve when the
+// plan block gives its goal (arm angles or a palm pose); optimize and comply are not stages yet.
+void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx) {
+  const bool has_arm = given(task, "arm") != nullptr, has_scene = given(task, "scene") != nullptr;
+  const StageSpec* plan = t.stage("plan");
+  const bool plan_runs = stages.find("plan") && has_arm && has_scene;
+  for (const auto& e : stages.entries) {
+    const std::string stage = "stage '" + e.key + "'";
+    if (e.key == "plan" && !plan_runs) {
+      const std::string missing = !has_arm && !has_scene ? "no arm and no scene" : !has_arm ? "no arm" : "no scene";
+      ctx.sink.warn(e.key_where, stage + " will not run: the task has " + missing);
+    } else if (e.key == "optimize" || e.key == "comply") {
+      ctx.sink.warn(e.key_where, stage + " is not implemented yet; its block is ignored");
+    } else if (e.key == "solve" && plan_runs && plan && plan->plan && !plan->plan->goal_from_grasp()) {
+      ctx.sink.warn(e.key_where, stage + " will not run: the plan block gives its goal (only `taskgrasp solve` reads this block)");
+    }
+  }
 }
 
 // The task's contacts: each names a patch of its hand and one of its object (checked only

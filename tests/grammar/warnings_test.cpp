@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace taskgrasp::grammar;
@@ -138,6 +139,51 @@ TEST(Warnings, CleanSpecsHaveNone) {
     const auto loaded = load_spec_file(p);
     EXPECT_TRUE(loaded.warnings.empty()) << rel << ": " << loaded.warnings.front().str();
   }
+}
+
+// A task over the bad-input corpus's hand and object; `more` is its arm, scene and stages.
+LoadedSpec task(const std::string& more) {
+  return load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
+              "object: ../bad_input/support/object.yaml\ncontacts:\n  - {hand: finger.tip, object: block.top}\n" + more);
+}
+
+std::vector<std::string> warning_lines(const LoadedSpec& loaded) {
+  std::vector<std::string> out;
+  for (const auto& w : loaded.warnings) out.push_back(w.str());
+  return out;
+}
+
+const std::string kArm = "arm: {name: tx90, urdf: specs/arms/tx90.urdf, base_link: base_link, flange_link: flange}\n";
+const std::string kScene = "scene: {name: table, object_pose: {position: [700, 0, 500]}}\n";
+
+TEST(Warnings, StageBlocksThatWillNotRunAreReportedAtTheirKeys) {
+  // Accepted silently, they looked like settings in effect: optimize and comply are not stages
+  // yet, and `run` plans only a task with an arm and a scene.
+  const std::string at = kVirtual.string() + ":";
+  EXPECT_EQ(warning_lines(task("stages:\n  solve: {sigma: 0.5}\n  optimize: {synergies: 2}\n  comply: ~\n  plan: {seed: 3}\n")),
+            (std::vector<std::string>{
+                at + "10:3: warning: stage 'optimize' is not implemented yet; its block is ignored",
+                at + "11:3: warning: stage 'comply' is not implemented yet; its block is ignored",
+                at + "12:3: warning: stage 'plan' will not run: the task has no arm and no scene",
+            }));
+  EXPECT_EQ(warning_lines(task(kArm + "stages:\n  plan: ~\n")),
+            (std::vector<std::string>{at + "10:3: warning: stage 'plan' will not run: the task has no scene"}));
+  EXPECT_EQ(warning_lines(task(kScene + "stages: {plan: {}}\n")),
+            (std::vector<std::string>{at + "9:10: warning: stage 'plan' will not run: the task has no arm"}));
+}
+
+TEST(Warnings, ASolveBlockIsIdleWhenThePlanBlockGivesItsGoal) {
+  const std::string at = kVirtual.string() + ":";
+  // The goal's arm angles (or a palm pose) need no grasp: `run` skips solve.
+  EXPECT_EQ(warning_lines(task(kArm + kScene + "stages:\n  solve: {sigma: 0.5}\n  plan: {goal: {arm: [0, 0, 0, 0, 0, 0]}}\n")),
+            (std::vector<std::string>{at + "11:3: warning: stage 'solve' will not run: the plan block gives its goal "
+                                           "(only `taskgrasp solve` reads this block)"}));
+  // A goal from grasp.json (none given, or only a retreat): solve runs, and nothing warns.
+  EXPECT_TRUE(task(kArm + kScene + "stages:\n  solve: {sigma: 0.5}\n  plan: {goal: {retreat: 20}}\n").warnings.empty());
+  EXPECT_TRUE(task(kArm + kScene + "stages:\n  solve: ~\n  plan: ~\n").warnings.empty());
+  // Without an arm the plan block is the idle one, and solve runs.
+  EXPECT_EQ(warning_lines(task(kScene + "stages:\n  solve: ~\n  plan: {goal: {arm: [0, 0, 0, 0, 0, 0]}}\n")),
+            (std::vector<std::string>{at + "11:3: warning: stage 'plan' will not run: the task has no arm"}));
 }
 
 TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
