@@ -339,19 +339,29 @@ bool is_file(const fs::path& p) {
   std::error_code ec;  // e.g. ENAMETOOLONG, EACCES: treat as "not there" rather than throw
   return fs::is_regular_file(p, ec);
 }
+bool is_dir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
 fs::path canonical_or_self(const fs::path& p) {
   std::error_code ec;
   fs::path c = fs::weakly_canonical(p, ec);
   return ec ? p : c;
 }
-// "did you mean" for a misspelt file name: the closest entry of the directories tried.
+// "did you mean" for a misspelt file name: the closest file of the directories tried. Not a
+// directory (a reference names a file), and never the name written itself.
 std::string file_hint(const fs::path& ref, const std::vector<fs::path>& tried) {
   const std::string leaf = ref.filename().string();
+  if (leaf.empty()) return "";  // "meshes/": a directory, no file name to be close to
   for (const auto& candidate : tried) {
     std::error_code ec;
     std::vector<std::string> names;
     fs::directory_iterator it(candidate.parent_path(), ec), end;
-    for (int n = 0; !ec && it != end && n < 2000; it.increment(ec), ++n) names.push_back(it->path().filename().string());
+    for (int n = 0; !ec && it != end && n < 2000; it.increment(ec), ++n) {
+      const std::string name = it->path().filename().string();
+      std::error_code type_ec;
+      if (name != leaf && it->is_regular_file(type_ec)) names.push_back(name);
+    }
     const std::string best = closest_match(leaf, names);
     if (!best.empty()) return " (did you mean '" + (ref.parent_path() / best).generic_string() + "'?)";
   }
@@ -365,6 +375,7 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   std::vector<fs::path> tried;
   if (ref.is_absolute()) {
     if (is_file(ref)) return canonical_or_self(ref);
+    if (is_dir(ref)) throw SpecError(where, "'" + name + "' is a directory, not a file" + file_hint(ref, {ref}));
     throw SpecError(where, "no such file '" + name + "'" + file_hint(ref, {ref}));
   }
   std::error_code ec;
@@ -383,6 +394,11 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
     if (is_file(candidate)) return canonical_or_self(candidate);
     tried.push_back(candidate);
   }
+  // Only a directory of that name: the reference names it, not a misspelt file.
+  for (const auto& candidate : tried)
+    if (is_dir(candidate))
+      throw SpecError(where, "'" + name + "' is a directory (" + canonical_or_self(candidate).string() + "), not a file" +
+                                 file_hint(ref, tried));
   std::string msg = "cannot find '" + name + "'";
   msg += explicit_relative ? " relative to " + start.string() : " in " + start.string() + " or its ancestors";
   if (!options_.include_dirs.empty()) msg += " or the -I directories";

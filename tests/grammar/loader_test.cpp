@@ -892,6 +892,29 @@ TEST_F(Loader, ASeedIsAnyUnsigned32BitNumber) {
   }
 }
 
+TEST_F(Loader, AReferenceNamingADirectoryIsNotAMisspeltFile) {
+  // "cannot find 'hands' (did you mean 'hands'?)": the hint named the directory that was written.
+  write("hands/h.yaml", kTemplateHand);
+  write("objects/block.yaml", kPointBlock);
+  write("task.yaml", "kind: task\nname: t\nhand: hands\nobject: objects/block.yaml\ncontacts:\n  - {hand: finger.tip, object: top}\n");
+  auto e = error_of("task.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->report(), (dir_ / "task.yaml").string() + ":3:7: error: 'hands' is a directory (" + (dir_ / "hands").string() + "), not a file");
+  // Absolute: "no such file '/x/meshes' (did you mean '/x/meshes'?)".
+  write("object.yaml", std::string(kPointBlock) + "collision:\n  - {mesh: " + (dir_ / "objects").string() + "}\n");
+  e = error_of("object.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->report(), (dir_ / "object.yaml").string() + ":7:12: error: '" + (dir_ / "objects").string() + "' is a directory, not a file");
+  // A file is not a directory: no directory is offered for a misspelt file name ('grips' for
+  // 'grip'), going on after errors too.
+  fs::create_directories(dir_ / "grips");
+  write("task2.yaml", "kind: task\nname: t\nhand: grip\nobject: objects/block.yaml\ncontacts:\n  - {hand: finger.tip, object: top}\n");
+  e = error_of("task2.yaml", going_on());
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->report(), (dir_ / "task2.yaml").string() + ":3:7: error: cannot find 'grip' in " + dir_.string() +
+                             " or its ancestors (-I DIR searches another directory too)");
+}
+
 TEST_F(Loader, MissingTopLevelFileIsASpecError) {
   try {
     load_spec_file(dir_ / "nope.yaml");
