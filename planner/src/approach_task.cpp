@@ -44,7 +44,7 @@ ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& ar
 
 }  // namespace
 
-std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp) {
+std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp, bool grasp_to_come) {
   const grammar::StageSpec* plan = task.stage("plan");
   const grammar::SourceLocation where = plan ? plan->where : task.where;
   if (!task.arm) throw SpecError(where, "the plan stage needs an `arm:`");
@@ -109,6 +109,8 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     }
     s->goal_source = "grasp.json";
     retreat = 50.0;  // so that the fingers clear the object
+  } else if (grasp_to_come) {
+    return s;
   } else {
     throw SpecError(where, "the plan stage needs a `goal:` (hand angles and a palm pose or arm angles) or a grasp.json");
   }

@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
         try {
           const auto loaded = grammar::load_spec_file(s, opts);
           print_warnings(loaded);
+          runtime::check_runnable(loaded);
           std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";
         } catch (const grammar::SpecError& e) {
           std::cerr << e.report() << "\n";

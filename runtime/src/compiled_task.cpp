@@ -3,6 +3,7 @@
 #include "taskgrasp/compiler/mesh_io.h"
 #include "taskgrasp/compiler/transforms.h"
 #include "taskgrasp/compiler/urdf_import.h"
+#include "taskgrasp/runtime/stage.h"
 
 namespace taskgrasp::runtime {
 
@@ -19,6 +20,31 @@ CompiledTask compile_task_file(const std::filesystem::path& spec, const grammar:
   return compile_task(grammar::load_spec_file(spec, options));
 }
 
+namespace {
+// Reads every collision mesh of `geometry`; returns their triangles.
+int read_meshes(const std::vector<grammar::GeometrySpec>& geometry) {
+  int triangles = 0;
+  for (const auto& g : geometry)
+    if (g.shape == grammar::GeometrySpec::Shape::kMesh)
+      triangles += static_cast<int>(compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where).triangles.size());
+  return triangles;
+}
+}  // namespace
+
+void check_plan_inputs(const grammar::TaskSpec& task);  // plan_stage.cpp
+
+void check_runnable(const grammar::LoadedSpec& loaded) {
+  if (const auto* h = std::get_if<grammar::HandSpec>(&loaded.spec)) read_meshes(h->collision);
+  if (const auto* o = std::get_if<grammar::ObjectSpec>(&loaded.spec)) read_meshes(o->collision);
+  if (const auto* sc = std::get_if<grammar::SceneSpec>(&loaded.spec)) read_meshes(sc->obstacles);
+  if (std::holds_alternative<grammar::TaskSpec>(loaded.spec)) {
+    const CompiledTask t = compile_task(loaded);
+#ifdef TASKGRASP_HAS_PLANNER
+    if (has_plan_stage(t.task())) check_plan_inputs(t.task());
+#endif
+  }
+}
+
 CompiledTask compile_task(grammar::LoadedSpec loaded) {
   CompiledTask out{std::move(loaded), {}, {}, {}, 0};
   if (!std::holds_alternative<grammar::TaskSpec>(out.loaded.spec))
@@ -30,16 +56,8 @@ CompiledTask compile_task(grammar::LoadedSpec loaded) {
   co.spec_hash = out.loaded.content_hash;
   if (const auto* solve = task.stage("solve"); solve && solve->solve) co.eliminate_positions = solve->solve->eliminate_positions;
   // Every collision mesh must be readable now, not when a later stage first needs it.
-  auto check_meshes = [&](const std::vector<grammar::GeometrySpec>& geometry) {
-    for (const auto& g : geometry)
-      if (g.shape == grammar::GeometrySpec::Shape::kMesh) {
-        const auto mesh = compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where);
-        out.mesh_triangles += static_cast<int>(mesh.triangles.size());
-      }
-  };
-  check_meshes(task.hand.collision);
-  check_meshes(task.object.collision);
-  if (task.scene) check_meshes(task.scene->obstacles);
+  out.mesh_triangles = read_meshes(task.hand.collision) + read_meshes(task.object.collision) +
+                       (task.scene ? read_meshes(task.scene->obstacles) : 0);
   compiler::CompiledSystem built = compiler::build_system(task, co);
   out.links = built.links;
   out.original = co.eliminate_positions ? compiler::eliminate_positions(built.system) : std::move(built.system);

@@ -194,4 +194,6 @@ class PlanStage final : public Stage {
 
 std::unique_ptr<Stage> make_plan_stage(PlanLimits limits) { return std::make_unique<PlanStage>(std::move(limits)); }
 
+void check_plan_inputs(const grammar::TaskSpec& task) { planner::make_approach(task, std::nullopt, /*grasp_to_come=*/true); }
+
 }  // namespace taskgrasp::runtime

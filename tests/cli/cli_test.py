@@ -88,6 +88,23 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run_verb("compile", "examples/default.yaml", str(tmp / "slash") + "/")
     check(r.returncode == 0 and (tmp / "slash/system.eqs").exists(), f"-o DIR/ exits 0 and writes DIR ({r.stderr})")
 
+    # validate passing means run will not reject the spec: a mesh that cannot be read, or a
+    # plan block's posture set of another hand, are found by validate too.
+    (tmp / "bad.off").write_text("garbage\n")
+    (tmp / "meshobj.yaml").write_text("kind: object\nname: m\nunits: {length: mm, angle: deg}\npatches:\n"
+                                      "  - {name: top, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n"
+                                      "collision:\n  - {mesh: bad.off}\n")
+    r = subprocess.run([exe, "validate", str(tmp / "meshobj.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "meshobj.yaml:7:" in r.stderr and "cannot read mesh" in r.stderr,
+          f"validate reads the collision meshes ({r.returncode}: {r.stderr.strip()})")
+    (tmp / "glove.csv").write_text("index.flexion,thumb.bend\n0,0\n10,20\n")
+    box = (root / "specs/tasks/approach/can_in_box.yaml").read_text()
+    box = box.replace("hand: hands/sah.yaml", f"hand: {root}/specs/hands/sah.yaml").replace("object: objects/can.yaml", f"object: {root}/specs/objects/can.yaml")
+    box = box.replace("arm: arms/tx90.yaml", f"arm: {root}/specs/arms/tx90.yaml").replace("scene: scenes/can_in_box.yaml", f"scene: {root}/specs/scenes/can_in_box.yaml")
+    check("  plan:\n" in box, "can_in_box has a plan block")
+    (tmp / "glove_task.yaml").write_text(box.replace("  plan:\n", "  plan:\n    postures: glove.csv\n", 1))
+    r = subprocess.run([exe, "validate", str(tmp / "glove_task.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "glove.csv:1:" in r.stderr, f"validate reads the plan block's posture set ({r.returncode}: {r.stderr.strip()})")
     # diff sees what changes a run: the solve block (each key a line), and the same contacts
     # listed the other way round (the search follows the order).
     base = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

@@ -57,6 +57,9 @@ struct ApproachSetup {
 /// without arm or scene, arm angles outside the URDF's limits, an unreachable or colliding
 /// goal the block gives, a colliding start and a bad posture file; `grasp` is used when the
 /// block has no goal, and if it cannot be reached, `unreachable` says why.
-std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp = {});
+/// `grasp_to_come`: the goal will come from a grasp not yet solved (taskgrasp validate), so a
+/// block without a goal is checked up to it.
+std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp = {},
+                                             bool grasp_to_come = false);
 
 }  // namespace taskgrasp::planner

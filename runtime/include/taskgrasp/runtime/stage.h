@@ -91,6 +91,12 @@ std::unique_ptr<Stage> make_plan_stage(PlanLimits limits = {});
 /// replaces a run directory only when it holds nothing else.
 std::vector<std::string> artefact_names();
 
+/// The checks of the spec that the stages make before they run (each collision mesh read; for
+/// a task, its systems built; for a plan stage, the posture set, the start, and a goal the
+/// block gives), without running them: so that `validate` passing means `run` will not
+/// reject the spec. Throws grammar::SpecError at the value concerned.
+void check_runnable(const grammar::LoadedSpec& loaded);
+
 /// True when the planner is built in and the task has an arm, a scene and a plan block.
 bool has_plan_stage(const grammar::TaskSpec& task);
 
