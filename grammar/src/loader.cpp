@@ -815,9 +815,12 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
   };
   if (key == "sigma" || key == "rho_a" || key == "atlas_radius" || key == "epsilon") positive(read_number(v, key));
   else if (key == "max_time") positive(read_number(v, key));
-  else if (key == "max_boxes" || key == "threads" || key == "neighbours" || key == "samples" || key == "n_a" ||
-           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts" ||
-           key == "instances")
+  else if (key == "threads" || key == "instances") {
+    // Each a thread: past the machine's cores they only cost (5000 threads took 13 s, not 0.6).
+    const long n = read_int(v, key);
+    if (n < 1 || n > kMaxThreads) throw SpecError(v.where, stage + "." + key + " must be from 1 to " + std::to_string(kMaxThreads));
+  } else if (key == "max_boxes" || key == "neighbours" || key == "samples" || key == "n_a" ||
+           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts")
     positive(read_int(v, key));
   else if (key == "seed") {
     read_seed(v, key);

@@ -73,6 +73,12 @@ struct DiffSide {
 
 DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bool canonical) {
   if (is_eqs(path)) return {compiler::parse_system(read_file(path), path), ""};
+  // An artefact is not a spec: say what diff compares rather than "missing key 'kind'".
+  std::string first_line;
+  if (std::ifstream in(path); in) std::getline(in, first_line);
+  if (first_line.rfind("# taskgrasp stage configuration", 0) == 0 || first_line.rfind("# taskgrasp planner configuration", 0) == 0)
+    throw runtime::UsageError(path + " is a planner.yaml artefact, not a spec; diff compares two task specs (which includes their "
+                              "planner.yaml) or two .eqs files; compare two planner.yaml files with diff(1)");
   grammar::LoadedSpec loaded = grammar::load_spec_file(path, opts);
   if (!std::holds_alternative<grammar::TaskSpec>(loaded.spec))
     throw runtime::UsageError("diff compares two tasks or two .eqs files; " + path + " is a " + grammar::kind_of(loaded.spec) +
@@ -149,11 +155,12 @@ int main(int argc, char** argv) {
       ->check(positive);
   solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)")->check(positive);
   solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)")->transform(decimal);
+  const CLI::Range thread_count(1, grammar::kMaxThreads);
   solve->add_option("--threads", limits.threads, "worker threads (default 2, on any machine); same seed and threads, same bytes")
-      ->check(positive);
+      ->check(thread_count);
   run->add_option("--max-time", limits.max_seconds, "seconds before each stage (solve, plan) gives up")->check(positive);
   run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up")->check(positive);
-  run->add_option("--threads", limits.threads, "solve stage: worker threads")->check(positive);
+  run->add_option("--threads", limits.threads, "solve stage: worker threads")->check(thread_count);
 
   runtime::PlanLimits plan_limits;
   auto* plan = app.add_subcommand("plan", "plan an approach path for the hand on the arm (thesis ch.7) into DIR/path.json");
@@ -173,6 +180,26 @@ int main(int argc, char** argv) {
   diff->add_option("B", diff_b, "task spec or .eqs file")->required();
   diff->add_flag("--canonical", canonical, "compare the canonical forms (specs only)");
 
+  // A misspelt verb: CLI11 would say only "A subcommand is required".
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-I" || a == "--include") {
+      ++i;
+      continue;
+    }
+    if (a.empty() || a[0] == '-') continue;
+    std::vector<std::string> verbs;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) verbs.push_back(sub->get_name());
+    if (std::find(verbs.begin(), verbs.end(), a) == verbs.end()) {
+      const std::string hint = grammar::closest_match(a, verbs);
+      std::cerr << "taskgrasp: error: unknown command '" << a << "'" << (hint.empty() ? "" : " (did you mean '" + hint + "'?)")
+                << "; the commands are";
+      for (const auto& v : verbs) std::cerr << " " << v;
+      std::cerr << " (taskgrasp --help)\n";
+      return kBadInput;
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -105,6 +105,14 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "glove_task.yaml").write_text(box.replace("  plan:\n", "  plan:\n    postures: glove.csv\n", 1))
     r = subprocess.run([exe, "validate", str(tmp / "glove_task.yaml")], capture_output=True, text=True)
     check(r.returncode == 2 and "glove.csv:1:" in r.stderr, f"validate reads the plan block's posture set ({r.returncode}: {r.stderr.strip()})")
+    # A misspelt verb is named, with a hint; --threads has a bound; an artefact is not a spec.
+    r = subprocess.run([exe, "valdate", "x.yaml"], capture_output=True, text=True)
+    check(r.returncode == 2 and "unknown command 'valdate' (did you mean 'validate'?)" in r.stderr, f"a misspelt verb ({r.stderr.strip()})")
+    r = solve("examples/default.yaml", tmp / "threads", "--threads", "5000")
+    check(r.returncode == 2 and not (tmp / "threads").exists(), f"--threads 5000 is refused ({r.returncode}: {r.stderr.strip()})")
+    run_verb("compile", "examples/default.yaml", tmp / "compiled")
+    r = subprocess.run([exe, "diff", str(tmp / "compiled/planner.yaml"), str(tmp / "compiled/planner.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "is a planner.yaml artefact, not a spec" in r.stderr, f"diff of two artefacts says why ({r.stderr.strip()})")
     # diff sees what changes a run: the solve block (each key a line), and the same contacts
     # listed the other way round (the search follows the order).
     base = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

@@ -56,6 +56,7 @@ MUST_REJECT = [
     "negative_sigma.yaml",
     "negative_weight.yaml",
     "seed_too_large.yaml",
+    "solve_threads_too_many.yaml",
     "region_outside.yaml",
     "object_patch_with_link.yaml",
     "hand_collision_without_link.yaml",

@@ -222,6 +222,9 @@ struct PlanBlockSpec {
 
 /// The solve stage's parameters (thesis §3.3), read and checked with the rest of the spec; the
 /// defaults are the language's (docs/spec-language.md), what the solve stage runs with.
+/// The most threads a stage may be given (solve `threads`, plan `instances`, --threads).
+inline constexpr int kMaxThreads = 256;
+
 struct SolveBlockSpec {
   double sigma = 0.1;              ///< boxes narrower than this in every split variable are not split
   bool depth_first = true;         ///< order: depth_first (stop at the first solution) | breadth_first
