@@ -180,7 +180,22 @@ Value parse_yaml(std::string_view text, const std::string& file) {
       }
     }
     std::string msg = e.msg;
-    if (msg == "end of sequence flow not found") msg += " (a '[' is not closed by ']')";
+    // An unquoted ${...} inside [...] or {...}: its braces are flow characters.
+    const auto line_text = [&](int line) {
+      std::size_t begin = 0;
+      for (int l = 1; l < line && begin != std::string_view::npos; ++l) {
+        begin = text.find('\n', begin);
+        if (begin != std::string_view::npos) ++begin;
+      }
+      if (begin == std::string_view::npos) return std::string_view();
+      return text.substr(begin, text.find('\n', begin) - begin);
+    };
+    const std::string_view bad_line = line_text(where.line);
+    const bool unquoted_template = bad_line.find("${") != std::string_view::npos && bad_line.find("\"${") == std::string_view::npos &&
+                                   bad_line.find("'${") == std::string_view::npos;
+    if (unquoted_template && (msg == "end of sequence flow not found" || msg == "end of map flow not found"))
+      msg += " (inside [...] and {...}, quote a template: \"${...}\", since { and } are flow characters)";
+    else if (msg == "end of sequence flow not found") msg += " (a '[' is not closed by ']')";
     else if (msg == "end of map flow not found") msg += " (a '{' is not closed by '}')";
     else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";
     throw SpecError(where, "YAML syntax: " + msg);

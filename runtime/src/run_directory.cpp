@@ -122,6 +122,8 @@ void on_interrupt(int sig) {
     for (const auto& f : g_cleanup.files)
       if (f[0]) ::unlink(f.data());
     ::rmdir(g_cleanup.dir.data());
+    static const char kSaid[] = "\ntaskgrasp: interrupted; nothing was written\n";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kSaid, sizeof kSaid - 1);  // async-signal-safe
   }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
