@@ -46,12 +46,16 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
   return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: " + rows(g.pose.rotation) + "}";
 }
 
-// A plan block configuration's keys on one line: arm_rad: [...], hand_rad: {name: x, ...}
-std::string configuration_keys(const grammar::PlanConfigurationSpec& c) {
-  std::string arm, hand;
-  for (const double q : c.arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
-  for (const auto& [name, q] : c.hand_rad) hand += (hand.empty() ? "" : ", ") + name + ": " + format_number(q);
-  return (c.arm_rad.empty() ? std::string() : "arm_rad: [" + arm + "], ") + "hand_rad: {" + hand + "}";
+// A plan block configuration's keys, one hand angle a line (so that changing one is a
+// one-line diff): arm_rad: [...] (if given), then hand_rad.
+void configuration_keys(std::ostringstream& o, const std::string& indent, const grammar::PlanConfigurationSpec& c) {
+  if (!c.arm_rad.empty()) {
+    std::string arm;
+    for (const double q : c.arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
+    o << indent << "arm_rad: [" << arm << "]\n";
+  }
+  o << indent << "hand_rad:" << (c.hand_rad.empty() ? " {}" : "") << "\n";
+  for (const auto& [name, q] : c.hand_rad) o << indent << "  " << name << ": " << format_number(q) << "\n";
 }
 
 void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const std::filesystem::path& artefact_dir) {
@@ -67,20 +71,27 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   o << "  pmds: " << b.pmds << "\n";
   o << "  instances: " << b.instances << "\n";
   o << "  postures: " << (b.postures_file.empty() ? "null" : quote(artefact_path(b.postures_file, artefact_dir))) << "\n";
-  o << "  start: " << (b.start ? "{" + configuration_keys(*b.start) + "}" : "null  # the arm's zero, the hand's angles at 0 within their limits") << "\n";
+  if (b.start) {
+    o << "  start:\n";
+    configuration_keys(o, "    ", *b.start);
+  } else {
+    o << "  start: null  # the arm's zero, the hand's angles at 0 within their limits\n";
+  }
   if (!b.goal) {
     o << "  goal: null  # from grasp.json\n";
     return;
   }
   const grammar::PlanGoalSpec& g = *b.goal;
-  std::string goal = configuration_keys(g.configuration);
+  o << "  goal:" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
+  configuration_keys(o, "    ", g.configuration);
   if (g.palm_in_object) {
-    goal += ", palm_in_object: {position_mm: " + vec(g.palm_in_object->position_mm) + ", rotation: " + rows(g.palm_in_object->rotation) + "}";
+    o << "    palm_in_object:\n";
+    pose(o, "      ", *g.palm_in_object);
   }
-  if (g.retreat_mm) goal += ", retreat_mm: " + format_number(*g.retreat_mm);
-  if (g.interest_point_world_mm) goal += ", interest_point_world_mm: " + vec(*g.interest_point_world_mm);
-  o << "  goal: {" << goal << "}" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
+  if (g.retreat_mm) o << "    retreat_mm: " << format_number(*g.retreat_mm) << "\n";
+  if (g.interest_point_world_mm) o << "    interest_point_world_mm: " << vec(*g.interest_point_world_mm) << "\n";
 }
+
 void solve_block(std::ostringstream& o, const StageSettings& s) {
   if (!s.solve_runs) {
     o << "solve: null  # the plan block gives its goal, so the solve stage does not run\n";
