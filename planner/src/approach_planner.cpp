@@ -25,9 +25,14 @@ namespace {
 
 // How far along the start-goal segment the roadmap got, for a failure's reason: the part
 // joined to the start reaches d_i, the part joined to the goal reaches back to d_f.
-std::string progress(double d_i, double d_f) {
-  char b[128];
-  std::snprintf(b, sizeof b, "; the roadmap joins the start up to %.0f%% of the way and the goal from %.0f%%", 100 * d_i, 100 * d_f);
+// When the two parts have passed each other along the segment (`overlap`), d_i and d_f no
+// longer say how far they got: say that instead.
+std::string progress(double d_i, double d_f, bool overlap, std::size_t nodes) {
+  char b[160];
+  if (overlap)
+    std::snprintf(b, sizeof b, "; the roadmap's parts joined to the start and to the goal reach past each other along the way (%zu nodes) but do not meet", nodes);
+  else
+    std::snprintf(b, sizeof b, "; the roadmap joins the start up to %.0f%% of the way and the goal from %.0f%%", 100 * d_i, 100 * d_f);
   return b;
 }
 
@@ -256,7 +261,7 @@ class Planner {
           return res;
         }
         if (elapsed(t0) > p_.max_seconds) {
-          res.reason = "time limit of " + grammar::format_number(p_.max_seconds) + " s reached" + progress(di, df);
+          res.reason = "time limit of " + grammar::format_number(p_.max_seconds) + " s reached" + progress(di, df, overlap, roadmap_.nodes().size());
           return res;
         }
         if (d < di - 1e-12 || d > df + 1e-12) continue;  // UPDATESEQUENCE
@@ -320,7 +325,7 @@ class Planner {
         df = 1.0;
       }
     }
-    res.reason = "sample limit N = " + std::to_string(p_.samples) + " reached" + progress(di, df);
+    res.reason = "sample limit N = " + std::to_string(p_.samples) + " reached" + progress(di, df, overlap, roadmap_.nodes().size());
     return res;
   }
 
