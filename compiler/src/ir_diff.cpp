@@ -4,6 +4,7 @@
 #include "taskgrasp/grammar/expression.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <map>
 #include <sstream>
@@ -37,9 +38,44 @@ std::vector<std::string> split_lines(const std::string& text, bool (*ignore)(con
   return out;
 }
 
+bool near(double a, double b, double tolerance, double scale) { return std::abs(a - b) <= tolerance * std::max(1.0, scale); }
+
+// A polynomial's terms by variable names (the two systems number their variables apart).
+std::map<std::vector<std::pair<std::string, int>>, double> named_terms(const System& s, const Polynomial& p) {
+  std::map<std::vector<std::pair<std::string, int>>, double> out;
+  for (const auto& [m, c] : p.terms()) {
+    std::vector<std::pair<std::string, int>> named;
+    for (const auto& [v, power] : m) named.push_back({s.variable(v).name, power});
+    std::sort(named.begin(), named.end());
+    out[named] = c;
+  }
+  return out;
+}
+
+// Two polynomial equations the same within `tolerance`, relative to their largest coefficient.
+bool polynomials_near(const System& sa, const Polynomial& a, const System& sb, const Polynomial& b, double tolerance) {
+  const auto ta = named_terms(sa, a), tb = named_terms(sb, b);
+  double scale = 0.0;
+  for (const auto* t : {&ta, &tb})
+    for (const auto& [m, c] : *t) scale = std::max(scale, std::abs(c));
+  for (const auto* t : {&ta, &tb}) {
+    const auto& other = t == &ta ? tb : ta;
+    for (const auto& [m, c] : *t) {
+      const auto it = other.find(m);
+      if (!near(c, it == other.end() ? 0.0 : it->second, tolerance, scale)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
-SystemDiff diff_systems(const System& before, const System& after) {
+SystemDiff diff_systems(const System& before, const System& after, const DiffOptions& options) {
+  const double tol = options.tolerance;
+  const auto same_range = [&](const Interval& a, const Interval& b) {
+    if (tol <= 0.0) return a == b;
+    return near(a.lo, b.lo, tol, std::max(std::abs(a.lo), std::abs(b.lo))) && near(a.hi, b.hi, tol, std::max(std::abs(a.hi), std::abs(b.hi)));
+  };
   SystemDiff d;
   auto header = [&](const std::string& what, const std::string& a, const std::string& b) {
     if (a != b) {
@@ -58,7 +94,7 @@ SystemDiff diff_systems(const System& before, const System& after) {
     if (it == vb.end()) {
       d.lines.push_back("- var " + v.name + " " + range_text(v.range));
       ++d.removed;
-    } else if (!(it->second == v.range)) {
+    } else if (!same_range(v.range, it->second)) {
       d.lines.push_back("~ var " + v.name + ": " + range_text(v.range) + " -> " + range_text(it->second));
       ++d.changed;
     }
@@ -69,12 +105,18 @@ SystemDiff diff_systems(const System& before, const System& after) {
       ++d.added;
     }
   const auto ea = equation_lines(before), eb = equation_lines(after);
+  std::map<std::string, const Equation*> by_tag;
+  for (const auto& e : after.equations) by_tag[e.tag] = &e;
   for (const auto& e : before.equations) {
     auto it = eb.find(e.tag);
     if (it == eb.end()) {
       d.lines.push_back("- " + ea.at(e.tag));
       ++d.removed;
     } else if (it->second != ea.at(e.tag)) {
+      const Equation& other = *by_tag.at(e.tag);
+      if (tol > 0.0 && e.kind == Equation::Kind::kPolynomial && other.kind == Equation::Kind::kPolynomial &&
+          polynomials_near(before, e.poly, after, other.poly, tol))
+        continue;
       d.lines.push_back("~ " + ea.at(e.tag));
       d.lines.push_back("  " + it->second);
       ++d.changed;

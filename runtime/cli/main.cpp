@@ -179,6 +179,10 @@ int main(int argc, char** argv) {
   diff->add_option("A", diff_a, "task spec or .eqs file")->required();
   diff->add_option("B", diff_b, "task spec or .eqs file")->required();
   diff->add_flag("--canonical", canonical, "compare the canonical forms (specs only)");
+  compiler::DiffOptions diff_options;
+  diff->add_option("--tolerance", diff_options.tolerance,
+                   "treat ranges and coefficients within this relative tolerance as equal (e.g. 1e-12 for rounding noise); default exact")
+      ->check(positive);
 
   // A misspelt verb: CLI11 would say only "A subcommand is required".
   for (int i = 1; i < argc; ++i) {
@@ -272,7 +276,7 @@ int main(int argc, char** argv) {
         throw runtime::UsageError("--canonical chooses which system of two tasks to compare; .eqs files are compared as they are");
       const DiffSide a = diff_side(diff_a, opts, canonical);
       const DiffSide b = diff_side(diff_b, opts, canonical);
-      compiler::SystemDiff d = compiler::diff_systems(a.system, b.system);
+      compiler::SystemDiff d = compiler::diff_systems(a.system, b.system, diff_options);
       const compiler::SystemDiff p = compiler::diff_lines("planner.yaml", a.planner_yaml, b.planner_yaml, provenance_line);
       d.lines.insert(d.lines.end(), p.lines.begin(), p.lines.end());
       d.added += p.added;

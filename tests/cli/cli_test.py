@@ -113,6 +113,15 @@ with tempfile.TemporaryDirectory() as tmp:
     run_verb("compile", "examples/default.yaml", tmp / "compiled")
     r = subprocess.run([exe, "diff", str(tmp / "compiled/planner.yaml"), str(tmp / "compiled/planner.yaml")], capture_output=True, text=True)
     check(r.returncode == 2 and "is a planner.yaml artefact, not a spec" in r.stderr, f"diff of two artefacts says why ({r.stderr.strip()})")
+    # The same hand from URDF (metres) differs from the YAML one (millimetres) by rounding
+    # only: diff says so exactly, and --tolerance 1e-12 calls them equal.
+    (tmp / "d_urdf.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+                                     .replace("hands/sah.yaml", "hands/sah_urdf.yaml"))
+    (tmp / "d_yaml.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/"))
+    r = subprocess.run([exe, "diff", str(tmp / "d_yaml.yaml"), str(tmp / "d_urdf.yaml")], capture_output=True, text=True)
+    r_tol = subprocess.run([exe, "diff", "--tolerance", "1e-12", str(tmp / "d_yaml.yaml"), str(tmp / "d_urdf.yaml")], capture_output=True, text=True)
+    check(r.returncode == 1 and r_tol.returncode == 0 and r_tol.stdout == "",
+          f"a URDF hand is the YAML hand within 1e-12 ({r.returncode}, {r_tol.returncode}: {r_tol.stdout[:300]})")
     # diff sees what changes a run: the solve block (each key a line), and the same contacts
     # listed the other way round (the search follows the order).
     base = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

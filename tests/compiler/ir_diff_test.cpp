@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace taskgrasp {
@@ -89,6 +90,18 @@ TEST(Diff, TheSameSystemInAnotherOrderIsOneChange) {
   ASSERT_EQ(d.lines.size(), 1u);
   EXPECT_EQ(d.lines[0].rfind("~ order: the same variables and equations in another order", 0), 0u) << d.lines[0];
   EXPECT_EQ(d.changed, 1);
+}
+
+TEST(Diff, ATolerancePassesRoundingNoiseAndNothingMore) {
+  const Pair p = tasks_differing_by_one_contact("ring.tip");
+  const auto a = compiler::build_system(p.with, {}).system;
+  for (const auto& [shift, within] : {std::pair{1e-15, true}, std::pair{1e-6, false}}) {
+    auto b = a;
+    b.variables[0].range.hi += shift * std::max(1.0, std::abs(b.variables[0].range.hi));
+    b.equations[3].poly.add_term({}, shift);  // a constant term, as URDF's cos(pi/2) leaves one
+    EXPECT_EQ(compiler::diff_systems(a, b).changed, 2) << shift;  // exact by default
+    EXPECT_EQ(compiler::diff_systems(a, b, {1e-12}).equal(), within) << shift;
+  }
 }
 
 TEST(Diff, ARangeThatMovesByLittleStillPrintsAChange) {

@@ -17,7 +17,15 @@ struct SystemDiff {
   bool equal() const { return lines.empty(); }
 };
 
-SystemDiff diff_systems(const System& before, const System& after);
+struct DiffOptions {
+  /// Relative tolerance: ranges and polynomial coefficients that differ by at most this much
+  /// (relative to 1 or to the largest coefficient of the equation) are the same, and terms
+  /// that small are absent. 0: exact (the default). For rounding noise, e.g. a hand imported
+  /// from URDF in metres against the same hand written in millimetres.
+  double tolerance = 0.0;
+};
+
+SystemDiff diff_systems(const System& before, const System& after, const DiffOptions& options = {});
 
 /// Line diff of two texts (a longest common subsequence of lines): "- LABEL: line" for each
 /// line only `before` has, "+ LABEL: line" for each only `after` has, in order; lines for
