@@ -285,6 +285,7 @@ constexpr double kRrtcRange = 0.02;
 }  // namespace
 
 int main(int argc, char** argv) {
+  taskgrasp::planner::set_ompl_logging(taskgrasp::planner::OmplLogging::kErrors);
   int seeds = 10, first_seed = 1;
   double max_time = 10.0;
   double rrtc_range = kRrtcRange;

@@ -23,3 +23,6 @@ endif()
 
 add_executable(taskgrasp cli/main.cpp)
 target_link_libraries(taskgrasp PRIVATE taskgrasp::runtime CLI11::CLI11 taskgrasp_warnings)
+if(TARGET taskgrasp::planner)  # the CLI sets OMPL's process-wide log level, once
+  target_link_libraries(taskgrasp PRIVATE taskgrasp::planner)
+endif()

@@ -397,9 +397,12 @@ double wrist_constraint_alpha(const Eigen::Isometry3d& palm, const Eigen::Vector
   return std::atan2(r.dot(v0.cross(v)), v0.dot(v));
 }
 
+void set_ompl_logging(OmplLogging level) {
+  ompl::msg::setLogLevel(level == OmplLogging::kErrors ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
+}
+
 PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
                          const PlannerParameters& parameters) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const int n = std::max(1, parameters.instances);
   const auto t0 = Clock::now();
   Race race(n);

@@ -137,7 +137,6 @@ PlanResult plan_one(const HandArmSpace& space, const ApproachProblem& problem, c
 }  // namespace
 
 PlanResult plan_baseline(const HandArmSpace& space, const ApproachProblem& problem, const BaselineOptions& options) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto t0 = std::chrono::steady_clock::now();
   const int instances = std::max(1, options.instances);
   std::atomic<bool> stop{false};

@@ -8,6 +8,10 @@
 #include "taskgrasp/runtime/run_directory.h"
 #include "taskgrasp/runtime/stage.h"
 
+#ifdef TASKGRASP_HAS_PLANNER
+#include "taskgrasp/planner/approach_planner.h"
+#endif
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -212,6 +216,9 @@ int main(int argc, char** argv) {
   }
 
   runtime::RunDirectory::remove_staging_on_interrupt();
+#ifdef TASKGRASP_HAS_PLANNER
+  planner::set_ompl_logging(planner::OmplLogging::kWarnings);  // OMPL's INFO lines are not for our users
+#endif
   std::vector<fs::path> dirs(include_dirs.begin(), include_dirs.end());
   grammar::LoadOptions opts = runtime::default_load_options(dirs);
   opts.max_errors = kMaxErrors;

@@ -25,6 +25,10 @@ using namespace taskgrasp::planner::testing;
 using taskgrasp::grammar::SpecError;
 using taskgrasp::grammar::TaskSpec;
 
+// The planner leaves OMPL's log level to its application; for the tests, errors only (the
+// baselines' "unable to sample" warnings are expected).
+[[maybe_unused]] const bool kOmplErrorsOnly = (set_ompl_logging(OmplLogging::kErrors), true);
+
 std::unique_ptr<ApproachSetup> setup(const std::string& task) {
   return make_approach(load<TaskSpec>("specs/tasks/approach/" + task + ".yaml"));
 }

@@ -243,6 +243,12 @@ struct PlanResult {
 /// k = 0, a SplitMix64 mix of seed and k for the others.
 unsigned instance_seed(unsigned seed, int k);
 
+/// OMPL logs through one process-wide handler, at its INFO level by default; the planner
+/// never changes it, so an application that embeds it keeps its own. An application sets it
+/// once: the CLI keeps warnings and errors, the benchmark errors only.
+enum class OmplLogging { kWarnings, kErrors };
+void set_ompl_logging(OmplLogging level);
+
 /// Algorithm 7.4. `pmds` may be null only with use_pmds false.
 PlanResult plan_approach(const HandArmSpace& space, const MotionDirections* pmds, const ApproachProblem& problem,
                          const PlannerParameters& parameters);
