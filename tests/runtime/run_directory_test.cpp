@@ -33,6 +33,16 @@ void commit_run(runtime::RunDirectory& out) {
   out.commit();
 }
 
+// Why opening `target` as a run directory is refused; empty if it is not.
+std::string refusal(const fs::path& target, bool force) {
+  try {
+    runtime::RunDirectory out(target, force);
+  } catch (const runtime::UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -108,14 +118,9 @@ TEST(RunDirectory, ForceNeverRemovesAFileTheUserAddedToARun) {
     commit_run(out);
   }
   std::ofstream(tmp.path / "r/notes.txt") << "mine";
-  try {
-    runtime::RunDirectory again(tmp.path / "r", true);
-    ADD_FAILURE() << "replaced a run holding the user's notes.txt";
-  } catch (const runtime::UsageError& e) {
-    EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
-                                         " holds files taskgrasp did not write (notes.txt); move them away or choose another "
-                                         "output directory");
-  }
+  EXPECT_EQ(refusal(tmp.path / "r", true), (tmp.path / "r").string() +
+                                              " holds files taskgrasp did not write (notes.txt); move them away or choose another "
+                                              "output directory");
   EXPECT_EQ(slurp(tmp.path / "r/notes.txt"), "mine");
   fs::remove(tmp.path / "r/notes.txt");
   EXPECT_NO_THROW(runtime::RunDirectory(tmp.path / "r", true));  // its own artefacts only: replaceable
@@ -127,14 +132,9 @@ TEST(RunDirectory, OnlyAManifestOfTaskgraspsMakesARunAndOnlyItsFilesAreReplaced)
   TempDir tmp;
   fs::create_directories(tmp.path / "mine");
   std::ofstream(tmp.path / "mine/manifest.json") << "{\"name\": \"other\"}";
-  try {
-    runtime::RunDirectory out(tmp.path / "mine", true);
-    ADD_FAILURE() << "took the user's directory for a run";
-  } catch (const runtime::UsageError& e) {
-    EXPECT_EQ(std::string(e.what()), (tmp.path / "mine").string() +
-                                         " is not empty and is not a taskgrasp run directory (it has no manifest.json of taskgrasp's); "
-                                         "refusing to write into it");
-  }
+  EXPECT_EQ(refusal(tmp.path / "mine", true), (tmp.path / "mine").string() +
+                                                 " is not empty and is not a taskgrasp run directory (it has no manifest.json of "
+                                                 "taskgrasp's); refusing to write into it");
   EXPECT_EQ(slurp(tmp.path / "mine/manifest.json"), "{\"name\": \"other\"}");
   {
     runtime::RunDirectory out(tmp.path / "r", false);
@@ -142,16 +142,11 @@ TEST(RunDirectory, OnlyAManifestOfTaskgraspsMakesARunAndOnlyItsFilesAreReplaced)
     commit_run(out);
   }
   std::ofstream(tmp.path / "r/system.eqs") << "mine";
-  for (const bool force : {false, true}) {
-    try {
-      runtime::RunDirectory again(tmp.path / "r", force);
-      ADD_FAILURE() << "would replace the user's system.eqs, force " << force;
-    } catch (const runtime::UsageError& e) {
-      EXPECT_EQ(std::string(e.what()), (tmp.path / "r").string() +
-                                           " holds files taskgrasp did not write (system.eqs); move them away or choose another "
-                                           "output directory");
-    }
-  }
+  for (const bool force : {false, true})
+    EXPECT_EQ(refusal(tmp.path / "r", force), (tmp.path / "r").string() +
+                                                  " holds files taskgrasp did not write (system.eqs); move them away or choose another "
+                                                  "output directory")
+        << "force " << force;
   EXPECT_EQ(slurp(tmp.path / "r/system.eqs"), "mine");
 }
 
