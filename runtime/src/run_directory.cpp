@@ -41,22 +41,40 @@ std::string staging_prefix(const fs::path& target_abs) { return "." + target_abs
 
 bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
+// The PID in a staging directory's name, exactly as this file makes them
+// (.TARGET.staging-PID-N, or that plus .earlier); 0 for any other name (the user's).
+long staging_pid(const std::string& name, const std::string& prefix, bool& earlier) {
+  if (name.rfind(prefix, 0) != 0) return 0;
+  std::string rest = name.substr(prefix.size());
+  earlier = rest.size() > 8 && rest.compare(rest.size() - 8, 8, ".earlier") == 0;
+  if (earlier) rest.resize(rest.size() - 8);
+  const auto dash = rest.find('-');
+  const auto digits = [](const std::string& t) { return !t.empty() && t.size() <= 20 && std::all_of(t.begin(), t.end(), ::isdigit); };
+  if (dash == std::string::npos || !digits(rest.substr(0, dash)) || !digits(rest.substr(dash + 1))) return 0;
+  return std::strtol(rest.c_str(), nullptr, 10);
+}
+
 void remove_stale_staging(const fs::path& target_abs) {
   const std::string prefix = staging_prefix(target_abs);
   std::error_code ec;
-  std::vector<fs::path> stale;
+  std::vector<std::pair<fs::path, bool>> stale;  // (directory, is an .earlier)
   for (fs::directory_iterator it(target_abs.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string n = it->path().filename().string();
-    if (n.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(n.c_str() + prefix.size(), nullptr, 10);
-    if (!process_alive(pid)) stale.push_back(it->path());
+    bool earlier = false;
+    const long pid = staging_pid(it->path().filename().string(), prefix, earlier);
+    if (pid > 0 && it->is_directory(ec) && !it->is_symlink(ec) && !process_alive(pid)) stale.push_back({it->path(), earlier});
   }
   std::sort(stale.begin(), stale.end());
-  for (const auto& p : stale) {
-    if (p.extension() == ".earlier" && fs::is_directory(target_abs, ec))
-      for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
-        if (!fs::exists(target_abs / it->path().filename(), ec)) fs::rename(it->path(), target_abs / it->path().filename(), ec);
-    fs::remove_all(p, ec);
+  for (const auto& [p, earlier] : stale) {
+    // A commit killed midway: the earlier run's files go back whole, over any the dead run had
+    // moved in, so that the directory is that run again (a file of the dead run's that the
+    // earlier manifest does not list then stops the next --force, as any stranger would).
+    if (earlier && fs::is_directory(target_abs, ec))
+      for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::path back = target_abs / it->path().filename();
+        if (!fs::exists(back, ec) || (fs::is_regular_file(back, ec) && !fs::is_symlink(back, ec))) fs::rename(it->path(), back, ec);
+      }
+    if (earlier) fs::remove(p, ec);  // only once empty: what could not go back stays for the user
+    else fs::remove_all(p, ec);      // the dead run's own files
   }
 }
 
@@ -113,6 +131,7 @@ constexpr std::size_t kMaxPath = 4096;
 struct InterruptCleanup {
   std::array<std::array<char, kMaxPath>, 16> files{};
   std::array<char, kMaxPath> dir{};
+  std::array<std::array<char, kMaxPath>, 8> parents{};  ///< directories the run created for it, deepest first
   std::atomic<bool> armed{false};
 };
 InterruptCleanup g_cleanup;
@@ -122,6 +141,8 @@ void on_interrupt(int sig) {
     for (const auto& f : g_cleanup.files)
       if (f[0]) ::unlink(f.data());
     ::rmdir(g_cleanup.dir.data());
+    for (const auto& d : g_cleanup.parents)
+      if (d[0]) ::rmdir(d.data());  // only while empty
     static const char kSaid[] = "\ntaskgrasp: interrupted; nothing was written\n";
     [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kSaid, sizeof kSaid - 1);  // async-signal-safe
   }
@@ -174,6 +195,8 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
       if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
     }
     const fs::path parent = target_abs_.parent_path();
+    // The parents this run creates go again if it fails (-o out/a/b/c with out absent).
+    for (fs::path p = parent; !p.empty() && !fs::exists(p); p = p.parent_path()) created_parents_.push_back(p);
     fs::create_directories(parent);
     std::random_device rd;
     staging_ = parent / (staging_prefix(target_abs_) + std::to_string(::getpid()) + "-" + std::to_string(rd()));
@@ -185,6 +208,7 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
     const std::vector<std::string> names = artefact_names();
     for (std::size_t i = 0; i < names.size() && i < g_cleanup.files.size(); ++i) copy_path(g_cleanup.files[i], staging_ / names[i]);
     copy_path(g_cleanup.dir, staging_);
+    for (std::size_t i = 0; i < created_parents_.size() && i < g_cleanup.parents.size(); ++i) copy_path(g_cleanup.parents[i], created_parents_[i]);
     g_cleanup.armed = true;
     owns_cleanup_ = true;
   }
@@ -199,6 +223,7 @@ RunDirectory::~RunDirectory() {
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
+    for (const auto& p : created_parents_) fs::remove(p, ec);  // deepest first; only while empty
   }
 }
 

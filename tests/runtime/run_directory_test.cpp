@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <random>
@@ -93,6 +95,11 @@ TEST(RunDirectory, AnUncommittedRunLeavesNothingAndKeepsTheEarlierOne) {
   }  // not committed: a failed run
   EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "earlier");
   EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path), fs::directory_iterator()), 1);
+  {
+    runtime::RunDirectory out(tmp.path / "a/b/c", false);  // a and b made for it
+    out.write("summary.json", "failed");
+  }
+  EXPECT_FALSE(fs::exists(tmp.path / "a")) << "a failed run leaves the directories it made";
 }
 
 TEST(RunDirectory, RefusesTheUsersDirectoriesAndAnEarlierRunWithoutForce) {
@@ -148,6 +155,35 @@ TEST(RunDirectory, OnlyAManifestOfTaskgraspsMakesARunAndOnlyItsFilesAreReplaced)
                                                   "output directory")
         << "force " << force;
   EXPECT_EQ(slurp(tmp.path / "r/system.eqs"), "mine");
+}
+
+TEST(RunDirectory, OnlyItsOwnDeadStagingIsCleanedUpAndAnEarlierRunComesBackWhole) {
+  // A dead process's staging directories are cleaned up; names that only look like them are
+  // the user's. A commit killed midway (its .earlier holds the earlier run) is undone: the
+  // earlier files come back over the dead run's, so the directory is not a mix of two runs.
+  TempDir tmp;
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);  // a PID no process has now
+  const std::string dead = std::to_string(child);
+  {
+    runtime::RunDirectory out(tmp.path / "r", false);
+    out.write("summary.json", "new");
+    commit_run(out);
+  }
+  fs::create_directories(tmp.path / (".r.staging-" + dead + "-7.earlier"));
+  std::ofstream(tmp.path / (".r.staging-" + dead + "-7.earlier/summary.json")) << "old";
+  fs::create_directories(tmp.path / (".r.staging-" + dead + "-7"));
+  std::ofstream(tmp.path / (".r.staging-" + dead + "-7/grasp.json")) << "unfinished";
+  fs::create_directories(tmp.path / ".r.staging-notes");
+  std::ofstream(tmp.path / ".r.staging-notes/data") << "mine";
+  std::ofstream(tmp.path / ".r.staging-0") << "mine too";
+  { runtime::RunDirectory again(tmp.path / "r", true); }
+  EXPECT_EQ(slurp(tmp.path / "r/summary.json"), "old");
+  EXPECT_FALSE(fs::exists(tmp.path / (".r.staging-" + dead + "-7.earlier")));
+  EXPECT_FALSE(fs::exists(tmp.path / (".r.staging-" + dead + "-7")));
+  EXPECT_EQ(slurp(tmp.path / ".r.staging-notes/data"), "mine");
+  EXPECT_EQ(slurp(tmp.path / ".r.staging-0"), "mine too");
 }
 
 TEST(RunDirectory, AnExistingTargetKeepsItsDirectory) {

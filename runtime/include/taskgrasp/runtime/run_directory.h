@@ -49,6 +49,7 @@ class RunDirectory {
   std::filesystem::path staging_;
   std::vector<std::string> written_;
   bool existed_ = false;  ///< the target existed when the run began (empty, or a run to replace)
+  std::vector<std::filesystem::path> created_parents_;  ///< made for the staging directory, deepest first
   std::vector<std::string> recorded_;  ///< the files the earlier run's manifest.json says it wrote, with itself
   bool committed_ = false;
   bool owns_cleanup_ = false;
