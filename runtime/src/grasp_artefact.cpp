@@ -2,12 +2,15 @@
 
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/compiler/transforms.h"
+#include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/runtime/run_directory.h"
 
 #include "json_text.h"
 
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace taskgrasp::runtime {
@@ -151,22 +154,17 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
   } catch (const json::exception& e) {
     throw UsageError(name + ": not JSON: " + e.what());
   }
+  if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
+  if (j.contains("joint_names") || j.contains("points")) throw UsageError(name + ": an approach path (path.json), not a grasp.json");
+  const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+  if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
+  if (for_task)  // another hand's or object's grasp would put the hand somewhere meaningless
+    for (const auto& [key, mine] : {std::pair<std::string, std::string>{"hand", for_task->hand.name}, {"object", for_task->object.name}})
+      if (j.contains(key) && j[key].is_string() && j[key].get<std::string>() != mine)
+        throw UsageError(name + ": a grasp of " + key + " '" + j[key].get<std::string>() + "', but task '" + for_task->name + "' has " + key +
+                         " '" + mine + "'");
   compiler::Configuration c;
   try {
-    if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
-    const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
-    if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
-    if (for_task) {
-      // Another hand's or object's grasp would put the hand somewhere meaningless.
-      for (const auto& [key, mine] : {std::pair<std::string, std::string>{"hand", for_task->hand.name}, {"object", for_task->object.name}})
-        if (j.contains(key) && j[key].is_string() && j[key].get<std::string>() != mine)
-          throw UsageError(name + ": a grasp of " + key + " '" + j[key].get<std::string>() + "', but task '" + for_task->name + "' has " +
-                           key + " '" + mine + "'");
-      const std::vector<std::string> angles = compiler::angle_names(for_task->hand);
-      for (const auto& [k, v] : j.at("joints").items())
-        if (std::find(angles.begin(), angles.end(), k) == angles.end())
-          throw UsageError(name + ": its joint '" + k + "' is not an angle of hand '" + for_task->hand.name + "'");
-    }
     for (const auto& [k, v] : j.at("joints").items()) c.angles[k] = v.get<double>();
     const auto& op = j.at("object_pose");
     for (int i = 0; i < 3; ++i) {
@@ -176,6 +174,26 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
   } catch (const json::exception& e) {
     throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
   }
+  if (!for_task) return c;
+  // A grasp's angles are within the hand's limits and its pose has a rotation; an edited or
+  // stale one (a limit tightened since) is refused, not planned towards. Angles it does not
+  // name are 0 within their limits, as in a plan block.
+  const std::vector<std::string> angles = compiler::angle_names(for_task->hand);
+  for (const auto& [k, v] : c.angles)
+    if (std::find(angles.begin(), angles.end(), k) == angles.end())
+      throw UsageError(name + ": its joint '" + k + "' is not an angle of hand '" + for_task->hand.name + "'");
+  for (const auto& joint : for_task->hand.joints)
+    for (const auto& a : joint.angles) {
+      const auto it = c.angles.find(a.name);
+      if (it == c.angles.end()) continue;
+      if (a.limited && !(it->second >= a.limits.lo - 1e-9 && it->second <= a.limits.hi + 1e-9))
+        throw UsageError(name + ": its angle '" + a.name + "' = " + grammar::format_number(it->second) + " rad is outside the hand's limits [" +
+                         grammar::format_number(a.limits.lo) + ", " + grammar::format_number(a.limits.hi) + "]");
+    }
+  const Eigen::Matrix3d& r = c.object_rotation;
+  if (!r.allFinite() || !c.object_position_mm.allFinite() || (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+      r.determinant() < 0)
+    throw UsageError(name + ": its object_pose rotation is not a rotation (orthonormal, determinant 1)");
   return c;
 }
 

@@ -44,13 +44,15 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   StageContext ctx{task, out, seed, std::move(progress)};
   for (const auto& stage : stages) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t written_before = out.written().size();
     const StageOutcome o = stage->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     static const char* names[] = {"ok", "infeasible", "limit"};
     nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
     if (o.seed) entry["seed"] = *o.seed;
     entry["seconds"] = seconds;
-    entry["outputs"] = stage->outputs();
+    // What it wrote (a plan stage keeps a copy of the grasp it was given, say).
+    entry["outputs"] = std::vector<std::string>(out.written().begin() + static_cast<std::ptrdiff_t>(written_before), out.written().end());
     timings.push_back(entry);
     if (o.status != StageStatus::kOk) {
       result.status = o.status;

@@ -42,7 +42,8 @@ class PlanStage final : public Stage {
   explicit PlanStage(PlanLimits limits) : limits_(std::move(limits)) {}
   std::string name() const override { return "plan"; }
   std::vector<std::string> inputs() const override { return {"grasp.json"}; }
-  std::vector<std::string> outputs() const override { return {"path.json"}; }
+  /// path.json; and grasp.json, a copy of --grasp's, so that the run keeps what it planned from.
+  std::vector<std::string> outputs() const override { return {"path.json", "grasp.json"}; }
 
   StageOutcome run(StageContext& ctx) const override {
     const grammar::TaskSpec& task = ctx.task.task();
@@ -55,6 +56,7 @@ class PlanStage final : public Stage {
         std::ostringstream ss;
         ss << in.rdbuf();
         grasp = parse_grasp(ss.str(), limits_.grasp_file, task);
+        ctx.out.write("grasp.json", ss.str());  // --force may be replacing the run it came from
       } else if (ctx.out.has("grasp.json")) {
         grasp = parse_grasp(ctx.out.read("grasp.json"), "grasp.json", task);
       }
@@ -69,17 +71,18 @@ class PlanStage final : public Stage {
     p.seed = settings.plan.seed;
     p.max_seconds = settings.plan.max_time_s;
     if (!setup->unreachable.empty()) {
-      // The grasp's goal configuration itself cannot be had (the IK is complete): no path
-      // exists. Said in path.json beside the grasp, so both can be looked at.
+      // The grasp's goal configuration itself cannot be had (the IK is complete): no path to
+      // it exists, though another grasp of the task may be reachable, so nothing is claimed
+      // of the task (exit 4, not 3). Said in path.json beside the grasp.
       const std::string source = limits_.grasp_file.empty() ? "grasp.json" : limits_.grasp_file;
       json j;
-      j["status"] = "infeasible";
+      j["status"] = "unreachable";
       j["task"] = task.name;
       j["seed"] = p.seed;
       j["goal_source"] = setup->goal_source;
       j["reason"] = "the goal from " + source + " cannot be reached: " + setup->unreachable;
       ctx.out.write("path.json", detail::json_text(j));
-      return {StageStatus::kInfeasible, "plan: " + j["reason"].get<std::string>(), p.seed};
+      return {StageStatus::kLimit, "plan: " + j["reason"].get<std::string>(), p.seed};
     }
     const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
 

@@ -167,14 +167,23 @@ with tempfile.TemporaryDirectory() as tmp:
                         str(tmp / "grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and "gives its goal's configuration in its plan block" in r.stderr and not (tmp / "h4").exists(),
           f"--grasp for a task that gives its goal: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
-    # A grasp the arm cannot reach is an outcome, not bad input: exit 3, path.json says why,
-    # beside the grasp.
+    # A grasp the arm cannot reach is an outcome, not bad input, and proves nothing of the task
+    # (another grasp may do): exit 4, path.json says why, beside the grasp.
     far = dict(grasp, object_pose={"position": [p * 40 for p in inv_pos], "rotation": Rt})
     (tmp / "far_grasp.json").write_text(json.dumps(far))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h5"), "--grasp", str(tmp / "far_grasp.json")], capture_output=True, text=True)
     far_path = json.loads((tmp / "h5/path.json").read_text()) if (tmp / "h5/path.json").exists() else {}
-    check(r.returncode == 3 and far_path.get("status") == "infeasible" and "out of the arm's reach" in far_path.get("reason", ""),
-          f"an unreachable grasp: exit 3 and path.json says why ({r.returncode}: {r.stderr.strip()}, {far_path})")
+    check(r.returncode == 4 and far_path.get("status") == "unreachable" and "out of the arm's reach" in far_path.get("reason", ""),
+          f"an unreachable grasp: exit 4 and path.json says why ({r.returncode}: {r.stderr.strip()}, {far_path})")
+    check((tmp / "h5/grasp.json").read_text() == (tmp / "far_grasp.json").read_text(), "the run keeps a copy of the grasp it was given")
+    m5 = json.loads((tmp / "h5/manifest.json").read_text())
+    check(m5["stages"][0]["outputs"] == ["grasp.json", "path.json"], f"the manifest lists what the plan stage wrote ({m5['stages']})")
+    # A grasp outside the hand's limits (one tightened since it was solved) is refused.
+    bent = dict(grasp, joints=dict(grasp["joints"], **{"index.pip": 100.0}))
+    (tmp / "bent_grasp.json").write_text(json.dumps(bent))
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h6"), "--grasp", str(tmp / "bent_grasp.json")], capture_output=True, text=True)
+    check(r.returncode == 2 and "'index.pip' = 100 rad is outside the hand's limits" in r.stderr and not (tmp / "h6").exists(),
+          f"a grasp outside the limits: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
     grasp["status"] = "limit"
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
