@@ -4,10 +4,12 @@
 #include "taskgrasp/grammar/expression.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace taskgrasp::compiler {
 namespace {
@@ -39,6 +41,38 @@ std::vector<std::string> split_lines(const std::string& text, bool (*ignore)(con
 }
 
 bool near(double a, double b, double tolerance, double scale) { return std::abs(a - b) <= tolerance * std::max(1.0, scale); }
+
+// Two lines the same but for numbers within `tolerance` (relative, of 1 or the larger).
+bool lines_near(const std::string& x, const std::string& y, double tolerance) {
+  if (x == y) return true;
+  if (tolerance <= 0.0) return false;
+  const auto is_start = [](const std::string& t, std::size_t k) {
+    const char c = t[k];
+    if (std::isdigit(static_cast<unsigned char>(c))) return k == 0 || !(std::isalpha(static_cast<unsigned char>(t[k - 1])) || t[k - 1] == '_' || t[k - 1] == '.');
+    return (c == '-' || c == '.') && k + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[k + 1])) &&
+           (k == 0 || !(std::isalnum(static_cast<unsigned char>(t[k - 1])) || t[k - 1] == '_'));
+  };
+  std::size_t p = 0, q = 0;
+  while (p < x.size() && q < y.size()) {
+    if (is_start(x, p) && is_start(y, q)) {
+      std::size_t used_x = 0, used_y = 0;
+      double vx = 0, vy = 0;
+      try {
+        vx = std::stod(x.substr(p), &used_x);
+        vy = std::stod(y.substr(q), &used_y);
+      } catch (const std::exception&) {
+        return false;
+      }
+      if (!near(vx, vy, tolerance, std::max(std::abs(vx), std::abs(vy)))) return false;
+      p += used_x, q += used_y;
+    } else if (x[p] == y[q]) {
+      ++p, ++q;
+    } else {
+      return false;
+    }
+  }
+  return p == x.size() && q == y.size();
+}
 
 // A polynomial's terms by variable names (the two systems number their variables apart).
 std::map<std::vector<std::pair<std::string, int>>, double> named_terms(const System& s, const Polynomial& p) {
@@ -114,8 +148,8 @@ SystemDiff diff_systems(const System& before, const System& after, const DiffOpt
       ++d.removed;
     } else if (it->second != ea.at(e.tag)) {
       const Equation& other = *by_tag.at(e.tag);
-      if (tol > 0.0 && e.kind == Equation::Kind::kPolynomial && other.kind == Equation::Kind::kPolynomial &&
-          polynomials_near(before, e.poly, after, other.poly, tol))
+      const bool polynomials = e.kind == Equation::Kind::kPolynomial && other.kind == Equation::Kind::kPolynomial;
+      if (tol > 0.0 && (polynomials ? polynomials_near(before, e.poly, after, other.poly, tol) : lines_near(ea.at(e.tag), it->second, tol)))
         continue;
       d.lines.push_back("~ " + ea.at(e.tag));
       d.lines.push_back("  " + it->second);
@@ -144,26 +178,59 @@ SystemDiff diff_systems(const System& before, const System& after, const DiffOpt
 }
 
 SystemDiff diff_lines(const std::string& label, const std::string& before, const std::string& after,
-                      bool (*ignore)(const std::string& line)) {
+                      bool (*ignore)(const std::string& line), double tolerance) {
   const std::vector<std::string> a = split_lines(before, ignore), b = split_lines(after, ignore);
-  // lcs[i][j]: longest common subsequence of a[i..] and b[j..].
-  std::vector<std::vector<int>> lcs(a.size() + 1, std::vector<int>(b.size() + 1, 0));
-  for (std::size_t i = a.size(); i-- > 0;)
-    for (std::size_t j = b.size(); j-- > 0;)
-      lcs[i][j] = a[i] == b[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  const auto same = [&](const std::string& x, const std::string& y) { return lines_near(x, y, tolerance); };
+  // Each line's section: the key of the last line before it (or it) that is not indented, so
+  // that "seed: 7" says whose seed it is.
+  const auto sections = [](const std::vector<std::string>& lines) {
+    std::vector<std::string> out;
+    std::string current;
+    for (const auto& l : lines) {
+      if (!l.empty() && l[0] != ' ' && l[0] != '#') current = l.substr(0, l.find(':'));
+      out.push_back(current);
+    }
+    return out;
+  };
+  const std::vector<std::string> sa = sections(a), sb = sections(b);
+  // What both begin and end with needs no table (a one-line change in a long file).
+  std::size_t head = 0;
+  while (head < a.size() && head < b.size() && same(a[head], b[head])) ++head;
+  std::size_t tail = 0;
+  while (tail < a.size() - head && tail < b.size() - head && same(a[a.size() - 1 - tail], b[b.size() - 1 - tail])) ++tail;
+  const std::size_t na = a.size() - head - tail, nb = b.size() - head - tail;
+  // lcs[i][j]: longest common subsequence of the middles from i and j.
+  std::vector<std::vector<int>> lcs(na + 1, std::vector<int>(nb + 1, 0));
+  for (std::size_t i = na; i-- > 0;)
+    for (std::size_t j = nb; j-- > 0;)
+      lcs[i][j] = same(a[head + i], b[head + j]) ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
   SystemDiff d;
+  const auto tag = [&](const std::string& line, const std::string& section) {
+    return label + (section.empty() || line.empty() || line[0] != ' ' ? "" : " (" + section + ")") + ": ";
+  };
+  long minus_run = 0, plus_run = 0;  // a run of removals then additions: as many changed as pair up
+  const auto close_run = [&] {
+    const long changed = std::min(minus_run, plus_run);
+    d.changed += static_cast<int>(changed);
+    d.removed += static_cast<int>(minus_run - changed);
+    d.added += static_cast<int>(plus_run - changed);
+    minus_run = plus_run = 0;
+  };
   std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (i < a.size() && j < b.size() && a[i] == b[j]) {
+  while (i < na || j < nb) {
+    if (i < na && j < nb && same(a[head + i], b[head + j])) {
+      close_run();
       ++i, ++j;
-    } else if (j == b.size() || (i < a.size() && lcs[i + 1][j] >= lcs[i][j + 1])) {
-      d.lines.push_back("- " + label + ": " + a[i++]);
-      ++d.removed;
+    } else if (j == nb || (i < na && lcs[i + 1][j] >= lcs[i][j + 1])) {
+      if (plus_run > 0) close_run();
+      d.lines.push_back("- " + tag(a[head + i], sa[head + i]) + a[head + i]);
+      ++i, ++minus_run;
     } else {
-      d.lines.push_back("+ " + label + ": " + b[j++]);
-      ++d.added;
+      d.lines.push_back("+ " + tag(b[head + j], sb[head + j]) + b[head + j]);
+      ++j, ++plus_run;
     }
   }
+  close_run();
   return d;
 }
 

@@ -46,6 +46,13 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
   return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: " + rows(g.pose.rotation) + "}";
 }
 
+void collision_lines(std::ostringstream& o, const std::vector<grammar::GeometrySpec>& geometry, const std::filesystem::path& artefact_dir) {
+  o << "  collision:" << (geometry.empty() ? " []" : "") << "\n";
+  for (const auto& g : geometry)
+    o << "    - " << (g.link.empty() ? "" : "{link: " + quote(g.link) + ", shape: ") << obstacle_line(g, artefact_dir) << (g.link.empty() ? "" : "}")
+      << "\n";
+}
+
 // A plan block configuration's keys, one hand angle a line (so that changing one is a
 // one-line diff): arm_rad: [...] (if given), then hand_rad.
 void configuration_keys(std::ostringstream& o, const std::string& indent, const grammar::PlanConfigurationSpec& c) {
@@ -93,12 +100,9 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
 }
 
 void solve_block(std::ostringstream& o, const StageSettings& s) {
-  if (!s.solve_runs) {
-    o << "solve: null  # the plan block gives its goal, so the solve stage does not run\n";
-    return;
-  }
   const grammar::SolveBlockSpec& b = s.solve;
-  o << "solve:\n";
+  // Printed even when run skips it: `taskgrasp solve` still reads it.
+  o << "solve:" << (s.solve_runs ? "" : "  # run skips this stage (the plan block gives its goal); taskgrasp solve reads it") << "\n";
   o << "  sigma: " << format_number(b.sigma) << "\n";
   o << "  order: " << (b.depth_first ? "depth_first" : "breadth_first") << "\n";
   o << "  seed: " << s.solve_seed << "\n";
@@ -153,7 +157,10 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   quality_block(o, task.quality);
   o << "hand:\n  name: " << quote(task.hand.name) << "\n  root: " << quote(task.hand.root) << "\n  joints:\n";
   for (const auto& n : angle_names(task.hand)) o << "    - " << quote(n) << "\n";
-  o << "object: " << quote(task.object.name) << "\n";
+  // The collision geometry the plan stage checks, one line a shape (link frames; the object's frame).
+  if (settings.plan_runs) collision_lines(o, task.hand.collision, artefact_dir);
+  o << "object:\n  name: " << quote(task.object.name) << "\n";
+  if (settings.plan_runs) collision_lines(o, task.object.collision, artefact_dir);
   if (task.arm) {
     o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(artefact_path(task.arm->urdf_path, artefact_dir)) << "\n  base_link: "
       << quote(task.arm->base_link) << "\n  flange_link: " << quote(task.arm->flange_link) << "\n  hand_mount:\n";

@@ -284,10 +284,12 @@ int main(int argc, char** argv) {
       const DiffSide a = diff_side(diff_a, opts, canonical);
       const DiffSide b = diff_side(diff_b, opts, canonical);
       compiler::SystemDiff d = compiler::diff_systems(a.system, b.system, diff_options);
-      const compiler::SystemDiff p = compiler::diff_lines("planner.yaml", a.planner_yaml, b.planner_yaml, provenance_line);
+      const compiler::SystemDiff p =
+          compiler::diff_lines("planner.yaml", a.planner_yaml, b.planner_yaml, provenance_line, diff_options.tolerance);
       d.lines.insert(d.lines.end(), p.lines.begin(), p.lines.end());
       d.added += p.added;
       d.removed += p.removed;
+      d.changed += p.changed;
       for (const auto& l : d.lines) std::cout << l << "\n";
       if (!d.equal())
         std::cout << d.added << " added, " << d.removed << " removed, " << d.changed << " changed\n";

@@ -132,7 +132,7 @@ with tempfile.TemporaryDirectory() as tmp:
     swapped = "".join(reversed(contacts.splitlines(keepends=True)))
     (tmp / "d2.yaml").write_text(base.replace(contacts, swapped))
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d1.yaml")], capture_output=True, text=True)
-    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml:   sigma: 0.1", "+ planner.yaml:   sigma: 5"],
+    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml (solve):   sigma: 0.1", "+ planner.yaml (solve):   sigma: 5"],
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")

@@ -201,7 +201,7 @@ with tempfile.TemporaryDirectory() as tmp:
     seeded = task.with_name("seeded.yaml")
     seeded.write_text(task.read_text().replace("    seed: 1\n", "    seed: 7\n"))
     r = subprocess.run([exe, "diff", str(task), str(seeded)], capture_output=True, text=True)
-    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml:   seed: 1", "+ planner.yaml:   seed: 7"],
+    check(r.returncode == 1 and r.stdout.splitlines()[:2] == ["- planner.yaml (plan):   seed: 1", "+ planner.yaml (plan):   seed: 7"],
           f"diff reports the plan block's seed ({r.returncode}: {r.stdout})")
     scene = co / "specs/scenes/can_in_box.yaml"
     before = task.read_text()
@@ -211,8 +211,20 @@ with tempfile.TemporaryDirectory() as tmp:
     scene.with_name("moved_box.yaml").write_text(scene.read_text().replace("position: [805, 0, 556]", "position: [815, 0, 556]"))
     moved.write_text(before.replace("scene: scenes/can_in_box.yaml", "scene: scenes/moved_box.yaml"))
     r = subprocess.run([exe, "diff", str(task), str(moved)], capture_output=True, text=True)
-    check(r.returncode == 1 and "+ planner.yaml:     - {box_mm: [10, 220, 110], position_mm: [815, 0, 556]" in r.stdout,
+    check(r.returncode == 1 and "+ planner.yaml (scene):     - {box_mm: [10, 220, 110], position_mm: [815, 0, 556]" in r.stdout,
           f"diff reports a moved obstacle ({r.returncode}: {r.stdout})")
+    # The object's collision geometry (what the plan stage checks) and a solve block that only
+    # `taskgrasp solve` reads are in the diff too.
+    wider = co / "specs/tasks/approach/wider.yaml"
+    wider.write_text("use: can_in_box.yaml\nobject:\n  use: ../../objects/can.yaml\n  override:\n    collision:\n"
+                     "      - {cylinder: {radius: 40, length: 200}, pose: {position: [0, 0, 100]}}\n")
+    r = subprocess.run([exe, "diff", str(task), str(wider)], capture_output=True, text=True)
+    check(r.returncode == 1 and any(l.startswith("+ planner.yaml (object):     - {cylinder_mm: {radius: 40") for l in r.stdout.splitlines()),
+          f"diff reports the object's collision geometry ({r.returncode}: {r.stdout[:400]})")
+    solving = co / "specs/tasks/approach/solving.yaml"
+    solving.write_text(before.replace("stages:\n", "stages:\n  solve: {max_boxes: 1}\n", 1))
+    r = subprocess.run([exe, "diff", str(task), str(solving)], capture_output=True, text=True)
+    check(r.returncode == 1 and "+ planner.yaml (solve):   max_boxes: 1" in r.stdout, f"diff reports a solve block run skips ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(scene), str(scene.with_name("moved_box.yaml"))], capture_output=True, text=True)
     check(r.returncode == 2 and "diff compares two tasks or two .eqs files" in r.stderr, f"diff of two scenes: exit 2 and why ({r.stderr})")
 

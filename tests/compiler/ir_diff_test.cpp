@@ -118,6 +118,19 @@ TEST(Diff, ARangeThatMovesByLittleStillPrintsAChange) {
   EXPECT_NE(l.substr(l.rfind('[', arrow), arrow - l.rfind('[', arrow)), l.substr(arrow + 4)) << l;
 }
 
+TEST(Diff, LinesSayTheirSectionCountAChangeOnceAndTakeATolerance) {
+  const std::string a = "solve:\n  seed: 1\nplan:\n  seed: 1\n  box_mm: [4.1, 2]\n";
+  const std::string b = "solve:\n  seed: 1\nplan:\n  seed: 7\n  box_mm: [4.1000000000000005, 2]\n";
+  const auto d = compiler::diff_lines("planner.yaml", a, b);
+  EXPECT_EQ(d.lines, (std::vector<std::string>{"- planner.yaml (plan):   seed: 1", "- planner.yaml (plan):   box_mm: [4.1, 2]",
+                                                "+ planner.yaml (plan):   seed: 7", "+ planner.yaml (plan):   box_mm: [4.1000000000000005, 2]"}));
+  EXPECT_EQ(d.changed, 2);
+  EXPECT_EQ(d.added + d.removed, 0);
+  const auto t = compiler::diff_lines("planner.yaml", a, b, nullptr, 1e-12);
+  EXPECT_EQ(t.lines, (std::vector<std::string>{"- planner.yaml (plan):   seed: 1", "+ planner.yaml (plan):   seed: 7"}));
+  EXPECT_TRUE(compiler::diff_lines("f", "x: [1, 2]\n", "x: [1.0000001, 2]\n", nullptr, 1e-12).changed == 1);
+}
+
 TEST(Diff, LinesKeepWhatIsCommonAndReportTheRestInOrder) {
   const auto d = compiler::diff_lines("planner.yaml", "a\nb\nc\nspec: 1\nd\n", "a\nc\nx\nspec: 2\nd\ny\n",
                                       [](const std::string& l) { return l.rfind("spec: ", 0) == 0; });

@@ -37,7 +37,8 @@ hand:
     - "thumb.mcp.flexion"
     - "thumb.pip"
     - "thumb.dip"
-object: "scalpel"
+object:
+  name: "scalpel"
 arm: null
 scene: null
 plan: null  # the task has no plan stage

@@ -27,10 +27,13 @@ struct DiffOptions {
 
 SystemDiff diff_systems(const System& before, const System& after, const DiffOptions& options = {});
 
-/// Line diff of two texts (a longest common subsequence of lines): "- LABEL: line" for each
-/// line only `before` has, "+ LABEL: line" for each only `after` has, in order; lines for
-/// which `ignore` is true are left out first. Counted as removed and added.
+/// Line diff of two texts (a longest common subsequence of lines): "- LABEL (SECTION): line"
+/// for each line only `before` has, "+ LABEL (SECTION): line" for each only `after` has, in
+/// order, SECTION being the key of the last unindented line (YAML's top-level key); lines for
+/// which `ignore` is true are left out first. A run of removals followed by as many additions
+/// counts as that many changed. With `tolerance`, lines that differ only in numbers that close
+/// (relative) are the same.
 SystemDiff diff_lines(const std::string& label, const std::string& before, const std::string& after,
-                      bool (*ignore)(const std::string& line) = nullptr);
+                      bool (*ignore)(const std::string& line) = nullptr, double tolerance = 0.0);
 
 }  // namespace taskgrasp::compiler
