@@ -31,12 +31,16 @@ int read_meshes(const std::vector<grammar::GeometrySpec>& geometry) {
 }
 }  // namespace
 
-void check_plan_inputs(const grammar::TaskSpec& task);  // plan_stage.cpp
+void check_plan_inputs(const grammar::TaskSpec& task);         // plan_stage.cpp
+void check_plan_documents(const grammar::LoadedSpec& loaded);  // plan_stage.cpp
 
 void check_runnable(const grammar::LoadedSpec& loaded) {
   if (const auto* h = std::get_if<grammar::HandSpec>(&loaded.spec)) read_meshes(h->collision);
   if (const auto* o = std::get_if<grammar::ObjectSpec>(&loaded.spec)) read_meshes(o->collision);
   if (const auto* sc = std::get_if<grammar::SceneSpec>(&loaded.spec)) read_meshes(sc->obstacles);
+#ifdef TASKGRASP_HAS_PLANNER
+  check_plan_documents(loaded);
+#endif
   if (std::holds_alternative<grammar::TaskSpec>(loaded.spec)) {
     const CompiledTask t = compile_task(loaded);
 #ifdef TASKGRASP_HAS_PLANNER

@@ -7,7 +7,10 @@
 //   trajectory_msgs/JointTrajectory, the hand's coupled followers included; plus status,
 //   planner, strategy, seed, goal_source, statistics and the re-check.
 #include "taskgrasp/compiler/kinematics.h"
+#include "taskgrasp/compiler/mesh_io.h"
 #include "taskgrasp/planner/approach_task.h"
+#include "taskgrasp/planner/arm_model.h"
+#include "taskgrasp/planner/pmd.h"
 #include "taskgrasp/planner/path_check.h"
 #include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/runtime/stage.h"
@@ -198,5 +201,16 @@ class PlanStage final : public Stage {
 std::unique_ptr<Stage> make_plan_stage(PlanLimits limits) { return std::make_unique<PlanStage>(std::move(limits)); }
 
 void check_plan_inputs(const grammar::TaskSpec& task) { planner::make_approach(task, std::nullopt, /*grasp_to_come=*/true); }
+
+void check_plan_documents(const grammar::LoadedSpec& loaded) {
+  // An arm alone: the meshes its URDF names; a hand alone: its posture set.
+  if (const auto* arm = std::get_if<grammar::ArmSpec>(&loaded.spec)) {
+    const planner::ArmModel model = planner::ArmModel::from_spec(*arm);
+    for (const auto& g : model.collision())
+      if (g.shape == grammar::GeometrySpec::Shape::kMesh) compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where);
+  }
+  if (const auto* hand = std::get_if<grammar::HandSpec>(&loaded.spec); hand && !hand->postures_file.empty())
+    planner::read_postures_csv(hand->postures_file, *hand);
+}
 
 }  // namespace taskgrasp::runtime

@@ -6,6 +6,7 @@ Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
 """
 import json
 import pathlib
+import shutil
 import subprocess
 import tempfile
 
@@ -122,6 +123,12 @@ with tempfile.TemporaryDirectory() as tmp:
     r_tol = subprocess.run([exe, "diff", "--tolerance", "1e-12", str(tmp / "d_yaml.yaml"), str(tmp / "d_urdf.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r_tol.returncode == 0 and r_tol.stdout == "",
           f"a URDF hand is the YAML hand within 1e-12 ({r.returncode}, {r_tol.returncode}: {r_tol.stdout[:300]})")
+    # An arm alone: the meshes its URDF names are read too.
+    arm = tmp / "arm"
+    shutil.copytree(root / "specs/arms", arm)
+    (arm / "meshes/tx90/link_3.off").write_text("garbage\n")
+    r = subprocess.run([exe, "validate", str(arm / "tx90.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "tx90.urdf:" in r.stderr and "cannot read mesh" in r.stderr, f"validate reads an arm's meshes ({r.returncode}: {r.stderr.strip()})")
     # diff sees what changes a run: the solve block (each key a line), and the same contacts
     # listed the other way round (the search follows the order).
     base = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
