@@ -80,6 +80,8 @@ DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bo
   // An artefact is not a spec: say what diff compares rather than "missing key 'kind'".
   std::string first_line;
   if (std::ifstream in(path); in) std::getline(in, first_line);
+  if (!first_line.empty() && first_line[0] == '{')  // grasp.json, path.json, manifest.json, summary.json
+    throw runtime::UsageError(path + " is a JSON artefact, not a spec; diff compares two task specs or two .eqs files");
   if (first_line.rfind("# taskgrasp stage configuration", 0) == 0 || first_line.rfind("# taskgrasp planner configuration", 0) == 0)
     throw runtime::UsageError(path + " is a planner.yaml artefact, not a spec; diff compares two task specs (which includes their "
                               "planner.yaml) or two .eqs files; compare two planner.yaml files with diff(1)");
