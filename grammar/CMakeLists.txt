@@ -5,8 +5,13 @@ add_library(taskgrasp_grammar
   src/diagnostics.cpp
   src/document_store.cpp
   src/expression.cpp
+  src/geometry_reader.cpp
+  src/hand_reader.cpp
   src/loader.cpp
+  src/object_arm_scene_readers.cpp
   src/reader.cpp
+  src/reference.cpp
+  src/task_reader.cpp
   src/value.cpp
 )
 add_library(taskgrasp::grammar ALIAS taskgrasp_grammar)

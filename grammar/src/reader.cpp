@@ -218,4 +218,18 @@ std::vector<std::string> keys_of(const std::string& element) {
   return {};
 }
 
+std::string hint(const std::string& word, const std::vector<std::string>& names) {
+  const std::string h = closest_match(word, names);
+  return h.empty() ? "" : " (did you mean '" + h + "'?)";
+}
+
+void read_common(const MapReader& r, std::string& name, std::string* description) {
+  name = read_string(r.require("name"), "name");
+  if (description)
+    if (const Value* d = r.get("description")) {  // free text: line breaks allowed
+      if (!d->is_scalar()) throw SpecError(d->where, "description must be text, not " + std::string(d->kind_name()));
+      *description = d->text;
+    }
+}
+
 }  // namespace taskgrasp::grammar::detail

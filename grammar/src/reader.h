@@ -4,6 +4,8 @@
 // "did you mean"; in a load that goes on after errors, every unknown key is recorded and the
 // rest read), then hands out required and optional values. The scalar readers convert
 // numbers, lengths (to mm) and angles (to rad) using the units of the file each value came from.
+// Beside them, what every document reader shares: a document's name, the "did you mean" hint,
+// and the check for duplicate names.
 #pragma once
 
 #include "document_store.h"
@@ -12,6 +14,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,6 +66,20 @@ Eigen::Vector3d read_vector(const Value& v, const std::string& what);
 /// A point: three lengths.
 Eigen::Vector3d read_point(const Value& v, const ReadContext& ctx, const std::string& what);
 const Value& require_sequence(const Value& v, const std::string& what);
+
+/// " (did you mean 'x'?)" for the name in `names` closest to `word`; empty when none is close.
+std::string hint(const std::string& word, const std::vector<std::string>& names);
+/// A document's `name`, and its `description` (free text) when `description` is given.
+void read_common(const MapReader& r, std::string& name, std::string* description);
+/// Throws at the second of two items with the same name.
+template <typename T>
+void check_unique(const std::vector<T>& items, const std::string& what) {
+  std::map<std::string, SourceLocation> seen;
+  for (const auto& it : items) {
+    auto [pos, fresh] = seen.emplace(it.name, it.where);
+    if (!fresh) throw SpecError(it.where, "duplicate " + what + " '" + it.name + "' (first defined at " + pos->second.str() + ")");
+  }
+}
 
 /// Allowed keys per element, shared with the schema test.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table();

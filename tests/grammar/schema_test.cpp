@@ -129,7 +129,7 @@ TEST(Schema, EnumerationsMatchTheLoader) {
 }
 
 // Each schema enum value is accepted by the loader, and a near miss is rejected: the lists in
-// the schema and in loader.cpp cannot drift apart unnoticed.
+// the schema and in the readers (grammar/src/*_reader*.cpp) cannot drift apart unnoticed.
 std::string task_with(const std::string& extra) {
   return "kind: task\nname: t\nhand: support/hand.yaml\nobject: support/object.yaml\ncontacts:\n"
          "  - {hand: finger.tip, object: block.top}\n" +

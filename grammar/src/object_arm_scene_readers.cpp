@@ -1,0 +1,85 @@
+#include "object_arm_scene_readers.h"
+
+#include "geometry_reader.h"
+#include "recovery.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace taskgrasp::grammar::detail {
+
+ObjectSpec read_object(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "an object", keys_of("object"), ctx);
+  ObjectSpec o;
+  o.where = v.where;
+  o.source_file = v.where.file;
+  recover(ctx, [&] { read_common(r, o.name, nullptr); });
+  const bool patches_ok = section(ctx, [&] {
+    return each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
+  });
+  section(ctx, [&] {
+    const Value* cs = r.get("collision");
+    return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
+  });
+  check_unique(o.patches, "patch");
+  warn_inward_normals(o.patches, o.collision, ctx);
+  ctx.patches_complete = patches_ok;
+  return o;
+}
+
+ArmSpec read_arm(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "an arm", keys_of("arm"), ctx);
+  ArmSpec a;
+  a.where = v.where;
+  a.source_file = v.where.file;
+  read_common(r, a.name, nullptr);
+  recover(ctx, [&] {
+    if (const Value* m = r.get("hand_mount")) a.hand_mount = read_pose(*m, ctx, "hand_mount");
+  });
+  const Value& base = r.require("base_link");
+  const Value& flange = r.require("flange_link");
+  a.base_link = read_string(base, "base_link");
+  a.flange_link = read_string(flange, "flange_link");
+  a.base_link_where = base.where;
+  a.flange_link_where = flange.where;
+  const Value& u = r.require("urdf");
+  a.urdf_path = ctx.store.resolve(read_string(u, "urdf path"), u.where.file, u.where).string();
+  // Both links must be in the URDF, with the flange below the base: checked here, where
+  // `validate` sees it, with the importer that reads hands (the plan stage reads it again).
+  if (const auto& import = ctx.store.options().urdf_importer) {
+    UrdfRequest req;
+    req.path = a.urdf_path;
+    req.where = u.where;
+    req.root = a.base_link;
+    req.root_where = base.where;
+    req.root_key = "base_link";
+    const HandSpec chain = import(req);
+    std::vector<std::string> below;
+    for (const auto& l : chain.links) below.push_back(l.name);
+    if (std::find(below.begin(), below.end(), a.flange_link) == below.end())
+      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link below base_link '" + a.base_link + "' in '" +
+                                        u.text + "'" + hint(a.flange_link, below));
+  }
+  return a;
+}
+
+SceneSpec read_scene(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a scene", keys_of("scene"), ctx);
+  SceneSpec s;
+  s.where = v.where;
+  s.source_file = v.where.file;
+  recover(ctx, [&] { read_common(r, s.name, nullptr); });
+  section(ctx, [&] {
+    const Value* obs = r.get("obstacles");
+    return !obs || each_item(ctx, require_sequence(*obs, "obstacles"), [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
+  });
+  recover(ctx, [&] {
+    if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
+  });
+  // Required: left out, the object would sit silently at the world origin, inside the arm's base.
+  s.object_pose = read_pose(r.require("object_pose"), ctx, "object_pose");
+  return s;
+}
+
+}  // namespace taskgrasp::grammar::detail

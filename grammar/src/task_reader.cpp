@@ -1,0 +1,420 @@
+#include "task_reader.h"
+
+#include "geometry_reader.h"
+#include "hand_reader.h"
+#include "object_arm_scene_readers.h"
+#include "recovery.h"
+#include "reference.h"
+#include "taskgrasp/grammar/expression.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace taskgrasp::grammar::detail {
+namespace {
+
+Range read_unit_range(const Value& v, const std::string& what) {
+  if (!v.is_sequence() || v.items.size() != 2) throw SpecError(v.where, what + " must be [first, last]");
+  Range r{read_number(v.items[0], what), read_number(v.items[1], what)};
+  if (r.lo < 0.0 || r.hi > 1.0 || !(r.lo < r.hi))
+    throw SpecError(v.where, what + " must satisfy 0 <= first < last <= 1");
+  return r;
+}
+
+std::string canonical_text(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::kNull: return "null";
+    case Value::Kind::kScalar: {
+      if (auto x = parse_number(v.text)) return format_number(*x);
+      return v.text;
+    }
+    case Value::Kind::kSequence: {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.items.size(); ++i) s += (i ? ", " : "") + canonical_text(v.items[i]);
+      return s + "]";
+    }
+    case Value::Kind::kMap: {
+      std::string s = "{";
+      for (std::size_t i = 0; i < v.entries.size(); ++i)
+        s += (i ? ", " : "") + v.entries[i].key + ": " + canonical_text(v.entries[i].value);
+      return s + "}";
+    }
+  }
+  return "";
+}
+
+void check_stage_value(const std::string& stage, const std::string& key, const Value& v, ReadContext& ctx) {
+  auto positive = [&](double x) {
+    if (!(x > 0)) throw SpecError(v.where, stage + "." + key + " must be positive");
+  };
+  if (key == "sigma" || key == "rho_a" || key == "atlas_radius" || key == "epsilon") positive(read_number(v, key));
+  else if (key == "max_time") positive(read_number(v, key));
+  else if (key == "threads" || key == "instances") {
+    // Each a thread: past the machine's cores they only cost (5000 threads took 13 s, not 0.6).
+    const long n = read_int(v, key);
+    if (n < 1 || n > kMaxThreads) throw SpecError(v.where, stage + "." + key + " must be from 1 to " + std::to_string(kMaxThreads));
+  } else if (key == "max_boxes" || key == "neighbours" || key == "samples" || key == "n_a" ||
+           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts")
+    positive(read_int(v, key));
+  else if (key == "seed") {
+    read_seed(v, key);
+  } else if (key == "order") {
+    const std::string o = read_string(v, key);
+    if (o != "depth_first" && o != "breadth_first")
+      throw SpecError(v.where, "unknown search order '" + o + "'" + hint(o, {"depth_first", "breadth_first"}));
+  } else if (key == "strategy") {
+    const std::string s = read_string(v, key);
+    if (s != "linear" && s != "sphere") throw SpecError(v.where, "unknown sampling strategy '" + s + "'" + hint(s, {"linear", "sphere"}));
+  } else if (key == "eliminate_positions" || key == "lp") {
+    read_bool(v, key);
+  }
+  (void)ctx;
+}
+
+// An angle for a message, in degrees: "560 deg".
+std::string degrees(double rad) { return format_degrees(rad) + " deg"; }
+
+// The hand angles of a plan block's start or goal (thesis ch.7): independent angles by name,
+// each within its limits; a coupling's follower is recomputed, so naming one only warns.
+std::map<std::string, double> read_plan_hand(const Value& v, const HandSpec& hand, ReadContext& ctx, const std::string& what) {
+  if (!v.is_map()) throw SpecError(v.where, what + " must be a map of angle names to angles, not " + v.kind_name());
+  std::map<std::string, Range> limits;
+  std::vector<std::string> names;
+  for (const auto& j : hand.joints)
+    for (const auto& a : j.angles) {
+      limits[a.name] = a.limits;
+      names.push_back(a.name);
+    }
+  std::map<std::string, std::string> leader_of;
+  for (const auto& c : hand.couplings) leader_of[c.follower] = c.leader;
+  std::map<std::string, double> out;
+  for (const auto& e : v.entries) {
+    recover(ctx, [&] {
+      const auto it = limits.find(e.key);
+      if (it == limits.end()) throw SpecError(e.key_where, "hand '" + hand.name + "' has no angle '" + e.key + "'" + hint(e.key, names));
+      if (const auto f = leader_of.find(e.key); f != leader_of.end()) {
+        ctx.sink.warn(e.key_where, e.key + " follows " + f->second + " (a coupling of hand '" + hand.name + "'); the value written here is ignored");
+        return;
+      }
+      const double x = read_angle(e.value, ctx, what + "." + e.key);
+      const Range r = it->second;
+      if (x < r.lo - 1e-9 || x > r.hi + 1e-9)
+        throw SpecError(e.value.where, what + "." + e.key + " is " + degrees(x) + ", outside its limits [" + degrees(r.lo) + ", " + degrees(r.hi) + "]");
+      out[e.key] = x;
+    });
+  }
+  return out;
+}
+
+// `hand_known`: the hand was read with all its angles, so that the names may be looked up.
+PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r, const HandSpec& hand, bool hand_known,
+                                              ReadContext& ctx, const std::string& what) {
+  PlanConfigurationSpec c;
+  c.where = v.where;
+  recover(ctx, [&] {
+    if (const Value* a = r.get("arm")) {
+      c.arm_where = a->where;
+      if (!a->is_sequence() || a->items.size() != 6)
+        throw SpecError(a->where, what + ".arm must list the arm's 6 joint angles, not " +
+                                      (a->is_sequence() ? std::to_string(a->items.size()) : std::string(a->kind_name())));
+      for (const auto& q : a->items) c.arm_rad.push_back(read_angle(q, ctx, what + ".arm"));
+    }
+  });
+  recover(ctx, [&] {
+    if (const Value* h = r.get("hand"); h && hand_known) c.hand_rad = read_plan_hand(*h, hand, ctx, what + ".hand");
+  });
+  return c;
+}
+
+// A stage block's value for `key`; null when absent or written as null.
+const Value* given(const Value& block, const char* key) {
+  const Value* x = block.find(key);
+  return x && !x->is_null() ? x : nullptr;
+}
+
+// The solve block's values, checked by check_stage_value already.
+SolveBlockSpec read_solve_block(const Value& block) {
+  SolveBlockSpec b;
+  const auto get = [&](const char* key) { return given(block, key); };
+  if (const Value* x = get("sigma")) b.sigma = read_number(*x, "sigma");
+  if (const Value* x = get("order")) b.depth_first = read_string(*x, "order") != "breadth_first";
+  if (const Value* x = get("max_time")) b.max_time_s = read_number(*x, "max_time");
+  if (const Value* x = get("max_boxes")) b.max_boxes = read_int(*x, "max_boxes");
+  if (const Value* x = get("threads")) b.threads = read_int(*x, "threads");
+  if (const Value* x = get("root_attempts")) b.root_attempts = read_int(*x, "root_attempts");
+  if (const Value* x = get("lp")) b.lp = read_bool(*x, "lp");
+  if (const Value* x = get("eliminate_positions")) b.eliminate_positions = read_bool(*x, "eliminate_positions");
+  return b;
+}
+
+void read_plan_scalars(const Value& block, PlanBlockSpec& b);
+void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, PlanBlockSpec& b);
+
+// The plan block, typed, its `start`, `goal` and `postures` checked against the task's hand
+// (its angle names only when `hand_known`: read with all its angles); its scalars only when
+// check_stage_value passed them (`scalars_ok`), so that a bad value is reported once.
+PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, bool scalars_ok) {
+  PlanBlockSpec b;
+  if (scalars_ok) read_plan_scalars(block, b);
+  recover(ctx, [&] { read_plan_ends(block, hand, hand_known, ctx, b); });
+  recover(ctx, [&] {
+    if (const Value* pv = given(block, "postures")) {
+      b.postures_file = read_posture_file(*pv, "plan.postures");
+      b.postures_where = pv->where;
+    } else {
+      b.postures_file = hand.postures_file;
+      b.postures_where = hand.postures_where;
+    }
+  });
+  return b;
+}
+
+// The plan block's scalars, checked by check_stage_value already.
+void read_plan_scalars(const Value& block, PlanBlockSpec& b) {
+  if (const Value* x = given(block, "strategy"))
+    b.strategy = read_string(*x, "strategy") == "sphere" ? PlanBlockSpec::Strategy::kSphere : PlanBlockSpec::Strategy::kLinear;
+  const auto number = [&](const char* key, double& out) {
+    if (const Value* x = given(block, key)) out = read_number(*x, key);
+  };
+  const auto whole = [&](const char* key, auto& out) {
+    if (const Value* x = given(block, key)) out = static_cast<std::remove_reference_t<decltype(out)>>(read_int(*x, key));
+  };
+  if (const Value* x = given(block, "seed")) b.seed = read_seed(*x, "seed");
+  number("max_time", b.max_time_s);
+  whole("samples", b.samples);
+  number("rho_a", b.rho_a);
+  whole("neighbours", b.neighbours);
+  whole("n_a", b.n_a);
+  whole("n_h", b.n_h);
+  whole("pmds", b.pmds);
+  whole("instances", b.instances);
+}
+
+// The plan block's start and goal.
+void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, ReadContext& ctx, PlanBlockSpec& b) {
+  if (const Value* sv = given(block, "start")) {
+    MapReader r(*sv, "plan.start", keys_of("plan.start"), ctx);
+    b.start = read_plan_configuration(*sv, r, hand, hand_known, ctx, "plan.start");
+  }
+  if (const Value* gv = given(block, "goal")) {
+    MapReader r(*gv, "plan.goal", keys_of("plan.goal"), ctx);
+    PlanGoalSpec g;
+    g.where = gv->where;
+    g.configuration = read_plan_configuration(*gv, r, hand, hand_known, ctx, "plan.goal");
+    if (const Value* pv = r.get("palm")) {
+      if (r.get("arm")) throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one");
+      g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
+      g.palm_where = pv->where;
+    }
+    if (r.get("hand") && !r.get("arm") && !r.get("palm"))
+      throw SpecError(r.get("hand")->where, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)");
+    if (const Value* x = r.get("retreat")) g.retreat_mm = read_length(*x, ctx, "plan.goal.retreat");
+    if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
+    b.goal = g;
+  }
+}
+
+void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
+                   const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx);
+void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx);
+void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx);
+
+}  // namespace
+
+TaskSpec read_task(const Value& v, ReadContext& ctx) {
+  MapReader r(v, "a task", keys_of("task"), ctx);
+  TaskSpec t;
+  t.where = v.where;
+  t.source_file = v.where.file;
+  recover(ctx, [&] { read_common(r, t.name, &t.description); });
+  // What a hand or object left out would have held is not looked up: those read with other
+  // errors are, where their patches (and the hand's angles) are complete.
+  bool hand_read = false, object_read = false;
+  recover(ctx, [&] {
+    t.hand = read_reference(r.require("hand"), ctx, "hand", read_hand);
+    hand_read = true;
+  });
+  const bool hand_ok = hand_read && ctx.patches_complete, hand_angles_ok = hand_read && ctx.angles_complete;
+  recover(ctx, [&] {
+    t.object = read_reference(r.require("object"), ctx, "object", read_object);
+    object_read = true;
+  });
+  const bool object_ok = object_read && ctx.patches_complete;
+  std::vector<std::string> hand_patches, object_patches;
+  for (const auto& p : t.hand.patches) hand_patches.push_back(p.name);
+  for (const auto& p : t.object.patches) object_patches.push_back(p.name);
+  recover(ctx, [&] { read_contacts(r, hand_ok, object_ok, hand_patches, object_patches, t, ctx); });
+  recover(ctx, [&] { read_quality(r, t, ctx); });
+  if (const Value* st = r.get("stages")) {
+    MapReader sr(*st, "the stages block", keys_of("stages"), ctx);
+    for (const char* name : {"solve", "optimize", "comply", "plan"}) {
+      const Value* sv = sr.value().find(name);
+      if (!sv) continue;
+      recover(ctx, [&] {
+        StageSpec s;
+        s.name = name;
+        s.where = sv->where;
+        bool values_ok = true;
+        if (!sv->is_null()) {
+          MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
+          for (const auto& e : sv->entries) {
+            const bool value_ok = recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
+            values_ok &= value_ok;
+            // A seed in full decimal: the stages read it back with stoul, and the canonical
+            // text of 1000000000 is "1e+09".
+            s.parameters[e.key] = e.key == "seed" && value_ok ? std::to_string(read_seed(e.value, "seed")) : canonical_text(e.value);
+          }
+        }
+        // The typed blocks, of `solve: ~` and `plan: ~` too (the defaults); their scalars read
+        // once their values passed, so that a bad value is reported once.
+        if (s.name == "plan") s.plan = read_plan_block(*sv, t.hand, hand_angles_ok, ctx, values_ok);
+        if (!values_ok) return;
+        if (s.name == "solve") s.solve = read_solve_block(*sv);
+        t.stages.push_back(s);
+      });
+    }
+  }
+  recover(ctx, [&] {
+    if (const Value* a = r.get("arm")) t.arm = read_reference(*a, ctx, "arm", read_arm);
+  });
+  recover(ctx, [&] {
+    if (const Value* s = r.get("scene")) t.scene = read_reference(*s, ctx, "scene", read_scene);
+  });
+  if (const Value* st = given(v, "stages"); st && st->is_map()) warn_idle_stages(v, *st, t, ctx);
+  return t;
+}
+
+namespace {
+
+// Stage blocks that the pipeline will not run are legal but likely a surprise: each warns at
+// its key. `taskgrasp run` plans only with an arm and a scene, and then skips solve when the
+// plan block gives its goal (arm angles or a palm pose); optimize and comply are not stages yet.
+void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx) {
+  const bool has_arm = given(task, "arm") != nullptr, has_scene = given(task, "scene") != nullptr;
+  const StageSpec* plan = t.stage("plan");
+  const bool plan_runs = stages.find("plan") && has_arm && has_scene;
+  for (const auto& e : stages.entries) {
+    const std::string stage = "stage '" + e.key + "'";
+    if (e.key == "plan" && !plan_runs) {
+      const std::string missing = !has_arm && !has_scene ? "no arm and no scene" : !has_arm ? "no arm" : "no scene";
+      ctx.sink.warn(e.key_where, stage + " will not run: the task has " + missing);
+    } else if (e.key == "optimize" || e.key == "comply") {
+      ctx.sink.warn(e.key_where, stage + " is not implemented yet; its block is ignored");
+    } else if (e.key == "solve" && plan_runs && plan && plan->plan && !plan->plan->goal_from_grasp()) {
+      ctx.sink.warn(e.key_where, stage + " will not run: the plan block gives its goal (only `taskgrasp solve` reads this block)");
+    }
+  }
+}
+
+// The task's contacts: each names a patch of its hand and one of its object (checked only
+// when that side was read without errors).
+void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
+                   const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx) {
+  const Value& cs = require_sequence(r.require("contacts"), "contacts");
+  if (cs.items.empty()) throw SpecError(cs.where, "a task needs at least one contact");
+  std::map<std::string, SourceLocation> seen;
+  each_item(ctx, cs, [&](const Value& c) {
+    MapReader cr(c, "a contact", keys_of("contact"), ctx);
+    ContactSpec s;
+    s.where = c.where;
+    const Value& hv = cr.require("hand");
+    const Value& ov = cr.require("object");
+    s.hand_patch = read_string(hv, "contact hand patch");
+    s.object_patch = read_string(ov, "contact object patch");
+    if (s.hand_patch == s.object_patch)
+      throw SpecError(ov.where, "contact pairs patch '" + s.hand_patch + "' with itself ('object' must name a patch of object '" +
+                                    t.object.name + "')");
+    // The two patches and the region are separate mistakes, each reported; but sides written
+    // the wrong way round are one mistake, reported at the hand's.
+    bool swapped = false;
+    bool ok = recover(ctx, [&] {
+      if (hand_ok && std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
+        const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
+        swapped = other_side && std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
+        throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
+                                      (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
+      }
+    });
+    ok &= swapped || recover(ctx, [&] {
+      if (object_ok && std::find(object_patches.begin(), object_patches.end(), s.object_patch) == object_patches.end()) {
+        const bool other_side = std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
+        throw SpecError(ov.where, "object '" + t.object.name + "' has no patch '" + s.object_patch + "'" +
+                                      (other_side ? " (it is a hand patch)" : hint(s.object_patch, object_patches)));
+      }
+    });
+    ok &= recover(ctx, [&] {
+      if (const Value* reg = cr.get("region")) {
+        MapReader rr(*reg, "a contact region", keys_of("region"), ctx);
+        if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
+        if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
+      }
+    });
+    if (!ok) throw ItemAbandoned{};  // reported
+    auto [pos, fresh] = seen.emplace(s.name(), s.where);
+    if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' (first at " + pos->second.str() + ")");
+    t.contacts.push_back(s);
+  });
+}
+
+// Force closure (thesis §4.3) with a linearised friction cone: `mu`, the friction coefficient
+// (positive), and `cone_generators`, its edges (a whole number, at least 2: a planar cone).
+void check_force_closure_parameters(const Value& ps) {
+  static const std::vector<std::string> known = {"mu", "cone_generators"};
+  for (const auto& e : ps.entries) {
+    if (std::find(known.begin(), known.end(), e.key) == known.end()) {
+      const std::string h = hint(e.key, known);
+      throw SpecError(e.key_where, "force_closure has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
+    }
+    if (e.key == "mu" && !(read_number(e.value, "mu") > 0)) throw SpecError(e.value.where, "the friction coefficient mu must be positive");
+    if (e.key == "cone_generators" && read_int(e.value, "cone_generators") < 2)
+      throw SpecError(e.value.where, "cone_generators must be a whole number of at least 2");
+  }
+}
+
+void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
+  if (const Value* q = r.get("quality")) {
+    MapReader qr(*q, "the quality block", keys_of("quality"), ctx);
+    recover(ctx, [&] {
+      if (const Value* c = qr.get("combination")) {
+        const std::string s = read_string(*c, "combination");
+        if (s == "serial") t.quality.combination = QualitySpec::Combination::kSerial;
+        else if (s == "parallel") t.quality.combination = QualitySpec::Combination::kParallel;
+        else throw SpecError(c->where, "unknown combination '" + s + "'" + hint(s, {"serial", "parallel"}));
+      }
+    });
+    if (const Value* cr = qr.get("criteria")) {
+      static const std::vector<std::string> indices = {"force_closure", "manipulability", "isotropy", "grasp_volume"};
+      each_item(ctx, require_sequence(*cr, "criteria"), [&](const Value& c) {
+        MapReader ir(c, "a quality criterion", keys_of("criterion"), ctx);
+        QualityCriterionSpec s;
+        s.where = c.where;
+        const Value& iv = ir.require("index");
+        s.index = read_string(iv, "quality index");
+        if (std::find(indices.begin(), indices.end(), s.index) == indices.end())
+          throw SpecError(iv.where, "unknown quality index '" + s.index + "'" + hint(s.index, indices));
+        if (const Value* ps = ir.get("parameters")) {
+          if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
+          for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
+          if (s.index == "force_closure") check_force_closure_parameters(*ps);
+        }
+        bool ok = recover(ctx, [&] {
+          if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
+        });
+        ok &= recover(ctx, [&] {
+          if (const Value* x = ir.get("weight")) {
+            s.weight = read_number(*x, "weight");
+            if (s.weight < 0) throw SpecError(x->where, "weight must not be negative");
+          }
+        });
+        if (!ok) throw ItemAbandoned{};  // reported
+        t.quality.criteria.push_back(s);
+      });
+    }
+  }
+}
+
+}  // namespace
+}  // namespace taskgrasp::grammar::detail
