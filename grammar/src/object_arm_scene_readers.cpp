@@ -22,7 +22,7 @@ ObjectSpec read_object(const Value& v, ReadContext& ctx) {
     const Value* cs = r.get("collision");
     return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
   });
-  check_unique(o.patches, "patch");
+  recover(ctx, [&] { check_unique(o.patches, "patch"); });  // as a hand's: the rest of the object still reads
   warn_inward_normals(o.patches, o.collision, ctx);
   ctx.patches_complete = patches_ok;
   return o;
