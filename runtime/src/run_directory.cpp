@@ -82,6 +82,8 @@ void remove_stale_staging(const fs::path& target_abs) {
 // outputs, and itself); nothing when `dir` holds no manifest.json of taskgrasp's. Only these
 // may be replaced: a file of the same name that the manifest does not list is the user's.
 std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::is_symlink(dir / "manifest.json", ec)) return std::nullopt;  // a run writes files, never links
   std::ifstream in(dir / "manifest.json", std::ios::binary);
   if (!in) return std::nullopt;
   const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
@@ -102,7 +104,7 @@ std::vector<std::string> foreign_entries(const fs::path& dir, const std::vector<
   std::vector<std::string> foreign;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (!e.is_regular_file() || std::find(recorded.begin(), recorded.end(), n) == recorded.end()) foreign.push_back(n);
+    if (e.is_symlink() || !e.is_regular_file() || std::find(recorded.begin(), recorded.end(), n) == recorded.end()) foreign.push_back(n);
   }
   std::sort(foreign.begin(), foreign.end());
   return foreign;
