@@ -5,6 +5,8 @@
 #include "taskgrasp/compiler/urdf_import.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include "plan_checks.h"
+
 namespace taskgrasp::runtime {
 
 std::string tool_version() { return TASKGRASP_VERSION; }
@@ -30,9 +32,6 @@ int read_meshes(const std::vector<grammar::GeometrySpec>& geometry) {
   return triangles;
 }
 }  // namespace
-
-void check_plan_inputs(const grammar::TaskSpec& task);         // plan_stage.cpp
-void check_plan_documents(const grammar::LoadedSpec& loaded);  // plan_stage.cpp
 
 void check_runnable(const grammar::LoadedSpec& loaded) {
   if (const auto* h = std::get_if<grammar::HandSpec>(&loaded.spec)) read_meshes(h->collision);

@@ -15,6 +15,8 @@
 #include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/runtime/stage.h"
 
+#include "plan_checks.h"
+
 #include "json_text.h"
 
 #include <nlohmann/json.hpp>
@@ -77,13 +79,12 @@ class PlanStage final : public Stage {
       // The grasp's goal configuration itself cannot be had (the IK is complete): no path to
       // it exists, though another grasp of the task may be reachable, so nothing is claimed
       // of the task (exit 4, not 3). Said in path.json beside the grasp.
-      const std::string source = limits_.grasp_file.empty() ? "grasp.json" : limits_.grasp_file;
       json j;
       j["status"] = "unreachable";
       j["task"] = task.name;
       j["seed"] = p.seed;
       j["goal_source"] = setup->goal_source;
-      j["reason"] = "the goal from " + source + " cannot be reached: " + setup->unreachable;
+      j["reason"] = "the goal from grasp.json cannot be reached: " + setup->unreachable;  // --grasp's is copied there
       ctx.out.write("path.json", detail::json_text(j));
       return {StageStatus::kLimit, "plan: " + j["reason"].get<std::string>(), p.seed};
     }
@@ -203,7 +204,6 @@ std::unique_ptr<Stage> make_plan_stage(PlanLimits limits) { return std::make_uni
 void check_plan_inputs(const grammar::TaskSpec& task) { planner::make_approach(task, std::nullopt, /*grasp_to_come=*/true); }
 
 void check_plan_documents(const grammar::LoadedSpec& loaded) {
-  // An arm alone: the meshes its URDF names; a hand alone: its posture set.
   if (const auto* arm = std::get_if<grammar::ArmSpec>(&loaded.spec)) {
     const planner::ArmModel model = planner::ArmModel::from_spec(*arm);
     for (const auto& g : model.collision())
