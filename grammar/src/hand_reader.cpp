@@ -139,7 +139,7 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
     parent_of[j.child] = &j;
     for (const auto& a : j.angles) {
       auto [pos, fresh] = angle_seen.emplace(a.name, a.where);
-      if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' (first at " + pos->second.str() + ")");
+      if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' " + first_place(pos->second, a.where, "first at"));
     }
   }
   std::set<std::string> connected{h.root};  // links known to reach the root: each walk stops there

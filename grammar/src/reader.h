@@ -72,12 +72,19 @@ std::string hint(const std::string& word, const std::vector<std::string>& names)
 /// A document's `name`, and its `description` (free text) when `description` is given.
 void read_common(const MapReader& r, std::string& name, std::string* description);
 /// Throws at the second of two items with the same name.
+/// "(first defined at FILE:L:C)"; for an item repeated from the same text (a YAML alias, a
+/// `for:` whose items share a name), which has no other place, say so instead.
+inline std::string first_place(const SourceLocation& first, const SourceLocation& again, const std::string& words) {
+  if (first == again) return "(the same text makes it twice: a YAML alias, or a for: item whose name does not change)";
+  return "(" + words + " " + first.str() + ")";
+}
+
 template <typename T>
 void check_unique(const std::vector<T>& items, const std::string& what) {
   std::map<std::string, SourceLocation> seen;
   for (const auto& it : items) {
     auto [pos, fresh] = seen.emplace(it.name, it.where);
-    if (!fresh) throw SpecError(it.where, "duplicate " + what + " '" + it.name + "' (first defined at " + pos->second.str() + ")");
+    if (!fresh) throw SpecError(it.where, "duplicate " + what + " '" + it.name + "' " + first_place(pos->second, it.where, "first defined at"));
   }
 }
 

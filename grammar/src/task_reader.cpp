@@ -354,7 +354,7 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
     });
     if (!ok) throw ItemAbandoned{};  // reported
     auto [pos, fresh] = seen.emplace(s.name(), s.where);
-    if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' (first at " + pos->second.str() + ")");
+    if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' " + first_place(pos->second, c.where, "first at"));
     t.contacts.push_back(s);
   });
 }
