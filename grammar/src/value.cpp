@@ -191,8 +191,9 @@ Value parse_yaml(std::string_view text, const std::string& file) {
       return text.substr(begin, text.find('\n', begin) - begin);
     };
     const std::string_view bad_line = line_text(where.line);
-    const bool unquoted_template = bad_line.find("${") != std::string_view::npos && bad_line.find("\"${") == std::string_view::npos &&
-                                   bad_line.find("'${") == std::string_view::npos;
+    bool unquoted_template = false;  // a ${ that does not open a quoted scalar
+    for (std::size_t k = bad_line.find("${"); k != std::string_view::npos; k = bad_line.find("${", k + 2))
+      if (k == 0 || (bad_line[k - 1] != '"' && bad_line[k - 1] != '\'')) unquoted_template = true;
     if (unquoted_template && (msg == "end of sequence flow not found" || msg == "end of map flow not found"))
       msg += " (inside [...] and {...}, quote a template: \"${...}\", since { and } are flow characters)";
     else if (msg == "end of sequence flow not found") msg += " (a '[' is not closed by ']')";
