@@ -84,18 +84,20 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   } else {
     o << "  start: null  # the arm's zero, the hand's angles at 0 within their limits\n";
   }
-  if (!b.goal) {
-    o << "  goal: null  # from grasp.json\n";
+  if (!b.goal) {  // as goal: {} would be: a grasp's, retreated
+    o << "  goal:  # the configuration from grasp.json\n";
+    o << "    retreat_mm: " << format_number(grammar::retreat_mm_of(nullptr)) << "\n";
     return;
   }
   const grammar::PlanGoalSpec& g = *b.goal;
   o << "  goal:" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
-  configuration_keys(o, "    ", g.configuration);
+  if (g.gives_configuration() || !g.configuration.hand_rad.empty()) configuration_keys(o, "    ", g.configuration);
   if (g.palm_in_object) {
     o << "    palm_in_object:\n";
     pose(o, "      ", *g.palm_in_object);
   }
-  if (g.retreat_mm) o << "    retreat_mm: " << format_number(*g.retreat_mm) << "\n";
+  if (g.configuration.arm_rad.empty())  // a palm pose's or a grasp's; arm angles are not retreated
+    o << "    retreat_mm: " << format_number(grammar::retreat_mm_of(&g)) << "\n";
   if (g.interest_point_world_mm) o << "    interest_point_world_mm: " << vec(*g.interest_point_world_mm) << "\n";
 }
 

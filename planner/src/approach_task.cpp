@@ -108,7 +108,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
       if (it != grasp->hand_rad.end()) v = it->second;
     }
     s->goal_source = "grasp.json";
-    retreat = 50.0;  // so that the fingers clear the object
+    retreat = grammar::kGraspRetreatMm;  // so that the fingers clear the object
   } else if (grasp_to_come) {
     return s;
   } else {

@@ -225,6 +225,10 @@ with tempfile.TemporaryDirectory() as tmp:
     solving.write_text(before.replace("stages:\n", "stages:\n  solve: {max_boxes: 1}\n", 1))
     r = subprocess.run([exe, "diff", str(task), str(solving)], capture_output=True, text=True)
     check(r.returncode == 1 and "+ planner.yaml (solve):   max_boxes: 1" in r.stdout, f"diff reports a solve block run skips ({r.returncode}: {r.stdout})")
+    # A default written out is no change: goal: {retreat: 50} is what no goal means.
+    (tmp / "nogoal_50.yaml").write_text(nogoal.read_text().replace("    start:", "    goal: {retreat: 50}\n    start:", 1))
+    r = subprocess.run([exe, "diff", str(nogoal), str(tmp / "nogoal_50.yaml")], capture_output=True, text=True)
+    check(r.returncode == 0, f"goal: {{retreat: 50}} is no goal written out ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(scene), str(scene.with_name("moved_box.yaml"))], capture_output=True, text=True)
     check(r.returncode == 2 and "diff compares two tasks or two .eqs files" in r.stderr, f"diff of two scenes: exit 2 and why ({r.stderr})")
 

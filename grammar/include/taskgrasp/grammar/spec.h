@@ -196,6 +196,16 @@ struct PlanGoalSpec {
   bool gives_configuration() const { return !configuration.arm_rad.empty() || palm_in_object.has_value(); }
 };
 
+/// How far a goal from a grasp is carried back along the palm's -x unless `retreat` says
+/// otherwise, so that the fingers clear the object; a palm pose the block gives is not.
+inline constexpr double kGraspRetreatMm = 50.0;
+
+/// The retreat the plan stage applies to `goal` (absent: a goal from a grasp).
+inline double retreat_mm_of(const PlanGoalSpec* goal) {
+  if (goal && goal->retreat_mm) return *goal->retreat_mm;
+  return goal && goal->gives_configuration() ? 0.0 : kGraspRetreatMm;
+}
+
 /// The plan stage's parameters, read and checked with the rest of the spec. The defaults are
 /// the language's (docs/spec-language.md), the ones the planner runs with when the block is
 /// silent; planner.yaml prints the values in effect.
