@@ -28,7 +28,7 @@ target_link_libraries(urdf_import_test PRIVATE taskgrasp::urdf ${urdfdom_LIBRARI
 target_compile_definitions(urdf_import_test PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)
 
-add_executable(runtime_tests runtime/grasp_artefact_test.cpp runtime/json_text_test.cpp runtime/run_directory_test.cpp runtime/solve_test.cpp)
+add_executable(runtime_tests runtime/grasp_artefact_test.cpp runtime/json_text_test.cpp runtime/pipeline_test.cpp runtime/run_directory_test.cpp runtime/solve_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)  # json_text.h, internal
 target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime taskgrasp::solver nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
 if(TASKGRASP_SANITIZE)

@@ -45,12 +45,17 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   for (const auto& stage : stages) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t written_before = out.written().size();
+    // What it may read that an earlier stage of this run wrote: the artefacts it used.
+    std::vector<std::string> inputs;
+    for (const auto& name : stage->inputs())
+      if (out.has(name)) inputs.push_back(name);
     const StageOutcome o = stage->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     static const char* names[] = {"ok", "infeasible", "limit"};
     nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
     if (o.seed) entry["seed"] = *o.seed;
     entry["seconds"] = seconds;
+    entry["inputs"] = inputs;
     // What it wrote (a plan stage keeps a copy of the grasp it was given, say).
     entry["outputs"] = std::vector<std::string>(out.written().begin() + static_cast<std::ptrdiff_t>(written_before), out.written().end());
     timings.push_back(entry);

@@ -46,7 +46,9 @@ class Stage {
  public:
   virtual ~Stage() = default;
   virtual std::string name() const = 0;
-  virtual std::vector<std::string> inputs() const = 0;   ///< artefacts read from the run directory
+  /// Artefacts it reads from the run directory when an earlier stage wrote them (manifest.json
+  /// records those it found as the stage's `inputs`).
+  virtual std::vector<std::string> inputs() const = 0;
   virtual std::vector<std::string> outputs() const = 0;  ///< artefacts written
   virtual StageOutcome run(StageContext& context) const = 0;
 };
@@ -111,7 +113,7 @@ struct PipelineResult {
 };
 
 /// Runs `stages` in order into `out`, then writes manifest.json (spec hash, tool and dependency
-/// versions, the command line's seed, per-stage status, seed, timing and outputs). Stops at the
+/// versions, the command line's seed, per-stage status, seed, timing, inputs and outputs). Stops at the
 /// first stage that is not kOk. `seed` is the command line's --seed, if given; `progress`
 /// is passed to every stage.
 PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::unique_ptr<Stage>>& stages, RunDirectory& out,

@@ -1,0 +1,59 @@
+// The pipeline's manifest: each stage's inputs (the declared artefacts an earlier stage wrote)
+// and outputs (what it wrote), so that a run says what came from what.
+#include "taskgrasp/runtime/compiled_task.h"
+#include "taskgrasp/runtime/run_directory.h"
+#include "taskgrasp/runtime/stage.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <random>
+
+namespace taskgrasp {
+namespace {
+namespace fs = std::filesystem;
+
+// A stage that reads `reads` if there and writes `writes`.
+class FakeStage final : public runtime::Stage {
+ public:
+  FakeStage(std::string name, std::vector<std::string> reads, std::string writes)
+      : name_(std::move(name)), reads_(std::move(reads)), writes_(std::move(writes)) {}
+  std::string name() const override { return name_; }
+  std::vector<std::string> inputs() const override { return reads_; }
+  std::vector<std::string> outputs() const override { return {writes_}; }
+  runtime::StageOutcome run(runtime::StageContext& ctx) const override {
+    ctx.out.write(writes_, "{}");
+    return {};
+  }
+
+ private:
+  std::string name_;
+  std::vector<std::string> reads_;
+  std::string writes_;
+};
+
+TEST(Pipeline, TheManifestSaysWhatEachStageReadAndWrote) {
+  const fs::path dir = fs::temp_directory_path() / ("tg_pipeline_" + std::to_string(std::random_device{}()));
+  const auto task = runtime::compile_task_file(testing::source_path("examples/default.yaml"), runtime::default_load_options());
+  std::vector<std::unique_ptr<runtime::Stage>> stages;
+  stages.push_back(std::make_unique<FakeStage>("solve", std::vector<std::string>{}, "grasp.json"));
+  stages.push_back(std::make_unique<FakeStage>("plan", std::vector<std::string>{"grasp.json", "summary.json"}, "path.json"));
+  {
+    runtime::RunDirectory out(dir, false);
+    runtime::run_pipeline(task, stages, out, std::nullopt);
+    out.commit();
+  }
+  std::ifstream in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(in);
+  ASSERT_EQ(m["stages"].size(), 2u);
+  EXPECT_EQ(m["stages"][0]["inputs"], nlohmann::json::array());
+  EXPECT_EQ(m["stages"][0]["outputs"], nlohmann::json::array({"grasp.json"}));
+  EXPECT_EQ(m["stages"][1]["inputs"], nlohmann::json::array({"grasp.json"}));  // summary.json: no stage wrote it
+  EXPECT_EQ(m["stages"][1]["outputs"], nlohmann::json::array({"path.json"}));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace taskgrasp
