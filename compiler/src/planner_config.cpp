@@ -107,7 +107,7 @@ void solve_block(std::ostringstream& o, const StageSettings& s) {
   o << "solve:" << (s.solve_runs ? "" : "  # run skips this stage (the plan block gives its goal); taskgrasp solve reads it") << "\n";
   o << "  sigma: " << format_number(b.sigma) << "\n";
   o << "  order: " << (b.depth_first ? "depth_first" : "breadth_first") << "\n";
-  o << "  seed: " << s.solve_seed << "\n";
+  o << "  seed: " << b.seed << "\n";
   o << "  max_time_s: " << format_number(b.max_time_s) << "\n";
   o << "  max_boxes: " << b.max_boxes << "\n";
   o << "  threads: " << b.threads << "\n";
@@ -136,11 +136,7 @@ void quality_block(std::ostringstream& o, const grammar::QualitySpec& q) {
 
 StageSettings stage_settings(const grammar::TaskSpec& task) {
   StageSettings s;
-  if (const grammar::StageSpec* b = task.stage("solve")) {
-    if (b->solve) s.solve = *b->solve;
-    if (const auto it = b->parameters.find("seed"); it != b->parameters.end())
-      s.solve_seed = static_cast<unsigned>(std::stoul(it->second));  // checked by the grammar
-  }
+  if (const grammar::StageSpec* b = task.stage("solve"); b && b->solve) s.solve = *b->solve;
   if (const grammar::StageSpec* b = task.stage("plan")) {
     if (b->plan) s.plan = *b->plan;
     s.plan_runs = task.arm && task.scene;

@@ -147,6 +147,7 @@ SolveBlockSpec read_solve_block(const Value& block) {
   if (const Value* x = get("root_attempts")) b.root_attempts = read_int(*x, "root_attempts");
   if (const Value* x = get("lp")) b.lp = read_bool(*x, "lp");
   if (const Value* x = get("eliminate_positions")) b.eliminate_positions = read_bool(*x, "eliminate_positions");
+  if (const Value* x = get("seed")) b.seed = read_seed(*x, "seed");
   return b;
 }
 

@@ -107,15 +107,21 @@ struct Converter {
 };
 
 // 1-based column of a tab in the leading whitespace of 1-based line `line`, or 0.
-int tab_in_indentation(std::string_view text, int line) {
+// Line `line` (from 1) of `text`, without its line break; empty past the end.
+std::string_view line_of(std::string_view text, int line) {
   std::size_t pos = 0;
   for (int l = 1; l < line; ++l) {
     pos = text.find('\n', pos);
-    if (pos == std::string_view::npos) return 0;
+    if (pos == std::string_view::npos) return {};
     ++pos;
   }
-  for (std::size_t i = pos; i < text.size() && (text[i] == ' ' || text[i] == '\t'); ++i)
-    if (text[i] == '\t') return static_cast<int>(i - pos) + 1;
+  return text.substr(pos, text.find('\n', pos) - pos);
+}
+
+int tab_in_indentation(std::string_view text, int line) {
+  const std::string_view l = line_of(text, line);
+  for (std::size_t i = 0; i < l.size() && (l[i] == ' ' || l[i] == '\t'); ++i)
+    if (l[i] == '\t') return static_cast<int>(i) + 1;
   return 0;
 }
 
@@ -124,24 +130,20 @@ int tab_in_indentation(std::string_view text, int line) {
 struct DocumentEvents : YAML::EventHandler {
   bool started = false;
   YAML::Mark start;
-  int nodes = 0;
   bool null_only = true;
   void OnDocumentStart(const YAML::Mark& mark) override {
     started = true;
     start = mark;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override { ++nodes; }
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override { content(); }
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { content(); }
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { content(); }
   void OnSequenceEnd() override {}
   void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { content(); }
   void OnMapEnd() override {}
-  void content() {
-    ++nodes;
-    null_only = false;
-  }
+  void content() { null_only = false; }
 };
 
 // yaml-cpp's Load reads the first document of a stream and drops the rest without a word: a
@@ -149,6 +151,15 @@ struct DocumentEvents : YAML::EventHandler {
 // an error at its start, whatever it holds. A leading `---` and a trailing `...` start and end
 // the one document.
 void reject_second_document(std::string_view text, const std::string& file) {
+  // A second document needs a line that starts with `---` or `...`; without one, the file is
+  // not parsed a second time.
+  bool marker = false;
+  for (std::size_t pos = 0; pos < text.size() && !marker; pos = text.find('\n', pos) + 1) {
+    const std::string_view l = text.substr(pos, 3);
+    marker = l == "---" || l == "...";
+    if (text.find('\n', pos) == std::string_view::npos) break;
+  }
+  if (!marker) return;
   std::istringstream in{std::string(text)};
   YAML::Parser parser(in);
   DocumentEvents first, second;
@@ -160,7 +171,7 @@ void reject_second_document(std::string_view text, const std::string& file) {
     if (!second.started) return;
   }
   const SourceLocation where{file, second.start.line + 1, second.start.column + 1};
-  if (second.nodes <= 1 && second.null_only)
+  if (second.null_only)
     throw SpecError(where, "a spec file holds one document; a second, empty one starts here (remove this '---')");
   throw SpecError(where, "a spec file holds one document; a second one starts here (split it into its own file)");
 }
@@ -181,16 +192,7 @@ Value parse_yaml(std::string_view text, const std::string& file) {
     }
     std::string msg = e.msg;
     // An unquoted ${...} inside [...] or {...}: its braces are flow characters.
-    const auto line_text = [&](int line) {
-      std::size_t begin = 0;
-      for (int l = 1; l < line && begin != std::string_view::npos; ++l) {
-        begin = text.find('\n', begin);
-        if (begin != std::string_view::npos) ++begin;
-      }
-      if (begin == std::string_view::npos) return std::string_view();
-      return text.substr(begin, text.find('\n', begin) - begin);
-    };
-    const std::string_view bad_line = line_text(where.line);
+    const std::string_view bad_line = line_of(text, where.line);
     bool unquoted_template = false;  // a ${ that does not open a quoted scalar
     for (std::size_t k = bad_line.find("${"); k != std::string_view::npos; k = bad_line.find("${", k + 2))
       if (k == 0 || (bad_line[k - 1] != '"' && bad_line[k - 1] != '\'')) unquoted_template = true;

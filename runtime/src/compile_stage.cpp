@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 namespace taskgrasp::runtime {
 namespace {
 
@@ -72,7 +74,8 @@ std::vector<std::string> artefact_names() {
   stages.push_back(make_plan_stage());
 #endif
   for (const auto& s : stages)
-    for (const auto& n : s->outputs()) names.push_back(n);
+    for (const auto& n : s->outputs())
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);  // grasp.json: solve's, and plan's copy
   return names;
 }
 

@@ -12,7 +12,7 @@ namespace taskgrasp::runtime {
 compiler::StageSettings settings_in_effect(const grammar::TaskSpec& task, std::optional<unsigned> seed, const SolveLimits& solve,
                                            const PlanLimits& plan) {
   compiler::StageSettings s = compiler::stage_settings(task);
-  if (seed) s.solve_seed = s.plan.seed = *seed;
+  if (seed) s.solve.seed = s.plan.seed = *seed;
   if (solve.max_seconds > 0) s.solve.max_time_s = solve.max_seconds;
   if (solve.max_boxes > 0) s.solve.max_boxes = solve.max_boxes;
   if (solve.threads > 0) s.solve.threads = solve.threads;

@@ -32,7 +32,7 @@ class SolveStage final : public Stage {
     o.search.threads = block.threads;
     o.root_attempts = block.root_attempts;
     o.use_lp = block.lp;
-    o.seed = settings.solve_seed;
+    o.seed = block.seed;
 
     auto progress = [&](const solver::SearchStats& s, int depth) {
       if (!ctx.progress) return;

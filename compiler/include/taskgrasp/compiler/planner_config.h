@@ -21,7 +21,6 @@ namespace taskgrasp::compiler {
 struct StageSettings {
   bool solve_runs = true;          ///< false when the plan block gives its goal (solve is skipped)
   grammar::SolveBlockSpec solve;   ///< the solve block's, else the defaults
-  unsigned solve_seed = 1;         ///< the solve block's `seed`, else 1
   bool plan_runs = false;          ///< the task has an arm, a scene and a plan block
   grammar::PlanBlockSpec plan;     ///< the plan block's (meaningful when it exists)
 };

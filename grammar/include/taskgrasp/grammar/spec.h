@@ -244,6 +244,7 @@ struct SolveBlockSpec {
   int root_attempts = 16;          ///< local searches from random postures before the tree search
   bool lp = true;                  ///< shrink boxes with linear programs
   bool eliminate_positions = false;
+  unsigned seed = 1;
 };
 
 /// A stage's parameters: the canonical text of each value as written, and the typed block of
