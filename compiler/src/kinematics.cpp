@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <numbers>
 #include <random>
 
@@ -47,6 +48,27 @@ std::map<std::string, double> random_angles(const grammar::HandSpec& hand, unsig
 std::set<std::string> coupled_followers(const grammar::HandSpec& hand) {
   std::set<std::string> out;
   for (const auto& c : hand.couplings) out.insert(c.follower);
+  return out;
+}
+
+std::vector<std::string> independent_angles(const grammar::HandSpec& hand) {
+  const std::set<std::string> followers = coupled_followers(hand);
+  std::vector<std::string> out;
+  for (const auto& j : hand.joints)
+    for (const auto& a : j.angles)
+      if (!followers.count(a.name)) out.push_back(a.name);
+  return out;
+}
+
+std::map<std::string, double> hand_angles_in_effect(const grammar::HandSpec& hand, const std::map<std::string, double>& given) {
+  std::map<std::string, grammar::Range> limits;
+  for (const auto& j : hand.joints)
+    for (const auto& a : j.angles) limits[a.name] = a.limits;
+  std::map<std::string, double> out;
+  for (const auto& name : independent_angles(hand)) {
+    const auto it = given.find(name);
+    out[name] = it != given.end() ? it->second : std::clamp(0.0, limits[name].lo, limits[name].hi);
+  }
   return out;
 }
 

@@ -53,19 +53,26 @@ void collision_lines(std::ostringstream& o, const std::vector<grammar::GeometryS
       << "\n";
 }
 
-// A plan block configuration's keys, one hand angle a line (so that changing one is a
-// one-line diff): arm_rad: [...] (if given), then hand_rad.
-void configuration_keys(std::ostringstream& o, const std::string& indent, const grammar::PlanConfigurationSpec& c) {
-  if (!c.arm_rad.empty()) {
+// A plan block configuration's keys as the plan stage takes them, one hand angle a line (so
+// that changing one is a one-line diff): arm_rad: [...] (if given, or `arm_zero` as the
+// start's default), then every independent hand angle, those not given at 0 within their
+// limits. So a configuration written out in full and one left to its defaults read the same.
+void configuration_keys(std::ostringstream& o, const std::string& indent, const grammar::PlanConfigurationSpec& c,
+                        const grammar::HandSpec& hand, bool arm_zero) {
+  std::vector<double> arm_rad = c.arm_rad;
+  if (arm_rad.empty() && arm_zero) arm_rad.assign(grammar::kArmJoints, 0.0);
+  if (!arm_rad.empty()) {
     std::string arm;
-    for (const double q : c.arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
+    for (const double q : arm_rad) arm += (arm.empty() ? "" : ", ") + format_number(q);
     o << indent << "arm_rad: [" << arm << "]\n";
   }
-  o << indent << "hand_rad:" << (c.hand_rad.empty() ? " {}" : "") << "\n";
-  for (const auto& [name, q] : c.hand_rad) o << indent << "  " << name << ": " << format_number(q) << "\n";
+  const std::map<std::string, double> hand_rad = hand_angles_in_effect(hand, c.hand_rad);
+  o << indent << "hand_rad:" << (hand_rad.empty() ? " {}" : "") << "\n";
+  for (const auto& [name, q] : hand_rad) o << indent << "  " << name << ": " << format_number(q) << "\n";
 }
 
-void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const std::filesystem::path& artefact_dir) {
+void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const grammar::HandSpec& hand,
+                const std::filesystem::path& artefact_dir) {
   o << "plan:\n";
   o << "  strategy: " << (b.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? "sphere" : "linear") << "\n";
   o << "  seed: " << b.seed << "\n";
@@ -78,12 +85,8 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   o << "  pmds: " << b.pmds << "\n";
   o << "  instances: " << b.instances << "\n";
   o << "  postures: " << (b.postures_file.empty() ? "null" : quote(artefact_path(b.postures_file, artefact_dir))) << "\n";
-  if (b.start) {
-    o << "  start:\n";
-    configuration_keys(o, "    ", *b.start);
-  } else {
-    o << "  start: null  # the arm's zero, the hand's angles at 0 within their limits\n";
-  }
+  o << "  start:\n";  // not given: the arm's zero, the hand's angles at 0 within their limits (no comment: the same start reads the same)
+  configuration_keys(o, "    ", b.start ? *b.start : grammar::PlanConfigurationSpec{}, hand, true);
   if (!b.goal) {  // as goal: {} would be: a grasp's, retreated
     o << "  goal:  # the configuration from grasp.json\n";
     o << "    retreat_mm: " << format_number(grammar::retreat_mm_of(nullptr)) << "\n";
@@ -91,7 +94,7 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const st
   }
   const grammar::PlanGoalSpec& g = *b.goal;
   o << "  goal:" << (g.gives_configuration() ? "" : "  # the configuration from grasp.json") << "\n";
-  if (g.gives_configuration() || !g.configuration.hand_rad.empty()) configuration_keys(o, "    ", g.configuration);
+  if (g.gives_configuration()) configuration_keys(o, "    ", g.configuration, hand, false);
   if (g.palm_in_object) {
     o << "    palm_in_object:\n";
     pose(o, "      ", *g.palm_in_object);
@@ -178,7 +181,7 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
     o << "scene: null\n";
   }
   if (settings.plan_runs)
-    plan_block(o, settings.plan, artefact_dir);
+    plan_block(o, settings.plan, task.hand, artefact_dir);
   else if (task.stage("plan"))
     o << "plan: null  # the task has no " << (task.arm ? "scene" : "arm") << ", so its plan stage does not run\n";
   else

@@ -117,8 +117,8 @@ PlanConfigurationSpec read_plan_configuration(const Value& v, const MapReader& r
   recover(ctx, [&] {
     if (const Value* a = r.get("arm")) {
       c.arm_where = a->where;
-      if (!a->is_sequence() || a->items.size() != 6)
-        throw SpecError(a->where, what + ".arm must list the arm's 6 joint angles, not " +
+      if (!a->is_sequence() || a->items.size() != kArmJoints)
+        throw SpecError(a->where, what + ".arm must list the arm's " + std::to_string(kArmJoints) + " joint angles, not " +
                                       (a->is_sequence() ? std::to_string(a->items.size()) : std::string(a->kind_name())));
       for (const auto& q : a->items) c.arm_rad.push_back(read_angle(q, ctx, what + ".arm"));
     }

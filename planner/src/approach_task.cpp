@@ -1,5 +1,6 @@
 #include "taskgrasp/planner/approach_task.h"
 
+#include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/planner/arm_ik.h"
 
@@ -11,19 +12,6 @@ namespace taskgrasp::planner {
 namespace {
 
 using grammar::SpecError;
-
-// The hand's independent angles: the block's, the others 0 clamped to their limits.
-std::map<std::string, double> hand_angles(const std::map<std::string, double>& given, const grammar::HandSpec& hand) {
-  std::map<std::string, grammar::Range> limits;
-  for (const auto& j : hand.joints)
-    for (const auto& a : j.angles) limits[a.name] = a.limits;
-  std::map<std::string, double> out;
-  for (const auto& name : independent_angles(hand)) {
-    const auto it = given.find(name);
-    out[name] = it != given.end() ? it->second : std::clamp(0.0, limits[name].lo, limits[name].hi);
-  }
-  return out;
-}
 
 ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& arm, const std::string& what) {
   ArmAngles q{};
@@ -79,9 +67,9 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   const grammar::SourceLocation start_where = block.start ? block.start->where : where;
   if (block.start) {
     if (!block.start->arm_rad.empty()) s->problem.start.arm_rad = arm_angles(*block.start, s->arm, "plan.start");
-    s->problem.start.hand_rad = hand_angles(block.start->hand_rad, s->hand);
+    s->problem.start.hand_rad = compiler::hand_angles_in_effect(s->hand, block.start->hand_rad);
   } else {
-    s->problem.start.hand_rad = hand_angles({}, s->hand);
+    s->problem.start.hand_rad = compiler::hand_angles_in_effect(s->hand, {});
   }
   if (const auto pairs = s->model->colliding_pairs(s->problem.start); !pairs.empty())
     throw SpecError(start_where, "plan.start is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
@@ -94,15 +82,15 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   double retreat = 0.0;
   if (goal && !goal->configuration.arm_rad.empty()) {
     s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");
-    s->problem.goal.hand_rad = hand_angles(goal->configuration.hand_rad, s->hand);
+    s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);
     s->goal_source = "joints";
   } else if (goal && goal->palm_in_object) {
     palm_in_object = to_isometry(*goal->palm_in_object);
-    s->problem.goal.hand_rad = hand_angles(goal->configuration.hand_rad, s->hand);
+    s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);
     s->goal_source = "palm pose";
   } else if (grasp) {
     palm_in_object = grasp->object_in_palm.inverse();
-    s->problem.goal.hand_rad = hand_angles({}, s->hand);
+    s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, {});
     for (auto& [k, v] : s->problem.goal.hand_rad) {
       const auto it = grasp->hand_rad.find(k);
       if (it != grasp->hand_rad.end()) v = it->second;

@@ -1,6 +1,6 @@
 #include "taskgrasp/planner/hand_arm_space.h"
 
-#include "taskgrasp/planner/pmd.h"
+#include "taskgrasp/compiler/kinematics.h"
 #include "ompl_state.h"
 
 #include <ompl/base/MotionValidator.h>
@@ -70,7 +70,7 @@ HandArmSpace::HandArmSpace(const ArmModel& arm, const grammar::HandSpec& hand, c
     lo_.push_back(j.limited ? j.limits.lo : -std::numbers::pi);
     hi_.push_back(j.limited ? j.limits.hi : std::numbers::pi);
   }
-  hand_joints_ = independent_angles(hand);
+  hand_joints_ = compiler::independent_angles(hand);
   for (const auto& name : hand_joints_) {
     for (const auto& j : hand.joints)
       for (const auto& a : j.angles)

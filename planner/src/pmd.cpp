@@ -45,15 +45,6 @@ std::vector<Cell> split(const std::string& line) {
 
 }  // namespace
 
-std::vector<std::string> independent_angles(const grammar::HandSpec& hand) {
-  const std::set<std::string> followers = compiler::coupled_followers(hand);
-  std::vector<std::string> out;
-  for (const auto& j : hand.joints)
-    for (const auto& a : j.angles)
-      if (!followers.count(a.name)) out.push_back(a.name);
-  return out;
-}
-
 PostureSet read_postures_csv(const std::string& path, const grammar::HandSpec& hand) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SpecError(SourceLocation{path, 0, 0}, "cannot read posture file '" + path + "'");
@@ -73,7 +64,7 @@ PostureSet parse_postures_csv(const std::string& text, const std::string& name, 
     }
   PostureSet set;
   set.source = name;
-  set.joints = independent_angles(hand);
+  set.joints = compiler::independent_angles(hand);
   std::map<std::string, int> index_of;
   for (std::size_t i = 0; i < set.joints.size(); ++i) index_of[set.joints[i]] = static_cast<int>(i);
 

@@ -229,6 +229,16 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "nogoal_50.yaml").write_text(nogoal.read_text().replace("    start:", "    goal: {retreat: 50}\n    start:", 1))
     r = subprocess.run([exe, "diff", str(nogoal), str(tmp / "nogoal_50.yaml")], capture_output=True, text=True)
     check(r.returncode == 0, f"goal: {{retreat: 50}} is no goal written out ({r.returncode}: {r.stdout})")
+    # So is the start's default (the arm's zero, the hand's angles at 0 within their limits),
+    # and a hand angle left out of a start is the one written as 0.
+    nostart = "\n".join(l for l in nogoal.read_text().splitlines() if not l.strip().startswith("start:")) + "\n"
+    (tmp / "nostart.yaml").write_text(nostart)
+    (tmp / "zerostart.yaml").write_text(nostart.replace("  plan:\n", "  plan:\n    start: {arm: [0, 0, 0, 0, 0, 0], hand: {thumb.base: 0}}\n", 1))
+    r = subprocess.run([exe, "diff", str(tmp / "nostart.yaml"), str(tmp / "zerostart.yaml")], capture_output=True, text=True)
+    check(r.returncode == 0, f"start: the default written out is no start ({r.returncode}: {r.stdout})")
+    r = subprocess.run([exe, "diff", str(nogoal), str(tmp / "nostart.yaml")], capture_output=True, text=True)
+    check(r.returncode == 1 and "- planner.yaml (plan):       thumb.base: 1.0471975511965976" in r.stdout
+          and "+ planner.yaml (plan):       thumb.base: 0" in r.stdout, f"diff of a start and none names the angles ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(scene), str(scene.with_name("moved_box.yaml"))], capture_output=True, text=True)
     check(r.returncode == 2 and "diff compares two tasks or two .eqs files" in r.stderr, f"diff of two scenes: exit 2 and why ({r.stderr})")
 

@@ -103,24 +103,32 @@ plan:
   start:
     arm_rad: [0.06321233484873062, 0.38349246989445407, 1.3161405716241599, 0.7793104549664921, 1.5578494744036027, 2.972014718136772]
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.3490658503988659
       index.pip: 0.3490658503988659
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.3490658503988659
       middle.pip: 0.3490658503988659
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.3490658503988659
       ring.pip: 0.3490658503988659
       thumb.base: 0.3490658503988659
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.17453292519943295
       thumb.pip: 0.17453292519943295
   goal:
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.03490658503988659
       index.pip: 0.3490658503988659
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.12217304763960307
       middle.pip: 0.9075712110370514
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 1.2915436464758039
       ring.pip: 1.2915436464758039
       thumb.base: 0
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.5235987755982988
       thumb.pip: 0.06981317007977318
     palm_in_object:

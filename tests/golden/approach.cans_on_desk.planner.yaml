@@ -103,24 +103,32 @@ plan:
   start:
     arm_rad: [0.7548322122072716, 0.36333042637541557, 1.7734482515732102, -1.4519027528197908, 1.261028309833935, -2.6212908049485115]
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.8726646259971648
       index.pip: 0.8726646259971648
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.8726646259971648
       middle.pip: 0.8726646259971648
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.8726646259971648
       ring.pip: 0.8726646259971648
       thumb.base: 1.0471975511965976
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.5235987755982988
       thumb.pip: 0.5235987755982988
   goal:
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.33161255787892263
       index.pip: 0.9773843811168246
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.22689280275926285
       middle.pip: 0.9075712110370514
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.17453292519943295
       ring.pip: 0.8028514559173916
       thumb.base: 0
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.4188790204786391
       thumb.pip: 0.33161255787892263
     palm_in_object:

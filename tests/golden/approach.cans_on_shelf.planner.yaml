@@ -105,20 +105,32 @@ plan:
   start:
     arm_rad: [1.1027705799093492, 0.634037974676744, 1.356110356824082, -1.3091714719209466, 1.5143872853704399, -2.7223471139682354]
     hand_rad:
+      index.mcp.abduction: 0
+      index.mcp.flexion: 0
       index.pip: 0.17453292519943295
+      middle.mcp.abduction: 0
+      middle.mcp.flexion: 0
       middle.pip: 0.17453292519943295
+      ring.mcp.abduction: 0
+      ring.mcp.flexion: 0
       ring.pip: 0.17453292519943295
       thumb.base: 0.3490658503988659
+      thumb.mcp.abduction: 0
+      thumb.mcp.flexion: 0
       thumb.pip: 0.17453292519943295
   goal:
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.33161255787892263
       index.pip: 0.9773843811168246
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.22689280275926285
       middle.pip: 0.9075712110370514
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.17453292519943295
       ring.pip: 0.8028514559173916
       thumb.base: 0
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.4188790204786391
       thumb.pip: 0.33161255787892263
     palm_in_object:

@@ -102,24 +102,32 @@ plan:
   start:
     arm_rad: [-1.522656655366389, 0.43818061667644437, 1.6750064457729739, 1.2183148670498778, 1.640857333628453, 2.5538163760664108]
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.3490658503988659
       index.pip: 0.3490658503988659
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.3490658503988659
       middle.pip: 0.3490658503988659
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.3490658503988659
       ring.pip: 0.3490658503988659
       thumb.base: 0.3490658503988659
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.17453292519943295
       thumb.pip: 0.17453292519943295
   goal:
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.47123889803846897
       index.pip: 0.7853981633974483
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.6108652381980153
       middle.pip: 0.8203047484373349
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.7853981633974483
       ring.pip: 0.8203047484373349
       thumb.base: 0
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.2792526803190927
       thumb.pip: 0.33161255787892263
     palm_in_object:

@@ -106,24 +106,32 @@ plan:
   start:
     arm_rad: [0.33295471607370625, 0.02070833157491272, 1.6437964680888113, 0.2110207785416264, 0.44080559187144386, -0.2431906873143859]
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.8726646259971648
       index.pip: 0.8726646259971648
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.8726646259971648
       middle.pip: 0.8726646259971648
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.8726646259971648
       ring.pip: 0.8726646259971648
       thumb.base: 1.0471975511965976
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0.5235987755982988
       thumb.pip: 0.5235987755982988
   goal:
     hand_rad:
+      index.mcp.abduction: 0
       index.mcp.flexion: 0.12217304763960307
       index.pip: 1.0821041362364843
+      middle.mcp.abduction: 0
       middle.mcp.flexion: 0.12217304763960307
       middle.pip: 0.9424777960769379
+      ring.mcp.abduction: 0
       ring.mcp.flexion: 0.12217304763960307
       ring.pip: 1.0821041362364843
       thumb.base: 0
+      thumb.mcp.abduction: 0
       thumb.mcp.flexion: 0
       thumb.pip: 0.06981317007977318
     palm_in_object:

@@ -3,6 +3,7 @@
 // file:line:col. Also the shipped synthetic posture set.
 #include "planner_test_support.h"
 
+#include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/planner/approach_task.h"
 #include "taskgrasp/planner/pmd.h"
 
@@ -17,6 +18,7 @@ namespace {
 using namespace taskgrasp::planner;
 using namespace taskgrasp::planner::testing;
 using taskgrasp::grammar::SpecError;
+using taskgrasp::compiler::independent_angles;
 
 std::string header() {
   std::string h;

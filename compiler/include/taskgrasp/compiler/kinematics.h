@@ -34,6 +34,14 @@ std::vector<std::string> angle_names(const grammar::HandSpec& hand);
 /// The angles that follow a leader through a coupling (the others are independent).
 std::set<std::string> coupled_followers(const grammar::HandSpec& hand);
 
+/// The independent (non-follower) angle names of a hand, in the hand's joint order: the
+/// coordinates of X_h the planner samples, and those a plan block's configuration names.
+std::vector<std::string> independent_angles(const grammar::HandSpec& hand);
+
+/// A plan block configuration's hand angles in effect: every independent angle, the given
+/// value where `given` names it, else 0 clamped to its limits (rad).
+std::map<std::string, double> hand_angles_in_effect(const grammar::HandSpec& hand, const std::map<std::string, double>& given);
+
 /// Sets every coupled follower from its leader: follower = ratio * leader + offset, a leader
 /// missing from `angles` counting as 0. Couplings apply in spec order.
 void apply_couplings(const grammar::HandSpec& hand, std::map<std::string, double>& angles);

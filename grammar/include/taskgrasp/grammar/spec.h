@@ -173,8 +173,11 @@ struct QualitySpec {
 /// and hand angles by name, in radians, in the file's units. Hand angles are the hand's
 /// independent ones, each within its limits (followers of a coupling are recomputed, so
 /// naming one is a warning); those not named are 0 clamped to their limits.
+/// The joints of the plan stage's arm: a 6R arm with a spherical wrist (thesis ch.6).
+inline constexpr int kArmJoints = 6;
+
 struct PlanConfigurationSpec {
-  std::vector<double> arm_rad;  ///< empty: not given; else 6, checked against the arm's limits by the plan stage
+  std::vector<double> arm_rad;  ///< empty: not given (the start's: the arm's zero); else kArmJoints, checked against the arm's limits by the plan stage
   SourceLocation arm_where;
   std::map<std::string, double> hand_rad;
   SourceLocation where;

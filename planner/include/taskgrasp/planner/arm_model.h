@@ -23,7 +23,7 @@
 
 namespace taskgrasp::planner {
 
-inline constexpr int kArmJoints = 6;
+inline constexpr int kArmJoints = grammar::kArmJoints;
 /// Arm joint angles, rad, in chain order (base to flange).
 using ArmAngles = std::array<double, kArmJoints>;
 

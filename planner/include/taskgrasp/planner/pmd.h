@@ -18,9 +18,6 @@
 
 namespace taskgrasp::planner {
 
-/// The independent (non-follower) angle names of a hand, in the hand's joint order: the
-/// coordinates of X_h the planner samples.
-std::vector<std::string> independent_angles(const grammar::HandSpec& hand);
 
 struct PostureSet {
   std::vector<std::string> joints;  ///< independent angles of the hand, column order of `rad`
