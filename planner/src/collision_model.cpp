@@ -252,7 +252,7 @@ struct PairHint {
 }  // namespace
 
 struct CollisionModel::Impl {
-  ArmModel arm;
+  std::optional<ArmModel> arm;  ///< none: the hand alone, its palm at world_base
   grammar::HandSpec hand;
   std::optional<compiler::KinematicTree> tree;  ///< the hand's, for poses()
   Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();
@@ -306,18 +306,18 @@ struct CollisionModel::Impl {
     Scratch& s = scratch();
     s.placed.t.resize(bodies.size());
     s.placed.centre.resize(bodies.size());
-    const ArmModel::SegmentPoses segments = arm.segment_poses(q_rad);
+    const ArmModel::SegmentPoses segments = arm ? arm->segment_poses(q_rad) : ArmModel::SegmentPoses{};
     if (hand_rad) {
       s.angles.assign(hand_rad->begin(), hand_rad->end());
       tree->apply_couplings(s.angles);  // followers from their leaders
     }
-    const Eigen::Isometry3d world_palm = world_base * arm.palm_pose(segments);
+    const Eigen::Isometry3d world_palm = arm ? world_base * arm->palm_pose(segments) : world_base;
     s.hand_links.clear();
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const Body& b = bodies[i];
       Eigen::Isometry3d& out = s.placed.t[i];
       switch (b.kind) {
-        case Kind::kArm: out = world_base * arm.link_pose(segments, b.index); break;
+        case Kind::kArm: out = world_base * arm->link_pose(segments, b.index); break;
         case Kind::kHand: {
           if (!hand_rad) {
             out = b.link == hand.root ? world_palm : Eigen::Isometry3d::Identity();
@@ -402,6 +402,9 @@ struct CollisionModel::Impl {
 
   DistanceResult distance(const Configuration& x, bool with_self, bool with_environment) const;
 
+  void build(const ArmModel* arm, const grammar::HandSpec& hand, const std::vector<GeometrySpec>& obstacles,
+             const grammar::ObjectSpec* object, const CollisionOptions& options);
+
   /// Arm links and the hand's root link (the palm): placed by the arm angles alone.
   bool rigid_with_flange(const Body& b) const { return b.kind == Kind::kArm || (b.kind == Kind::kHand && b.link == hand.root); }
 
@@ -423,20 +426,34 @@ struct CollisionModel::Impl {
 CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& hand, const grammar::SceneSpec& scene,
                                const grammar::ObjectSpec* object, const CollisionOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.arm = arm;
-  m.hand = hand;
-  m.tree.emplace(hand);
-  m.world_base = to_isometry(scene.arm_base);
-  m.world_object = to_isometry(scene.object_pose);
+  impl_->world_base = to_isometry(scene.arm_base);
+  impl_->world_object = to_isometry(scene.object_pose);
+  impl_->build(&arm, hand, scene.obstacles, object, options);
+}
+
+CollisionModel::CollisionModel(const grammar::HandSpec& hand, const grammar::ObjectSpec& object, const Eigen::Isometry3d& object_in_palm,
+                               const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->world_object = object_in_palm;
+  impl_->build(nullptr, hand, {}, &object, options);
+}
+
+void CollisionModel::Impl::build(const ArmModel* arm_model, const grammar::HandSpec& hand_spec, const std::vector<GeometrySpec>& obstacles,
+                                 const grammar::ObjectSpec* object, const CollisionOptions& options) {
+  Impl& m = *this;
+  if (arm_model) m.arm = *arm_model;
+  m.hand = hand_spec;
+  m.tree.emplace(hand_spec);
+  const std::vector<grammar::GeometrySpec> no_geometry;
+  const std::vector<grammar::GeometrySpec>& arm_collision = arm_model ? arm_model->collision() : no_geometry;
 
   // Robot bodies: merged geometry per link.
   std::map<std::string, compiler::TriangleMesh> arm_meshes, hand_meshes;
   std::map<std::string, std::vector<Solid>> arm_solids, hand_solids;
   std::map<std::string, std::vector<Part>> arm_parts, hand_parts;
   std::set<std::string> not_convex;  // "arm:<link>" / "hand:<link>" with geometry that is not a union of convex solids
-  for (const auto& g : arm.collision()) {
-    if (!arm.link(g.link)) throw SpecError(g.where, "arm collision geometry on unknown link '" + g.link + "'");
+  for (const auto& g : arm_collision) {
+    if (!arm_model->link(g.link)) throw SpecError(g.where, "arm collision geometry on unknown link '" + g.link + "'");
     append(arm_meshes[g.link], tessellate(g, nullptr, options.tessellation));
     if (is_primitive(g)) arm_solids[g.link].push_back(solid_of(g));
     if (!add_parts(arm_parts[g.link], g)) not_convex.insert("arm:" + g.link);
@@ -456,8 +473,8 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     m.names.push_back(b.name);
     m.bodies.push_back(std::move(b));
   };
-  for (std::size_t i = 0; i < arm.links().size(); ++i) {
-    const auto it = arm_meshes.find(arm.links()[i].name);
+  for (std::size_t i = 0; arm_model && i < arm_model->links().size(); ++i) {
+    const auto it = arm_meshes.find(arm_model->links()[i].name);
     if (it == arm_meshes.end()) continue;
     Body b;
     b.name = "arm:" + it->first;
@@ -483,8 +500,8 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     add(std::move(b), it->second);
   }
   const std::size_t robot_count = m.bodies.size();
-  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-    const GeometrySpec& g = scene.obstacles[i];
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const GeometrySpec& g = obstacles[i];
     Body b;
     b.name = "obstacle:" + std::to_string(i);
     b.kind = Kind::kObstacle;
@@ -522,7 +539,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
     return chain;
   };
   const auto joints_between = [&](const Body& a, const Body& b) {
-    const auto arm_segment = [&](const Body& x) { return arm.links()[x.index].segment; };
+    const auto arm_segment = [&](const Body& x) { return arm_model->links()[x.index].segment; };
     if (a.kind == Kind::kArm && b.kind == Kind::kArm) return std::abs(arm_segment(a) - arm_segment(b));
     if (a.kind == Kind::kHand && b.kind == Kind::kHand) {
       const auto ca = hand_ancestors(a.link), cb = hand_ancestors(b.link);
@@ -552,7 +569,7 @@ CollisionModel::CollisionModel(const ArmModel& arm, const grammar::HandSpec& han
   }
   for (std::size_t i = 0; i < robot_count; ++i) {
     const Body& r = m.bodies[i];
-    if (r.kind == Kind::kArm && arm.links()[r.index].segment == 0) continue;  // static
+    if (r.kind == Kind::kArm && arm_model->links()[r.index].segment == 0) continue;  // static
     for (std::size_t j = robot_count; j < m.bodies.size(); ++j) {
       const Pair pair = make_pair(i, j);
       m.environment.push_back(pair);

@@ -137,6 +137,15 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
                       {"max_limit_violation_rad", chk.max_limit_violation}};
   }
   j["certificate"] = {{"kind", r.certificate}, {"detail", r.certificate_detail}};
+  if (r.config) {
+    if (r.interference) {
+      json pairs = json::array();
+      for (const auto& [a, b] : r.interference->pairs) pairs.push_back(json::array({a, b}));
+      j["interference"] = {{"checked", true}, {"pairs", pairs}, {"contact_links", r.interference->contact_links}};
+    } else {
+      j["interference"] = {{"checked", false}, {"reason", "this build has no collision checker (the planner library, with FCL)"}};
+    }
+  }
   json stats = json::object();
   // Counts as integers; only times are fractional.
   for (const auto& [k, v] : r.stats) {

@@ -1,6 +1,8 @@
 // The solve stage (thesis §3.3): solver::solve_grasp on the compiled task, then an independent
 // re-verification of the answer (check_grasp: forward kinematics, the original equations,
-// joint limits) before anything is called feasible. Writes grasp.json.
+// joint limits) before anything is called feasible; then the overlaps of the hand's collision
+// geometry at that grasp, which the equations do not exclude (grasp_interference.h). Writes
+// grasp.json.
 #include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/runtime/stage.h"
@@ -74,6 +76,7 @@ class SolveStage final : public Stage {
         }
         report.status = "feasible";
         report.config = &*res.config;
+        report.interference = grasp_interference(t.task(), *res.config);
         // kind: krawczyk (every equation in the proof), krawczyk-reduced (a square subsystem
         // proven, the dropped equations only shown tight on the box), residual (not proven).
         const auto& cert = res.certificate;
@@ -86,6 +89,12 @@ class SolveStage final : public Stage {
           std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s%s", res.stats.seconds,
                         res.root_attempt >= 0 ? "root sampling" : "branch and prune", report.certificate.c_str(), dropped.c_str());
           out.message = line;
+        }
+        if (report.interference && !report.interference->pairs.empty()) {
+          const auto& pairs = report.interference->pairs;
+          out.message += "; but the hand's collision geometry overlaps at " + std::to_string(pairs.size()) + " pair" +
+                         (pairs.size() == 1 ? "" : "s") + " (" + pairs.front().first + " / " + pairs.front().second +
+                         (pairs.size() > 1 ? ", ..." : "") + "), which the contact equations do not exclude: see grasp.json's interference";
         }
         report.certificate_detail =
             cert.proven

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <map>
 
@@ -34,7 +35,7 @@ TEST(GraspArtefact, HasTheDocumentedKeysAndIsDeterministic) {
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
   const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 3), cfg);
-  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}};
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}};
   const std::string text = runtime::grasp_json(task, r);
   EXPECT_EQ(text, runtime::grasp_json(task, r));
   const auto j = nlohmann::json::parse(text);
@@ -50,13 +51,57 @@ TEST(GraspArtefact, HasTheDocumentedKeysAndIsDeterministic) {
   EXPECT_EQ(j["links"]["palm"]["rotation"][0][0], 1.0);
 }
 
+#if TASKGRASP_HAS_PLANNER
+TEST(GraspInterference, ReportsTheLinksInsideTheObjectButNotTheOnesInContact) {
+  // The SA hand open, a ball of 15 mm radius as the object's collision geometry, placed in the
+  // palm frame: far away, then on the index finger's middle phalanx (inside the object: an
+  // overlap the contact equations allow), then on its distal one (the link in contact).
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  grammar::TaskSpec task = testing::planted_task(hand, {"index.tip"}, compiler::random_angles(hand, 3), cfg);
+  grammar::GeometrySpec ball;
+  ball.shape = grammar::GeometrySpec::Shape::kSphere;
+  ball.size_mm = {15, 0, 0};
+  task.object.collision = {ball};
+  compiler::Configuration open;
+  for (const auto& n : compiler::angle_names(hand)) open.angles[n] = 0.0;
+  const auto links = compiler::forward_kinematics(hand, open.angles);
+  const auto at = [&](const Eigen::Vector3d& p) {
+    compiler::Configuration c = open;
+    c.object_position_mm = p;
+    return *runtime::grasp_interference(task, c);
+  };
+  const auto far = at({1000, 0, 0});
+  EXPECT_TRUE(far.pairs.empty());
+  EXPECT_EQ(far.contact_links, std::vector<std::string>{"index.distal"});
+  const Eigen::Vector3d middle = links.at("index.middle").position_mm + links.at("index.middle").rotation * Eigen::Vector3d(15, 0, 0);
+  const auto inside = at(middle);
+  ASSERT_FALSE(inside.pairs.empty());
+  EXPECT_NE(std::find(inside.pairs.begin(), inside.pairs.end(), std::pair<std::string, std::string>{"hand:index.middle", "object"}),
+            inside.pairs.end());
+  const Eigen::Vector3d distal = links.at("index.distal").position_mm + links.at("index.distal").rotation * Eigen::Vector3d(40, 0, 0);
+  for (const auto& [a, b] : at(distal).pairs) EXPECT_NE(a, "hand:index.distal") << b;
+  task.contacts.front().hand_patch = "thumb.tip";  // the same ball, the index no longer in contact
+  const auto uncontacted = at(distal).pairs;
+  EXPECT_NE(std::find(uncontacted.begin(), uncontacted.end(), std::pair<std::string, std::string>{"hand:index.distal", "object"}),
+            uncontacted.end());
+  task.contacts.front().hand_patch = "index.tip";
+  // The artefact says what was checked.
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {}, inside};
+  const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));
+  EXPECT_EQ(j["interference"]["checked"], true);
+  EXPECT_EQ(j["interference"]["pairs"][0].size(), 2u);
+  EXPECT_EQ(j["interference"]["contact_links"], nlohmann::json::array({"index.distal"}));
+}
+#endif
+
 TEST(GraspArtefact, ReadsBackTheConfigurationItWrote) {
   // One module writes grasp.json and reads it for the plan stage: joints and object pose
   // come back bit-exactly (shortest round-trip numbers); other files are clear errors.
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
   const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
-  const std::string text = runtime::grasp_json(task, {"feasible", &cfg, "residual", "test", {}});
+  const std::string text = runtime::grasp_json(task, {"feasible", &cfg, "residual", "test", {}, {}});
   const compiler::Configuration back = runtime::read_grasp_json(text, "grasp.json");
   for (const auto& [name, q] : back.angles) EXPECT_EQ(q, cfg.angles.count(name) ? cfg.angles.at(name) : 0.0) << name;
   EXPECT_EQ(back.angles.size(), 17u);
@@ -71,7 +116,7 @@ TEST(GraspArtefact, ReadsBackTheConfigurationItWrote) {
     return std::string("no error");
   };
   EXPECT_EQ(error_of("[1, 2]"), "g.json: not a grasp artefact (a JSON array, not an object)");
-  EXPECT_EQ(error_of(runtime::grasp_json(task, {"limit", nullptr, "none", "", {}})), "g.json: the grasp is not feasible (status 'limit')");
+  EXPECT_EQ(error_of(runtime::grasp_json(task, {"limit", nullptr, "none", "", {}, {}})), "g.json: the grasp is not feasible (status 'limit')");
   EXPECT_EQ(error_of("{\"status\": \"feasible\"}").rfind("g.json: its joints or object_pose are missing or malformed", 0), 0u);
   EXPECT_EQ(error_of("{").rfind("g.json: not JSON: ", 0), 0u);
 }
@@ -115,7 +160,7 @@ TEST(GraspArtefact, EveryContactPointIsRebuiltFromTheArtefactAlone) {
   cfg.contact_params = params;
   ASSERT_TRUE(runtime::check_grasp(task, cfg).ok());
 
-  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}};
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}};
   const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));
   ASSERT_EQ(j["hand_patches"].size(), 2u);
   ASSERT_EQ(j["object_patches"].size(), 2u);

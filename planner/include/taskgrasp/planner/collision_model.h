@@ -68,6 +68,11 @@ class CollisionModel {
   /// geometry on unknown links.
   CollisionModel(const ArmModel& arm, const grammar::HandSpec& hand, const grammar::SceneSpec& scene,
                  const grammar::ObjectSpec* object, const CollisionOptions& options = {});
+  /// The hand alone with the object, in the palm frame (the world frame is the palm's; the
+  /// object at `object_in_palm`, mm): for a grasp, whose hand pose is given relative to the
+  /// object. A Configuration's arm angles are ignored. Throws as above.
+  CollisionModel(const grammar::HandSpec& hand, const grammar::ObjectSpec& object, const Eigen::Isometry3d& object_in_palm,
+                 const CollisionOptions& options = {});
   ~CollisionModel();
   CollisionModel(const CollisionModel&);
   CollisionModel& operator=(const CollisionModel&);

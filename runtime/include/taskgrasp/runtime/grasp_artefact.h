@@ -8,6 +8,7 @@
 
 #include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/grammar/spec.h"
+#include "taskgrasp/runtime/grasp_interference.h"
 
 #include <map>
 #include <string>
@@ -34,6 +35,9 @@ struct GraspReport {
   std::string certificate;  ///< e.g. "krawczyk", "residual", "none"
   std::string certificate_detail;
   std::map<std::string, double> stats;
+  /// Feasible only: the overlaps of the hand's collision geometry (none: not checked, this
+  /// build has no collision checker).
+  std::optional<GraspInterference> interference;
 };
 
 /// The artefact text (stable key order, shortest round-trip numbers).

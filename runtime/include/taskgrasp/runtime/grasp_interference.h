@@ -1,0 +1,35 @@
+// Overlaps of the hand's collision geometry at a grasp: with the object, and with itself.
+//
+// The equations of thesis ch.3 ask each contact's two patches to touch with opposed normals,
+// which keeps those regions from passing into each other (§3.1.2); nothing in them keeps the
+// rest of the hand out of the object, or one finger out of another. A feasible grasp is
+// therefore checked afterwards, on the collision geometry the plan stage uses (the hand's
+// `collision:` and the object's, with FCL), and what overlaps is reported beside the
+// certificate rather than hidden by it. The links that bear a contact are not checked against
+// the object: they touch it there by construction, and their collision solids (capsules
+// around the phalanges) need not follow the contact patch's surface.
+#pragma once
+
+#include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/grammar/spec.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace taskgrasp::runtime {
+
+struct GraspInterference {
+  /// Bodies in collision ("hand:<link>", "object"): the hand's self pairs (links at least two
+  /// moving joints apart), then each hand link against the object.
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::vector<std::string> contact_links;  ///< not checked against the object, in hand order
+};
+
+/// The overlaps at `config` (its angles, and the object's pose in the palm frame), or nothing
+/// when this build has no collision checker (the planner library, with FCL). Throws
+/// grammar::SpecError for an unreadable collision mesh.
+std::optional<GraspInterference> grasp_interference(const grammar::TaskSpec& task, const compiler::Configuration& config);
+
+}  // namespace taskgrasp::runtime
