@@ -35,19 +35,32 @@ fs::path without_trailing_separator(fs::path p) {
 
 // Staging directories are named .TARGET.staging-PID-N: a run killed before its commit leaves
 // one, which the next run into the same target removes once PID is gone. A commit into an
-// existing target first moves the earlier files into …-N.earlier; if it died there, the files
-// not replaced are put back.
+// existing target (signals held off, so only a kill or a crash stops it midway) goes in three
+// steps, each leaving a state the next run can tell apart and undo:
+//   1. the earlier files move into …-N.earlier (the target: earlier files only);
+//   2. kAllOut is created in it, then the new files move in (the target: new files only);
+//   3. …-N.earlier is renamed …-N.done (the commit is complete), then removed.
+// A dead run's .earlier is put back whole: without kAllOut, its files return beside the
+// earlier files still in the target; with it, the target's files are the dead run's and go
+// first. A .done is only removed.
 std::string staging_prefix(const fs::path& target_abs) { return "." + target_abs.filename().string() + ".staging-"; }
+constexpr const char* kAllOut = ".all-out";  // in …-N.earlier: step 1 is complete
 
 bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
+enum class Staging { kRun, kEarlier, kDone };
+
 // The PID in a staging directory's name, exactly as this file makes them
-// (.TARGET.staging-PID-N, or that plus .earlier); 0 for any other name (the user's).
-long staging_pid(const std::string& name, const std::string& prefix, bool& earlier) {
+// (.TARGET.staging-PID-N, or that plus .earlier or .done); 0 for any other name (the user's).
+long staging_pid(const std::string& name, const std::string& prefix, Staging& kind) {
   if (name.rfind(prefix, 0) != 0) return 0;
   std::string rest = name.substr(prefix.size());
-  earlier = rest.size() > 8 && rest.compare(rest.size() - 8, 8, ".earlier") == 0;
-  if (earlier) rest.resize(rest.size() - 8);
+  const auto ends_with = [&](const std::string& suffix) {
+    return rest.size() > suffix.size() && rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  kind = ends_with(".earlier") ? Staging::kEarlier : ends_with(".done") ? Staging::kDone : Staging::kRun;
+  if (kind == Staging::kEarlier) rest.resize(rest.size() - 8);
+  if (kind == Staging::kDone) rest.resize(rest.size() - 5);
   const auto dash = rest.find('-');
   const auto digits = [](const std::string& t) { return !t.empty() && t.size() <= 20 && std::all_of(t.begin(), t.end(), ::isdigit); };
   if (dash == std::string::npos || !digits(rest.substr(0, dash)) || !digits(rest.substr(dash + 1))) return 0;
@@ -57,24 +70,31 @@ long staging_pid(const std::string& name, const std::string& prefix, bool& earli
 void remove_stale_staging(const fs::path& target_abs) {
   const std::string prefix = staging_prefix(target_abs);
   std::error_code ec;
-  std::vector<std::pair<fs::path, bool>> stale;  // (directory, is an .earlier)
+  std::vector<std::pair<fs::path, Staging>> stale;
   for (fs::directory_iterator it(target_abs.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
-    bool earlier = false;
-    const long pid = staging_pid(it->path().filename().string(), prefix, earlier);
-    if (pid > 0 && it->is_directory(ec) && !it->is_symlink(ec) && !process_alive(pid)) stale.push_back({it->path(), earlier});
+    Staging kind = Staging::kRun;
+    const long pid = staging_pid(it->path().filename().string(), prefix, kind);
+    if (pid > 0 && it->is_directory(ec) && !it->is_symlink(ec) && !process_alive(pid)) stale.push_back({it->path(), kind});
   }
   std::sort(stale.begin(), stale.end());
-  for (const auto& [p, earlier] : stale) {
-    // A commit killed midway: the earlier run's files go back whole, over any the dead run had
-    // moved in, so that the directory is that run again (a file of the dead run's that the
-    // earlier manifest does not list then stops the next --force, as any stranger would).
-    if (earlier && fs::is_directory(target_abs, ec))
+  const std::vector<std::string> ours = artefact_names();
+  for (const auto& [p, kind] : stale) {
+    if (kind == Staging::kEarlier && fs::is_directory(target_abs, ec)) {
+      // A commit killed midway: the earlier run comes back whole, so that the directory is
+      // that run again, never a mix of two.
+      if (fs::exists(p / kAllOut, ec)) {  // the target's files are the dead run's (taskgrasp's names only)
+        for (const auto& n : ours)
+          if (fs::is_regular_file(target_abs / n, ec) && !fs::is_symlink(target_abs / n, ec) && !fs::exists(p / n, ec))
+            fs::remove(target_abs / n, ec);
+        fs::remove(p / kAllOut, ec);
+      }
       for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
         const fs::path back = target_abs / it->path().filename();
         if (!fs::exists(back, ec) || (fs::is_regular_file(back, ec) && !fs::is_symlink(back, ec))) fs::rename(it->path(), back, ec);
       }
-    if (earlier) fs::remove(p, ec);  // only once empty: what could not go back stays for the user
-    else fs::remove_all(p, ec);      // the dead run's own files
+    }
+    if (kind == Staging::kEarlier) fs::remove(p, ec);  // only once empty: what could not go back stays for the user
+    else fs::remove_all(p, ec);                        // the dead run's own files, or a complete commit's leftovers
   }
 }
 
@@ -135,11 +155,18 @@ struct InterruptCleanup {
   std::array<char, kMaxPath> dir{};
   std::array<std::array<char, kMaxPath>, 8> parents{};  ///< directories the run created for it, deepest first
   std::atomic<bool> armed{false};
+  std::atomic<bool> written{false};  ///< a signal held off during commit() arrives after it
 };
 InterruptCleanup g_cleanup;
 
+// The signals the clean-up handles, and that commit() holds off until it is done.
+constexpr std::array<int, 2> kInterrupts{SIGINT, SIGTERM};
+
 void on_interrupt(int sig) {
-  if (g_cleanup.armed.load()) {
+  if (g_cleanup.written.load()) {
+    static const char kSaid[] = "\ntaskgrasp: interrupted after the run was written; it is complete\n";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kSaid, sizeof kSaid - 1);
+  } else if (g_cleanup.armed.load()) {
     for (const auto& f : g_cleanup.files)
       if (f[0]) ::unlink(f.data());
     ::rmdir(g_cleanup.dir.data());
@@ -160,8 +187,7 @@ void copy_path(std::array<char, kMaxPath>& out, const fs::path& p) {
 }  // namespace
 
 void RunDirectory::remove_staging_on_interrupt() {
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  for (const int sig : kInterrupts) std::signal(sig, on_interrupt);
 }
 
 RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_trailing_separator(std::move(target))) {
@@ -249,7 +275,28 @@ std::string RunDirectory::read(const std::string& name) const {
 
 std::string RunDirectory::path_to(const fs::path& file) const { return compiler::artefact_path(file, target_abs_); }
 
+namespace {
+// Holds off the interrupt signals for its lifetime: a commit, a few renames, is not stopped
+// midway by Ctrl-C, which arrives once it is done (and says that the run is complete).
+class InterruptsHeld {
+ public:
+  InterruptsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int sig : kInterrupts) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &before_);
+  }
+  ~InterruptsHeld() { ::pthread_sigmask(SIG_SETMASK, &before_, nullptr); }
+  InterruptsHeld(const InterruptsHeld&) = delete;
+  InterruptsHeld& operator=(const InterruptsHeld&) = delete;
+
+ private:
+  sigset_t before_;
+};
+}  // namespace
+
 void RunDirectory::commit() {
+  const InterruptsHeld held;
   if (owns_cleanup_) g_cleanup.armed = false;  // from here the staging directory becomes the run
   try {
     if (!existed_) {
@@ -267,6 +314,7 @@ void RunDirectory::commit() {
       if (const auto foreign = foreign_entries(target_abs_, recorded_); !foreign.empty())
         throw UsageError(target_.string() + " gained files taskgrasp did not write while this run was writing (" + joined(foreign) +
                          "); nothing was written");
+      // The three steps of the note at staging_prefix().
       const fs::path earlier = staging_.string() + ".earlier";
       fs::create_directory(earlier);
       std::vector<std::string> moved_out, moved_in;
@@ -275,6 +323,8 @@ void RunDirectory::commit() {
           fs::rename(e.path(), earlier / e.path().filename());
           moved_out.push_back(e.path().filename().string());
         }
+        std::ofstream(earlier / kAllOut).close();
+        if (!fs::exists(earlier / kAllOut)) throw fs::filesystem_error("cannot write", earlier / kAllOut, std::make_error_code(std::errc::io_error));
         for (const auto& n : written_) {
           fs::rename(staging_ / n, target_abs_ / n);
           moved_in.push_back(n);
@@ -286,14 +336,22 @@ void RunDirectory::commit() {
         fs::remove_all(earlier, ec);
         throw;
       }
+      const fs::path done = staging_.string() + ".done";
+      fs::rename(earlier, done);  // the commit is complete
       std::error_code ec;
-      fs::remove_all(earlier, ec);  // a leftover (a read-only file system, say) is cleaned up next time
+      fs::remove_all(done, ec);  // a leftover (a read-only file system, say) is cleaned up next time
       fs::remove_all(staging_, ec);
     }
-  } catch (const fs::filesystem_error& e) {
-    throw UsageError("cannot write " + target_.string() + ": " + e.code().message() + "; nothing was written");
+  } catch (...) {
+    if (owns_cleanup_) g_cleanup.armed = true;  // nothing was written: the staging directory is ours to remove again
+    try {
+      throw;
+    } catch (const fs::filesystem_error& e) {
+      throw UsageError("cannot write " + target_.string() + ": " + e.code().message() + "; nothing was written");
+    }
   }
   committed_ = true;
+  if (owns_cleanup_) g_cleanup.written = true;
 }
 
 }  // namespace taskgrasp::runtime

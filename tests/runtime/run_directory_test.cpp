@@ -9,8 +9,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
+#include <vector>
 
 namespace taskgrasp {
 namespace {
@@ -184,6 +186,68 @@ TEST(RunDirectory, OnlyItsOwnDeadStagingIsCleanedUpAndAnEarlierRunComesBackWhole
   EXPECT_FALSE(fs::exists(tmp.path / (".r.staging-" + dead + "-7")));
   EXPECT_EQ(slurp(tmp.path / ".r.staging-notes/data"), "mine");
   EXPECT_EQ(slurp(tmp.path / ".r.staging-0"), "mine too");
+}
+
+TEST(RunDirectory, ACommitKilledAtAnyStepLeavesOneRunWholeNeverAMix) {
+  // The three steps of a commit into an earlier run (run_directory.cpp): a process killed in
+  // each leaves a state that the next RunDirectory on the target (even one that is refused)
+  // turns into one run, whole. The earlier run wrote system.eqs and manifest.json; the dead
+  // one, system.eqs, grasp.json and manifest.json.
+  TempDir tmp;
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);  // a PID no process has now
+  const fs::path r = tmp.path / "r";
+  const std::string stem = ".r.staging-" + std::to_string(child) + "-3";
+  const fs::path staging = tmp.path / stem, earlier = tmp.path / (stem + ".earlier"), done = tmp.path / (stem + ".done");
+  const auto put = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  const std::string old_manifest = "{\"tool\": \"taskgrasp\", \"stages\": [{\"stage\": \"compile\", \"outputs\": [\"system.eqs\"]}]}";
+  const auto listing = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(r)) names.push_back(e.path().filename().string() + "=" + slurp(e.path()));
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> old_run = {"manifest.json=" + old_manifest, "system.eqs=old"};
+  const auto reset = [&] {
+    for (const auto& p : {r, staging, earlier, done}) fs::remove_all(p);
+    fs::create_directories(r);
+    fs::create_directories(staging);
+  };
+
+  // Step 1, midway: system.eqs moved out, manifest.json not yet.
+  reset();
+  fs::create_directories(earlier);
+  put(earlier / "system.eqs", "old");
+  put(r / "manifest.json", old_manifest);
+  put(staging / "grasp.json", "new");
+  EXPECT_EQ(refusal(r, false), r.string() + " holds an earlier run; pass --force to replace it");
+  EXPECT_EQ(listing(), old_run);
+
+  // Step 2, midway: every earlier file out (.all-out), two of the new ones in.
+  reset();
+  fs::create_directories(earlier);
+  put(earlier / "system.eqs", "old");
+  put(earlier / "manifest.json", old_manifest);
+  put(earlier / ".all-out", "");
+  put(r / "system.eqs", "new");
+  put(r / "grasp.json", "new");
+  put(staging / "manifest.json", "new");
+  EXPECT_EQ(refusal(r, false), r.string() + " holds an earlier run; pass --force to replace it");
+  EXPECT_EQ(listing(), old_run);
+
+  // Step 3: the commit was complete; only its leftovers go.
+  reset();
+  fs::create_directories(done);
+  put(done / "system.eqs", "old");
+  put(done / ".all-out", "");
+  put(r / "system.eqs", "new");
+  put(r / "grasp.json", "new");
+  const std::string new_manifest = "{\"tool\": \"taskgrasp\", \"stages\": [{\"stage\": \"solve\", \"outputs\": [\"system.eqs\", \"grasp.json\"]}]}";
+  put(r / "manifest.json", new_manifest);
+  { runtime::RunDirectory again(r, true); }
+  EXPECT_EQ(listing(), (std::vector<std::string>{"grasp.json=new", "manifest.json=" + new_manifest, "system.eqs=new"}));
+  for (const auto& p : {staging, earlier, done}) EXPECT_FALSE(fs::exists(p)) << p;
 }
 
 TEST(RunDirectory, AnExistingTargetKeepsItsDirectory) {

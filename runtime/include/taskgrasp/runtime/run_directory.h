@@ -31,11 +31,15 @@ class RunDirectory {
   void write(const std::string& name, const std::string& contents);
   bool has(const std::string& name) const;
   std::string read(const std::string& name) const;
-  /// Moves every written file into the target directory.
+  /// Moves every written file into the target directory, with the interrupt signals held off
+  /// until it is done. Into an existing target it takes steps that a run killed outright
+  /// midway leaves recognisable, so that the next RunDirectory on the target puts the
+  /// earlier run back whole.
   void commit();
   /// Installs SIGINT / SIGTERM handlers that remove the staging directory of the run being
-  /// written before the process ends (the CLI calls it once). A run killed outright leaves
-  /// its staging directory, which the next run into the same target removes.
+  /// written before the process ends (the CLI calls it once); after a commit, they say the
+  /// run is complete. A run killed outright leaves its staging directory, which the next run
+  /// into the same target removes.
   static void remove_staging_on_interrupt();
   /// The target as the user named it, without a trailing separator.
   const std::filesystem::path& target() const { return target_; }
