@@ -13,6 +13,25 @@ namespace {
 
 using grammar::SpecError;
 
+// Why no IK solution of a goal is free: the goal's hand posture against itself, which no arm
+// configuration changes; else, for each solution, the first pair in collision (by count).
+std::string goal_collision_reason(const CollisionModel& model, const Configuration& goal, const std::vector<IkSolution>& sols,
+                                  const std::string& what) {
+  std::map<std::string, int> firsts;
+  for (const auto& sol : sols) {
+    Configuration x = goal;
+    x.arm_rad = sol.q_rad;
+    const auto pairs = model.colliding_pairs(x);
+    for (const auto& p : pairs)
+      if (p.first.rfind("hand:", 0) == 0 && p.second.rfind("hand:", 0) == 0)
+        return "the goal's hand posture collides with itself (" + p.first + " / " + p.second + "), whatever the arm does";
+    if (!pairs.empty()) ++firsts[pairs.front().first + " / " + pairs.front().second];
+  }
+  std::string list;
+  for (const auto& [pair, n] : firsts) list += (list.empty() ? "" : ", ") + pair + (n > 1 ? " (" + std::to_string(n) + " solutions)" : "");
+  return "every IK solution of the " + what + " is in collision (" + std::to_string(sols.size()) + " solutions; the first pair of each: " + list + ")";
+}
+
 ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& arm, const std::string& what) {
   ArmAngles q{};
   for (std::size_t k = 0; k < kArmJoints; ++k) q[k] = c.arm_rad[k];  // 6, checked by the grammar
@@ -128,13 +147,8 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
       }
     }
     if (!std::isfinite(best)) {
-      const auto pairs = [&] {
-        Configuration x = s->problem.goal;
-        x.arm_rad = sols.front().q_rad;
-        return s->model->colliding_pairs(x);
-      }();
-      const std::string why = "every IK solution of the " + (from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x," : std::string("palm pose")) + " is in collision" +
-                              (pairs.empty() ? std::string() : " (e.g. " + pairs.front().first + " / " + pairs.front().second + ")");
+      const std::string what = from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x," : std::string("palm pose");
+      const std::string why = goal_collision_reason(*s->model, s->problem.goal, sols, what);
       if (!from_grasp) throw SpecError(goal_where, "plan.goal: " + why);
       s->unreachable = why;
     }

@@ -62,7 +62,8 @@ int exit_for(runtime::StageStatus s) {
   switch (s) {
     case runtime::StageStatus::kOk: return kOk;
     case runtime::StageStatus::kInfeasible: return kInfeasible;
-    case runtime::StageStatus::kLimit: return kLimit;
+    case runtime::StageStatus::kLimit:
+    case runtime::StageStatus::kUnreachable: return kLimit;
   }
   return kInternal;
 }

@@ -42,7 +42,8 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   nlohmann::ordered_json timings = nlohmann::ordered_json::array();
   PipelineResult result;
   StageContext ctx{task, out, seed, std::move(progress)};
-  for (const auto& stage : stages) {
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const auto& stage = stages[k];
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t written_before = out.written().size();
     // What it may read that an earlier stage of this run wrote: the artefacts it used.
@@ -51,7 +52,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
       if (out.has(name)) inputs.push_back(name);
     const StageOutcome o = stage->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    static const char* names[] = {"ok", "infeasible", "limit"};
+    static const char* names[] = {"ok", "infeasible", "limit", "unreachable"};
     nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
     if (o.seed) entry["seed"] = *o.seed;
     entry["seconds"] = seconds;
@@ -62,6 +63,13 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     if (o.status != StageStatus::kOk) {
       result.status = o.status;
       result.message = o.message;
+      // The stages after it do not run: said, so that a missing artefact is explained.
+      for (std::size_t rest = k + 1; rest < stages.size(); ++rest)
+        timings.push_back({{"stage", stages[rest]->name()},
+                           {"status", "not run"},
+                           {"reason", stage->name() + " gave no answer"},
+                           {"inputs", nlohmann::ordered_json::array()},
+                           {"outputs", nlohmann::ordered_json::array()}});
       break;
     }
     if (!o.message.empty()) result.summaries.push_back(stage->name() + ": " + o.message);

@@ -178,6 +178,15 @@ with tempfile.TemporaryDirectory() as tmp:
     check((tmp / "h5/grasp.json").read_text() == (tmp / "far_grasp.json").read_text(), "the run keeps a copy of the grasp it was given")
     m5 = json.loads((tmp / "h5/manifest.json").read_text())
     check(m5["stages"][0]["outputs"] == ["grasp.json", "path.json"], f"the manifest lists what the plan stage wrote ({m5['stages']})")
+    check(m5["stages"][0]["status"] == "unreachable", f"the manifest's status is path.json's ({m5['stages'][0]['status']})")
+    # A grasp whose hand collides with itself (the thumb curled into the palm) is unreachable
+    # whatever the arm does, and the reason says that rather than blame the arm's IK.
+    curled = dict(grasp, joints=dict(grasp["joints"], **{"thumb.base": 0.45, "thumb.mcp.flexion": math.radians(74), "thumb.pip": math.radians(74)}))
+    (tmp / "curled_grasp.json").write_text(json.dumps(curled))
+    r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "curled"), "--grasp", str(tmp / "curled_grasp.json")], capture_output=True, text=True)
+    curled_path = json.loads((tmp / "curled/path.json").read_text()) if (tmp / "curled/path.json").exists() else {}
+    check(r.returncode == 4 and "the goal's hand posture collides with itself (hand:palm / hand:thumb." in curled_path.get("reason", "")
+          and "whatever the arm does" in curled_path.get("reason", ""), f"a self-colliding grasp says so ({r.returncode}: {curled_path})")
     # A grasp outside the hand's limits (one tightened since it was solved) is refused.
     bent = dict(grasp, joints=dict(grasp["joints"], **{"index.pip": 100.0}))
     (tmp / "bent_grasp.json").write_text(json.dumps(bent))

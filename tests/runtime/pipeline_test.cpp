@@ -18,20 +18,22 @@ namespace fs = std::filesystem;
 // A stage that reads `reads` if there and writes `writes`.
 class FakeStage final : public runtime::Stage {
  public:
-  FakeStage(std::string name, std::vector<std::string> reads, std::string writes)
-      : name_(std::move(name)), reads_(std::move(reads)), writes_(std::move(writes)) {}
+  FakeStage(std::string name, std::vector<std::string> reads, std::string writes,
+            runtime::StageStatus status = runtime::StageStatus::kOk)
+      : name_(std::move(name)), reads_(std::move(reads)), writes_(std::move(writes)), status_(status) {}
   std::string name() const override { return name_; }
   std::vector<std::string> inputs() const override { return reads_; }
   std::vector<std::string> outputs() const override { return {writes_}; }
   runtime::StageOutcome run(runtime::StageContext& ctx) const override {
     ctx.out.write(writes_, "{}");
-    return {};
+    return {status_, "", std::nullopt};
   }
 
  private:
   std::string name_;
   std::vector<std::string> reads_;
   std::string writes_;
+  runtime::StageStatus status_;
 };
 
 TEST(Pipeline, TheManifestSaysWhatEachStageReadAndWrote) {
@@ -52,6 +54,28 @@ TEST(Pipeline, TheManifestSaysWhatEachStageReadAndWrote) {
   EXPECT_EQ(m["stages"][0]["outputs"], nlohmann::json::array({"grasp.json"}));
   EXPECT_EQ(m["stages"][1]["inputs"], nlohmann::json::array({"grasp.json"}));  // summary.json: no stage wrote it
   EXPECT_EQ(m["stages"][1]["outputs"], nlohmann::json::array({"path.json"}));
+  fs::remove_all(dir);
+}
+
+TEST(Pipeline, AStageWithoutAnAnswerSaysSoAndTheRestAreListedAsNotRun) {
+  const fs::path dir = fs::temp_directory_path() / ("tg_pipeline_" + std::to_string(std::random_device{}()));
+  const auto task = runtime::compile_task_file(testing::source_path("examples/default.yaml"), runtime::default_load_options());
+  std::vector<std::unique_ptr<runtime::Stage>> stages;
+  stages.push_back(std::make_unique<FakeStage>("solve", std::vector<std::string>{}, "grasp.json", runtime::StageStatus::kUnreachable));
+  stages.push_back(std::make_unique<FakeStage>("plan", std::vector<std::string>{"grasp.json"}, "path.json"));
+  {
+    runtime::RunDirectory out(dir, false);
+    EXPECT_EQ(runtime::run_pipeline(task, stages, out, std::nullopt).status, runtime::StageStatus::kUnreachable);
+    out.commit();
+  }
+  std::ifstream in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(in);
+  ASSERT_EQ(m["stages"].size(), 2u);
+  EXPECT_EQ(m["stages"][0]["status"], "unreachable");
+  EXPECT_EQ(m["stages"][1]["status"], "not run");
+  EXPECT_EQ(m["stages"][1]["reason"], "solve gave no answer");
+  EXPECT_EQ(m["stages"][1]["outputs"], nlohmann::json::array());
+  EXPECT_FALSE(fs::exists(dir / "path.json"));
   fs::remove_all(dir);
 }
 

@@ -21,6 +21,7 @@ enum class StageStatus {
   kOk,          ///< done; artefacts written
   kInfeasible,  ///< proven to have no answer (exit 3)
   kLimit,       ///< a time or size limit was reached without an answer (exit 4)
+  kUnreachable, ///< the plan stage's goal, a solved grasp, cannot be reached by the arm (exit 4: another grasp may be)
 };
 
 struct StageOutcome {
