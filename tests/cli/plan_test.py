@@ -57,6 +57,9 @@ with tempfile.TemporaryDirectory() as tmp:
     check(st["prm_nodes"] > 2, "a roadmap was built (the straight motion collides)")
     check(st["instances"] == 2 and st["winner"] in (0, 1), "a portfolio of two instances by default")
     check(j["check"]["ok"], "re-check recorded")
+    b = j.get("goal_ik_branch", {})
+    check(0 <= b.get("index", -1) <= 7 and b["index"] == 4 * b["shoulder"] + 2 * b["elbow"] + b["wrist"],
+          f"a palm goal's IK branch is recorded ({b})")
     # The manifest names every library that shaped the artefacts, each with a version.
     deps = json.loads((tmp / "a/manifest.json").read_text())["dependencies"]
     check(set(deps) >= {"eigen", "yaml-cpp", "urdfdom", "clp", "ompl", "fcl"}, f"manifest names the libraries (got {sorted(deps)})")
