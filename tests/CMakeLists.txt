@@ -12,7 +12,7 @@ add_executable(compiler_tests
   compiler/golden_test.cpp
   compiler/ir_diff_test.cpp
 )
-target_link_libraries(compiler_tests PRIVATE taskgrasp_test_support taskgrasp::runtime GTest::gtest_main taskgrasp_warnings)
+target_link_libraries(compiler_tests PRIVATE taskgrasp_test_support taskgrasp::runtime yaml-cpp GTest::gtest_main taskgrasp_warnings)  # yaml-cpp: reads planner.yaml back
 gtest_discover_tests(compiler_tests DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grammar/CMakeLists.txt)

@@ -11,7 +11,33 @@ namespace taskgrasp::compiler {
 namespace {
 using grammar::format_number;
 
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
+// A YAML double-quoted scalar: " and \ escaped, and the characters YAML does not allow
+// unescaped (C0 controls and DEL as \xNN, C1 controls as \uNNNN), so that a name or a path
+// with any of them still reads back as written.
+std::string quote(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string out = "\"";
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else if (c == 0xc2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(s[i + 1]) <= 0x9f) {  // U+0080..U+009F in UTF-8
+      const auto d = static_cast<unsigned char>(s[++i]);
+      out += "\\u00";
+      out += hex[d >> 4];
+      out += hex[d & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
 
 std::string vec(const Eigen::Vector3d& v) {
   return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";

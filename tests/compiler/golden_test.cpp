@@ -9,10 +9,14 @@
 #include "test_support.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace taskgrasp {
 namespace {
@@ -68,6 +72,36 @@ TEST(GoldenPlanner, ApproachConfigurationsMatchTheGoldenFiles) {
     EXPECT_EQ(text, slurp(path)) << "the stage configuration differs from " << path
                                  << "; review the change, then regenerate with TASKGRASP_UPDATE_GOLDEN=1";
   }
+}
+
+// A name or a path with a quote or a backslash in it, a path with a control character: planner.yaml
+// still parses as YAML, and gives them back as written (a probe: `task: "say "hi""`).
+TEST(GoldenPlanner, NamesAndPathsWithQuotesAndBackslashesReadBack) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("taskgrasp_quote_test_" + std::to_string(::getpid()));
+  const fs::path odd = dir / "a \"quoted\" \\ dir\t";  // a tab: a control character, legal in a path
+  fs::remove_all(dir);
+  fs::create_directories(odd);
+  fs::create_directories(dir / "out");
+  fs::copy(testing::source_path("specs"), odd / "specs", fs::copy_options::recursive);
+  std::string text = slurp(testing::source_path("specs/tasks/approach/can_in_box.yaml"));
+  const std::string name = "say \"hi\" \\ C:\\dir";  // a name has no control characters
+  const std::size_t at = text.find("\nname: ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at + 7, text.find('\n', at + 1) - at - 7, "\"say \\\"hi\\\" \\\\ C:\\\\dir\"");
+  const fs::path task_file = odd / "specs/tasks/approach/quoted.yaml";
+  std::ofstream(task_file) << text;
+  const auto compiled = runtime::compile_task_file(task_file, runtime::default_load_options());
+  ASSERT_EQ(compiled.task().name, name);
+  const std::string yaml = compiler::planner_yaml(compiled.task(), "golden", dir / "out", compiler::stage_settings(compiled.task()));
+  YAML::Node doc;
+  ASSERT_NO_THROW(doc = YAML::Load(yaml)) << yaml;
+  EXPECT_EQ(doc["task"].as<std::string>(), name);
+  const std::string urdf = doc["arm"]["urdf"].as<std::string>();
+  EXPECT_EQ(urdf, "../a \"quoted\" \\ dir\t/specs/arms/tx90.urdf");
+  EXPECT_TRUE(fs::is_regular_file(dir / "out" / urdf)) << urdf;
+  EXPECT_NE(yaml.find("dir\\x09/specs/arms/tx90.urdf\""), std::string::npos) << "the tab as \\x09";
+  fs::remove_all(dir);
 }
 
 TEST_P(Golden, CompilingTwiceGivesTheSameText) {
