@@ -92,8 +92,11 @@ DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bo
                               " (diff two tasks that use it)");
   runtime::CompiledTask t = runtime::compile_task(std::move(loaded));
   print_warnings(t.loaded);
-  // Paths in it relative to the working directory, the same for both sides.
-  std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, fs::current_path(), compiler::stage_settings(t.task()));
+  // Paths in it relative to the task file's own directory (the file as loaded: absolute, links
+  // resolved), as a run directory's are relative to it: the same task in two checkouts names
+  // the same files wherever the checkouts are and wherever diff runs.
+  const fs::path task_dir = fs::path(t.loaded.files.front()).parent_path();
+  std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, task_dir, compiler::stage_settings(t.task()));
   return {canonical ? t.canonical : t.original, std::move(yaml)};
 }
 

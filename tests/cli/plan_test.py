@@ -261,5 +261,14 @@ with tempfile.TemporaryDirectory() as tmp:
     check("/" + str(tmp) not in (a / "planner.yaml").read_text(), "planner.yaml names no absolute path")
     urdf = [l.split('"')[1] for l in (a / "planner.yaml").read_text().splitlines() if l.strip().startswith("urdf:")][0]
     check((a / urdf).resolve() == (a.parent.parent / "specs/arms/tx90.urdf").resolve(), f"the URDF is found from the run ({urdf})")
+    # diff of one task in the two checkouts: equal (its planner.yaml names files relative to each
+    # task file), run from either checkout, from neither, and with one side a relative path.
+    ca, cb = a.parent.parent, b.parent.parent
+    task = "specs/tasks/approach/can_in_box.yaml"
+    for cwd in (ca, cb, tmp, pathlib.Path("/")):
+        r = subprocess.run([exe, "diff", str(ca / task), str(cb / task)], cwd=cwd, capture_output=True, text=True)
+        check(r.returncode == 0 and r.stdout == "", f"diff of {task} in two checkouts from {cwd}: equal ({r.returncode}: {r.stdout[:400]})")
+    r = subprocess.run([exe, "diff", task, str(cb / task)], cwd=ca, capture_output=True, text=True)
+    check(r.returncode == 0 and r.stdout == "", f"diff of {task} and the other checkout's, one relative: equal ({r.returncode}: {r.stdout[:400]})")
 
 finish("plan_test")
