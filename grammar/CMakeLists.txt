@@ -5,6 +5,7 @@ add_library(taskgrasp_grammar
   src/diagnostics.cpp
   src/document_store.cpp
   src/expression.cpp
+  src/file_digest.cpp
   src/geometry_reader.cpp
   src/hand_reader.cpp
   src/loader.cpp

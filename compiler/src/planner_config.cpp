@@ -3,6 +3,7 @@
 #include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/expression.h"
+#include "taskgrasp/grammar/file_digest.h"
 
 #include <sstream>
 
@@ -66,7 +67,10 @@ std::string obstacle_line(const grammar::GeometrySpec& g, const std::filesystem:
     case Shape::kCylinder: shape = "cylinder_mm: " + radius_length(g.size_mm); break;
     case Shape::kCapsule: shape = "capsule_mm: " + radius_length(g.size_mm); break;
     case Shape::kSphere: shape = "sphere_mm: {radius: " + format_number(g.size_mm.x()) + "}"; break;
-    case Shape::kMesh: shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", scale: " + format_number(g.mesh_scale); break;
+    case Shape::kMesh:
+      shape = "mesh: " + quote(artefact_path(g.mesh_path, artefact_dir)) + ", mesh_sha256: " + grammar::file_sha256(g.mesh_path) +
+              ", scale: " + format_number(g.mesh_scale);
+      break;
     case Shape::kPatches: shape = "patches: true"; break;
   }
   return "{" + shape + ", position_mm: " + vec(g.pose.position_mm) + ", rotation: " + rows(g.pose.rotation) + "}";
@@ -111,6 +115,7 @@ void plan_block(std::ostringstream& o, const grammar::PlanBlockSpec& b, const gr
   o << "  pmds: " << b.pmds << "\n";
   o << "  instances: " << b.instances << "\n";
   o << "  postures: " << (b.postures_file.empty() ? "null" : quote(artefact_path(b.postures_file, artefact_dir))) << "\n";
+  if (!b.postures_file.empty()) o << "  postures_sha256: " << grammar::file_sha256(b.postures_file) << "\n";
   o << "  start:\n";  // not given: the arm's zero, the hand's angles at 0 within their limits (no comment: the same start reads the same)
   configuration_keys(o, "    ", b.start ? *b.start : grammar::PlanConfigurationSpec{}, hand, true);
   if (!b.goal) {  // as goal: {} would be: a grasp's, retreated
@@ -189,8 +194,13 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   o << "object:\n  name: " << quote(task.object.name) << "\n";
   if (settings.plan_runs) collision_lines(o, task.object.collision, artefact_dir);
   if (task.arm) {
-    o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(artefact_path(task.arm->urdf_path, artefact_dir)) << "\n  base_link: "
-      << quote(task.arm->base_link) << "\n  flange_link: " << quote(task.arm->flange_link) << "\n  hand_mount:\n";
+    o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(artefact_path(task.arm->urdf_path, artefact_dir)) << "\n";
+    o << "  urdf_sha256: " << grammar::file_sha256(task.arm->urdf_path) << "\n";
+    // The meshes the URDF names, one a line, so that a changed one is a one-line diff.
+    o << "  urdf_meshes:" << (task.arm->urdf_meshes.empty() ? " []" : "") << "\n";
+    for (const auto& m : task.arm->urdf_meshes)
+      o << "    - {mesh: " << quote(artefact_path(m, artefact_dir)) << ", mesh_sha256: " << grammar::file_sha256(m) << "}\n";
+    o << "  base_link: " << quote(task.arm->base_link) << "\n  flange_link: " << quote(task.arm->flange_link) << "\n  hand_mount:\n";
     pose(o, "    ", task.arm->hand_mount);
   } else {
     o << "arm: null\n";

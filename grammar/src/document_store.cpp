@@ -1,5 +1,7 @@
 #include "document_store.h"
 
+#include "taskgrasp/grammar/file_digest.h"
+
 #include "taskgrasp/grammar/expression.h"
 
 #include <openssl/evp.h>
@@ -625,6 +627,15 @@ const Units& DocumentStore::units(const std::string& file) const {
   static const Units none;
   auto it = units_.find(file);
   return it == units_.end() ? none : it->second;
+}
+
+void DocumentStore::hash_data_file(const fs::path& file, const SourceLocation& where) {
+  try {
+    hashed_ += "data " + file_sha256(file);  // a record of its own: each document's text ends in '\0'
+    hashed_.push_back('\0');
+  } catch (const std::runtime_error& e) {
+    throw SpecError(where, e.what());
+  }
 }
 
 std::string DocumentStore::content_hash() const {

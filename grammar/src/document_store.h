@@ -49,6 +49,9 @@ class DocumentStore {
   /// whose values carry that file's name. The caller restores the previous units afterwards.
   void set_units(const std::string& file, const Units& units) { units_[file] = units; }
   std::string content_hash() const;
+  /// Adds a file the spec reads besides its documents (a mesh, a URDF, a posture CSV) to the
+  /// content hash: its SHA-256, after what was read so far. An unreadable file is an error at `where`.
+  void hash_data_file(const std::filesystem::path& file, const SourceLocation& where);
   const std::vector<std::string>& files() const { return files_; }
   const LoadOptions& options() const { return options_; }
 

@@ -102,6 +102,7 @@ GeometrySpec read_geometry(const Value& v, ReadContext& ctx, bool on_links) {
     ++shapes;
     g.shape = GeometrySpec::Shape::kMesh;
     g.mesh_path = ctx.store.resolve(read_string(*m, "mesh path"), m->where.file, m->where).string();
+    ctx.store.hash_data_file(g.mesh_path, m->where);
   }
   if (const Value* b = r.get("box")) {
     ++shapes;

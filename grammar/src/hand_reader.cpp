@@ -218,6 +218,10 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
         req.universal_where.push_back(x.where);
       }
     HandSpec imported = ctx.store.options().urdf_importer(req);
+    // The URDF and the meshes it names are read by the spec: in its content hash.
+    ctx.store.hash_data_file(req.path, u->where);
+    for (const auto& g : imported.collision)
+      if (g.shape == GeometrySpec::Shape::kMesh) ctx.store.hash_data_file(g.mesh_path, u->where);
     h.root = imported.root;
     h.links = std::move(imported.links);
     h.joints = std::move(imported.joints);
@@ -306,6 +310,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
   recover(ctx, [&] {
     if (const Value* pv = r.get("postures")) {
       h.postures_file = read_posture_file(*pv, "postures");
+      ctx.store.hash_data_file(h.postures_file, pv->where);
       h.postures_where = pv->where;
     }
   });

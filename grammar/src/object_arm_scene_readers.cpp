@@ -45,6 +45,7 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
   a.flange_link_where = flange.where;
   const Value& u = r.require("urdf");
   a.urdf_path = ctx.store.resolve(read_string(u, "urdf path"), u.where.file, u.where).string();
+  ctx.store.hash_data_file(a.urdf_path, u.where);
   // Both links must be in the URDF, with the flange below the base: checked here, where
   // `validate` sees it, with the importer that reads hands (the plan stage reads it again).
   if (const auto& import = ctx.store.options().urdf_importer) {
@@ -57,6 +58,12 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
     const HandSpec chain = import(req);
     std::vector<std::string> below;
     for (const auto& l : chain.links) below.push_back(l.name);
+    // The meshes of the arm's collision geometry: the plan stage reads them, so the spec does.
+    for (const auto& g : chain.collision)
+      if (g.shape == GeometrySpec::Shape::kMesh) {
+        a.urdf_meshes.push_back(g.mesh_path);
+        ctx.store.hash_data_file(g.mesh_path, u.where);
+      }
     if (std::find(below.begin(), below.end(), a.flange_link) == below.end())
       throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link below base_link '" + a.base_link + "' in '" +
                                         u.text + "'" + hint(a.flange_link, below));

@@ -164,6 +164,7 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, bool han
   recover(ctx, [&] {
     if (const Value* pv = given(block, "postures")) {
       b.postures_file = read_posture_file(*pv, "plan.postures");
+      ctx.store.hash_data_file(b.postures_file, pv->where);
       b.postures_where = pv->where;
     } else {
       b.postures_file = hand.postures_file;

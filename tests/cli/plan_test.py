@@ -270,5 +270,31 @@ with tempfile.TemporaryDirectory() as tmp:
         check(r.returncode == 0 and r.stdout == "", f"diff of {task} in two checkouts from {cwd}: equal ({r.returncode}: {r.stdout[:400]})")
     r = subprocess.run([exe, "diff", task, str(cb / task)], cwd=ca, capture_output=True, text=True)
     check(r.returncode == 0 and r.stdout == "", f"diff of {task} and the other checkout's, one relative: equal ({r.returncode}: {r.stdout[:400]})")
+    # What a referenced file holds is part of the task: edited in place in one checkout (the
+    # URDF's joint_1 limit, the can's mesh scaled, a posture), diff names the file, exit 1, and
+    # the spec's hash changes.
+    def diff_names(what, key):
+        r = subprocess.run([exe, "diff", str(ca / task), str(cb / task)], capture_output=True, text=True)
+        changed = [l for l in r.stdout.splitlines() if l.startswith("+ planner.yaml")]
+        check(r.returncode == 1 and changed and all(key in l for l in changed),
+              f"diff of the checkouts after {what}: exit 1, the {key} line only ({r.returncode}: {r.stdout[:600]})")
+    urdf_b = cb / "specs/arms/tx90.urdf"
+    urdf_b.write_text(urdf_b.read_text().replace('upper="3.141592653589793"', 'upper="0.5"', 1))
+    diff_names("a URDF edit", "urdf_sha256: ")
+    r = subprocess.run([exe, "compile", "specs/tasks/approach/can_on_table.yaml", "-o", "out/c"], cwd=cb, capture_output=True, text=True)
+    spec_hash = lambda d, f: json.loads((d / f).read_text())["spec_hash"]
+    check(r.returncode == 0 and spec_hash(cb / "out/c", "summary.json") != spec_hash(a, "manifest.json"),
+          f"the spec hash covers the URDF ({r.returncode}: {r.stderr})")
+    urdf_b.write_text((ca / "specs/arms/tx90.urdf").read_text())
+    mesh_b = cb / "specs/objects/meshes/can.off"
+    mesh_b.write_text(mesh_b.read_text().replace("\n0 0 0\n", "\n0 0 0.001\n", 1))
+    diff_names("a mesh edit", "mesh_sha256: ")
+    mesh_b.write_text((ca / "specs/objects/meshes/can.off").read_text())
+    csv_b = cb / "specs/postures/sah_free_motion.csv"
+    csv_b.write_text(csv_b.read_text().replace("SYNTHETIC", "Synthetic", 1))
+    diff_names("a posture set edit", "postures_sha256: ")
+    csv_b.write_text((ca / "specs/postures/sah_free_motion.csv").read_text())
+    r = subprocess.run([exe, "diff", str(ca / task), str(cb / task)], capture_output=True, text=True)
+    check(r.returncode == 0 and r.stdout == "", f"the files restored: equal again ({r.returncode}: {r.stdout[:400]})")
 
 finish("plan_test")

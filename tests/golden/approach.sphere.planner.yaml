@@ -51,10 +51,19 @@ hand:
 object:
   name: "can"
   collision:
-    - {mesh: "../../specs/objects/meshes/can.off", scale: 1, position_mm: [0, 0, 0], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
+    - {mesh: "../../specs/objects/meshes/can.off", mesh_sha256: 8aff0d6b5b8f46c52c165d070ddeec7bd2145fbc4e4ae5decb0a842a3f2a2114, scale: 1, position_mm: [0, 0, 0], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
 arm:
   name: "tx90"
   urdf: "../../specs/arms/tx90.urdf"
+  urdf_sha256: f71f91c24344ee44565c01116720288b7e54623c5a1ceb3fa19bb061d0d3a576
+  urdf_meshes:
+    - {mesh: "../../specs/arms/meshes/tx90/base_link.off", mesh_sha256: cc3b5d6a0bb4591533c1dd28426f09f7be38a9fd7a046448988835e31ca85527}
+    - {mesh: "../../specs/arms/meshes/tx90/link_1.off", mesh_sha256: f56a9065d3ff74491dd6cc7568438a6add85b51920cecb91f2cadaec80c9dbee}
+    - {mesh: "../../specs/arms/meshes/tx90/link_2.off", mesh_sha256: 051f86850ac164189acdae98cb34c5cdb6af65ee93d14f2843bbc41c81e9442d}
+    - {mesh: "../../specs/arms/meshes/tx90/link_3.off", mesh_sha256: 06236fa6c99391348ffc8c3f0b114e7e97ff91172e8516018eba6783e8c44644}
+    - {mesh: "../../specs/arms/meshes/tx90/link_4.off", mesh_sha256: 16831c6b288d60a8d6502577e3c518f369b947ff55a8df602555e81ee798661c}
+    - {mesh: "../../specs/arms/meshes/tx90/link_5.off", mesh_sha256: 8880d77167fc50ea0dff5b8d11b3d8fd7c468af73eeaaee6995689ddf8041837}
+    - {mesh: "../../specs/arms/meshes/tx90/link_6.off", mesh_sha256: fcdde63d059617f7a4389a7cde8ce748f213adc972804779c0f7fa38d8857750}
   base_link: "base_link"
   flange_link: "flange"
   hand_mount:
@@ -99,6 +108,7 @@ plan:
   pmds: 2
   instances: 2
   postures: "../../specs/postures/sah_free_motion.csv"
+  postures_sha256: 02d9917e9fc94696a69c6fee4f7b783c2819987f6e7ce3a3cb4879000428c841
   start:
     arm_rad: [-1.522656655366389, 0.43818061667644437, 1.6750064457729739, 1.2183148670498778, 1.640857333628453, 2.5538163760664108]
     hand_rad:

@@ -795,6 +795,28 @@ TEST_F(Loader, ContentHashIsDeterministicAndDependsOnContentsOnly) {
   EXPECT_NE(load_spec_file(dir_ / "a/derived.yaml").content_hash, first.content_hash);
 }
 
+// The files a spec reads besides its documents are in the hash too: a mesh scaled in place
+// (a probe: the plan changed, the spec_hash did not), and a posture set.
+TEST_F(Loader, ContentHashCoversMeshesAndPostureFiles) {
+  const std::string mesh = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  write("meshes/block.off", mesh);
+  write("object.yaml", std::string(kPointBlock) + "collision:\n  - {mesh: meshes/block.off}\n");
+  const auto first = load_spec_file(dir_ / "object.yaml");
+  EXPECT_EQ(first.content_hash, load_spec_file(dir_ / "object.yaml").content_hash);
+  EXPECT_EQ(first.files, std::vector<std::string>{(dir_ / "object.yaml").string()});  // documents only
+  write("meshes/block.off", "OFF\n3 1 0\n0 0 0\n2 0 0\n0 1 0\n3 0 1 2\n");  // one byte
+  const auto scaled = load_spec_file(dir_ / "object.yaml");
+  EXPECT_NE(scaled.content_hash, first.content_hash);
+  write("meshes/block.off", mesh);
+  EXPECT_EQ(load_spec_file(dir_ / "object.yaml").content_hash, first.content_hash);
+  // A posture CSV named by a hand.
+  write("postures.csv", "a\n0\n");
+  write("hand.yaml", hand_text("units: {length: mm, angle: deg}\n", "[0, 0, 0]", "[0, 90]") + "postures: postures.csv\n");
+  const auto hand = load_spec_file(dir_ / "hand.yaml");
+  write("postures.csv", "a\n1\n");
+  EXPECT_NE(load_spec_file(dir_ / "hand.yaml").content_hash, hand.content_hash);
+}
+
 TEST_F(Loader, TasksCollectContactsQualityAndStagesInPipelineOrder) {
   write("object.yaml", R"(kind: object
 name: block

@@ -125,6 +125,9 @@ struct ObjectSpec {
 struct ArmSpec {
   std::string name;
   std::string urdf_path;  ///< absolute, when given as URDF
+  /// The mesh files the URDF's collision geometry names (absolute, in link order; empty when
+  /// the loader had no URDF importer): files the spec reads, in its content hash.
+  std::vector<std::string> urdf_meshes;
   std::string base_link;
   std::string flange_link;
   SourceLocation base_link_where, flange_link_where;
