@@ -147,8 +147,9 @@ void rename_no_replace(const fs::path& from, const fs::path& to) {
   fs::rename(from, to);
 }
 
-// What SIGINT / SIGTERM remove: the one staging directory being written, as fixed paths (a
-// signal handler may only unlink and rmdir, so the names are made in advance).
+// What the signals of remove_staging_on_interrupt remove: the one staging directory being
+// written, as fixed paths (a signal handler may only unlink and rmdir, so the names are made
+// in advance).
 constexpr std::size_t kMaxPath = 4096;
 struct InterruptCleanup {
   std::array<std::array<char, kMaxPath>, 16> files{};
@@ -160,7 +161,7 @@ struct InterruptCleanup {
 InterruptCleanup g_cleanup;
 
 // The signals the clean-up handles, and that commit() holds off until it is done.
-constexpr std::array<int, 2> kInterrupts{SIGINT, SIGTERM};
+constexpr std::array<int, 6> kInterrupts{SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXFSZ};
 
 void on_interrupt(int sig) {
   if (g_cleanup.written.load()) {
@@ -187,7 +188,16 @@ void copy_path(std::array<char, kMaxPath>& out, const fs::path& p) {
 }  // namespace
 
 void RunDirectory::remove_staging_on_interrupt() {
-  for (const int sig : kInterrupts) std::signal(sig, on_interrupt);
+  // Every signal whose default ends the process and that a user, a terminal or the system
+  // sends to one that runs too long or whose output went away: ^C, kill, a closed terminal
+  // (SIGHUP), ^\ (SIGQUIT, which still dumps core after), a reader gone (SIGPIPE), a
+  // `ulimit -f` reached (SIGXFSZ). One that is ignored stays ignored (nohup, a shell's
+  // trap '' PIPE): the handler would turn it into a death.
+  for (const int sig : kInterrupts) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(sig, on_interrupt);
+  }
 }
 
 RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_trailing_separator(std::move(target))) {

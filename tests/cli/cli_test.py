@@ -143,17 +143,29 @@ with tempfile.TemporaryDirectory() as tmp:
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
-    # Interrupted: SIGTERM / SIGINT during a solve leave no staging directory and no run.
-    import signal, time
-    for sig in (signal.SIGTERM, signal.SIGINT):
+    # Interrupted: SIGTERM, SIGINT, a closed terminal (SIGHUP), ^\ (SIGQUIT), a reader gone
+    # (SIGPIPE) or `ulimit -f` (SIGXFSZ) during a solve leave no staging directory and no run.
+    import resource, signal, time
+    for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT, signal.SIGPIPE, signal.SIGXFSZ):
         proc = subprocess.Popen([exe, "solve", str(root / "tests/cli/hard_scalpel.yaml"), "-o", str(tmp / "killed"), "--max-time", "60"],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_CORE, (0, 0)))  # SIGQUIT, SIGXFSZ dump core
         time.sleep(1.0)
         proc.send_signal(sig)
         proc.wait(timeout=30)
         left = [p.name for p in tmp.iterdir() if p.name.startswith(".killed.")]
         check(proc.returncode == -sig and left == [] and not (tmp / "killed").exists(),
               f"{sig.name}: killed by it, nothing left ({proc.returncode}, {left})")
+    # An ignored SIGHUP (nohup) stays ignored: the run goes on through a hangup.
+    proc = subprocess.Popen([exe, "solve", str(root / "tests/cli/hard_scalpel.yaml"), "-o", str(tmp / "nohup"), "--max-time", "60"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=lambda: signal.signal(signal.SIGHUP, signal.SIG_IGN))
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGHUP)
+    time.sleep(0.5)
+    alive = proc.poll() is None
+    proc.send_signal(signal.SIGTERM)
+    proc.wait(timeout=30)
+    check(alive and proc.returncode == -signal.SIGTERM, f"an ignored SIGHUP does not end the run ({alive}, {proc.returncode})")
     # A run killed outright (SIGKILL) leaves its staging directory; the next run there removes it.
     dead = subprocess.Popen(["true"])
     dead.wait()

@@ -36,10 +36,11 @@ class RunDirectory {
   /// midway leaves recognisable, so that the next RunDirectory on the target puts the
   /// earlier run back whole.
   void commit();
-  /// Installs SIGINT / SIGTERM handlers that remove the staging directory of the run being
-  /// written before the process ends (the CLI calls it once); after a commit, they say the
-  /// run is complete. A run killed outright leaves its staging directory, which the next run
-  /// into the same target removes.
+  /// Installs SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE and SIGXFSZ handlers (those not
+  /// ignored) that remove the staging directory of the run being written before the process
+  /// dies of the signal (the CLI calls it once); after a commit, they say the run is complete.
+  /// A run killed outright leaves its staging directory, which the next run into the same
+  /// target removes.
   static void remove_staging_on_interrupt();
   /// The target as the user named it, without a trailing separator.
   const std::filesystem::path& target() const { return target_; }
