@@ -284,6 +284,9 @@ int main(int argc, char** argv) {
       return exit_for(r.status);
     }
     if (*diff) {
+      // A missing file first: "no such file" says more than what kinds diff compares.
+      for (const auto& p : {diff_a, diff_b})
+        if (std::error_code ec; !fs::exists(p, ec)) throw runtime::UsageError(p + ": no such file");
       if (is_eqs(diff_a) != is_eqs(diff_b)) throw runtime::UsageError("diff compares two tasks or two .eqs files, not one of each");
       if (canonical && is_eqs(diff_a))
         throw runtime::UsageError("--canonical chooses which system of two tasks to compare; .eqs files are compared as they are");

@@ -143,6 +143,9 @@ with tempfile.TemporaryDirectory() as tmp:
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
+    # diff: a missing file first, not what kinds of file it compares.
+    r = subprocess.run([exe, "diff", "nope.yaml", "a/system.eqs"], capture_output=True, text=True, cwd=tmp)
+    check(r.returncode == 2 and r.stderr == "taskgrasp: error: nope.yaml: no such file\n", f"diff of a missing file ({r.returncode}: {r.stderr})")
     # Interrupted: SIGTERM, SIGINT, a closed terminal (SIGHUP), ^\ (SIGQUIT), a reader gone
     # (SIGPIPE) or `ulimit -f` (SIGXFSZ) during a solve leave no staging directory and no run.
     import resource, signal, time
