@@ -4,6 +4,7 @@
 #include "taskgrasp/compiler/ir_diff.h"
 #include "taskgrasp/compiler/ir_text.h"
 #include "taskgrasp/compiler/planner_config.h"
+#include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/run_directory.h"
 #include "taskgrasp/runtime/stage.h"
@@ -128,6 +129,20 @@ int main(int argc, char** argv) {
         return std::string();
       },
       "SEED");
+  // The spec's max_boxes, as grammar::detail::read_int reads it: a whole number (1e3 is one),
+  // positive, at most 1e9; CLI11 alone capped 99999999999999999999 at 2^63 - 1.
+  const CLI::Validator box_count(
+      [](std::string& v) {
+        const std::optional<double> parsed = grammar::parse_number(v);
+        if (!parsed) return "must be a number, not '" + v + "'";
+        const double x = *parsed;
+        if (x != std::floor(x)) return "must be a whole number, not '" + v + "'";
+        if (std::abs(x) > 1e9) return "must be a whole number of at most 1e9 in size, not '" + v + "'";
+        if (!(x > 0)) return "must be positive, not '" + v + "'";
+        v = std::to_string(static_cast<long>(x));
+        return std::string();
+      },
+      "BOXES");
   CLI::App app{"taskgrasp " + runtime::tool_version() +
                ": compiles grasp-task specs into polynomial equation systems (Rosales 2012) and runs the solver pipeline"};
   app.require_subcommand(1);
@@ -163,13 +178,13 @@ int main(int argc, char** argv) {
   solve->add_flag("--force", force, "replace an earlier run in the output directory");
   solve->add_option("--max-time", limits.max_seconds, "seconds before giving up (exit 4); default: the spec's, else 60")
       ->check(positive);
-  solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4)")->check(positive);
+  solve->add_option("--max-boxes", limits.max_boxes, "boxes before giving up (exit 4), at most 1e9")->transform(box_count);
   solve->add_option("--seed", seed, "random seed (default: the spec's, else 1)")->transform(decimal);
   const CLI::Range thread_count(1, grammar::kMaxThreads);
   solve->add_option("--threads", limits.threads, "worker threads (default 2, on any machine); same seed and threads, same bytes")
       ->check(thread_count);
   run->add_option("--max-time", limits.max_seconds, "seconds before each stage (solve, plan) gives up")->check(positive);
-  run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up")->check(positive);
+  run->add_option("--max-boxes", limits.max_boxes, "solve stage: boxes before giving up, at most 1e9")->transform(box_count);
   run->add_option("--threads", limits.threads, "solve stage: worker threads")->check(thread_count);
 
   runtime::PlanLimits plan_limits;

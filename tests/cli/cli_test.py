@@ -143,6 +143,14 @@ with tempfile.TemporaryDirectory() as tmp:
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
+    # --max-boxes takes what the spec's max_boxes takes, with its words.
+    r = solve("examples/default.yaml", tmp / "mb", "--max-boxes", "99999999999999999999")
+    check(r.returncode == 2 and r.stderr.startswith("--max-boxes: must be a whole number of at most 1e9 in size, not '99999999999999999999'"),
+          f"--max-boxes past 1e9 is refused ({r.returncode}: {r.stderr})")
+    r = solve("examples/default.yaml", tmp / "mb", "--max-boxes", "2.5")
+    check(r.returncode == 2 and r.stderr.startswith("--max-boxes: must be a whole number, not '2.5'"), f"--max-boxes 2.5 ({r.returncode}: {r.stderr})")
+    r = solve("examples/default.yaml", tmp / "mb", "--max-boxes", "1e3")
+    check(r.returncode == 0, f"--max-boxes 1e3 is 1000, as in a spec ({r.returncode}: {r.stderr})")
     # diff: a missing file first, not what kinds of file it compares.
     r = subprocess.run([exe, "diff", "nope.yaml", "a/system.eqs"], capture_output=True, text=True, cwd=tmp)
     check(r.returncode == 2 and r.stderr == "taskgrasp: error: nope.yaml: no such file\n", f"diff of a missing file ({r.returncode}: {r.stderr})")
