@@ -209,16 +209,57 @@ int main(int argc, char** argv) {
                    "treat ranges and coefficients within this relative tolerance as equal (e.g. 1e-12 for rounding noise); default exact")
       ->check(positive);
 
-  // A misspelt verb: CLI11 would say only "A subcommand is required".
+  // A misspelt verb or option, said before CLI11 parses: it would say only "A subcommand is
+  // required" for a verb or for `taskgrasp --bogus`, and "not expected: 3 --seed" (backwards)
+  // for `compile --seed 3`.
+  std::vector<std::string> verbs;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) verbs.push_back(sub->get_name());
+  const auto option_names = [](const CLI::App& a) {
+    std::vector<std::string> names;
+    for (const CLI::Option* o : a.get_options()) {
+      for (const auto& n : o->get_lnames()) names.push_back("--" + n);
+      for (const auto& n : o->get_snames()) names.push_back("-" + n);
+    }
+    return names;
+  };
+  const CLI::App* verb = nullptr;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "-I" || a == "--include") {
-      ++i;
-      continue;
+    if (a == "--") break;  // positionals only from here
+    if (a.size() > 1 && a[0] == '-') {
+      std::string name = a.substr(0, a.find('='));               // --seed=3
+      if (name.rfind("--", 0) != 0 && name.size() > 2) name.resize(2);  // -ofoo, -Ispecs
+      const CLI::Option* o = verb ? verb->get_option_no_throw(name) : nullptr;
+      if (!o) o = app.get_option_no_throw(name);
+      if (o) {
+        if (o->get_items_expected_min() > 0 && name.size() == a.size()) ++i;  // its value is the next argument
+        continue;
+      }
+      if (!verb) {
+        const std::string hint = grammar::closest_match(name, option_names(app));
+        std::cerr << "taskgrasp: error: unknown option '" << name << "'" << (hint.empty() ? "" : " (did you mean '" + hint + "'?)")
+                  << "; an option of a command goes after it, e.g. taskgrasp run SPEC -o DIR --seed 3 (taskgrasp --help)\n";
+        return kBadInput;
+      }
+      std::vector<std::string> takers;
+      for (const auto& v : verbs)
+        if (app.get_subcommand(v)->get_option_no_throw(name)) takers.push_back(v);
+      std::cerr << "taskgrasp: error: " << verb->get_name() << " takes no " << name;
+      if (!takers.empty()) {
+        std::string list;
+        for (std::size_t k = 0; k < takers.size(); ++k) list += (k == 0 ? "" : k + 1 == takers.size() ? " and " : ", ") + takers[k];
+        std::cerr << " (" << list << (takers.size() == 1 ? " takes it" : " take it") << ")";
+      } else {
+        std::vector<std::string> names = option_names(*verb);
+        const std::vector<std::string> global = option_names(app);
+        names.insert(names.end(), global.begin(), global.end());
+        const std::string hint = grammar::closest_match(name, names);
+        std::cerr << (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
+      }
+      std::cerr << "; taskgrasp " << verb->get_name() << " --help lists its options\n";
+      return kBadInput;
     }
-    if (a.empty() || a[0] == '-') continue;
-    std::vector<std::string> verbs;
-    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) verbs.push_back(sub->get_name());
+    if (verb) continue;  // a positional of the verb
     if (std::find(verbs.begin(), verbs.end(), a) == verbs.end()) {
       const std::string hint = grammar::closest_match(a, verbs);
       std::cerr << "taskgrasp: error: unknown command '" << a << "'" << (hint.empty() ? "" : " (did you mean '" + hint + "'?)")
@@ -227,7 +268,7 @@ int main(int argc, char** argv) {
       std::cerr << " (taskgrasp --help)\n";
       return kBadInput;
     }
-    break;
+    verb = app.get_subcommand(a);
   }
   try {
     app.parse(argc, argv);

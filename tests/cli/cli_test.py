@@ -154,6 +154,14 @@ with tempfile.TemporaryDirectory() as tmp:
     # diff: a missing file first, not what kinds of file it compares.
     r = subprocess.run([exe, "diff", "nope.yaml", "a/system.eqs"], capture_output=True, text=True, cwd=tmp)
     check(r.returncode == 2 and r.stderr == "taskgrasp: error: nope.yaml: no such file\n", f"diff of a missing file ({r.returncode}: {r.stderr})")
+    # An unknown option, or one of another verb, by name.
+    r = subprocess.run([exe, "--bogus"], capture_output=True, text=True)
+    check(r.returncode == 2 and r.stderr.startswith("taskgrasp: error: unknown option '--bogus'"), f"taskgrasp --bogus ({r.returncode}: {r.stderr})")
+    r = subprocess.run([exe, "compile", "--seed", "3", str(root / "examples/default.yaml"), "-o", str(tmp / "cs")], capture_output=True, text=True)
+    check(r.returncode == 2 and r.stderr.startswith("taskgrasp: error: compile takes no --seed (run, solve and plan take it)"),
+          f"compile --seed ({r.returncode}: {r.stderr})")
+    r = solve("examples/default.yaml", tmp / "cs", "--sed=3")
+    check(r.returncode == 2 and "solve takes no --sed (did you mean '--seed'?)" in r.stderr, f"solve --sed ({r.returncode}: {r.stderr})")
     # Interrupted: SIGTERM, SIGINT, a closed terminal (SIGHUP), ^\ (SIGQUIT), a reader gone
     # (SIGPIPE) or `ulimit -f` (SIGXFSZ) during a solve leave no staging directory and no run.
     import resource, signal, time
