@@ -80,10 +80,15 @@ int read_int(const Value& v, const std::string& what) {
 }
 
 std::uint32_t read_seed(const Value& v, const std::string& what) {
-  const double x = read_number(v, what);
-  if (x != std::floor(x) || x < 0 || x > 4294967295.0)
-    throw SpecError(v.where, what + " must be a whole number from 0 to 4294967295, not '" + v.text + "'");
-  return static_cast<std::uint32_t>(x);
+  // As --seed takes it, so that one seed reads the same in both: decimal digits, not 1e3, 1.0
+  // or "7" (a string), which the number reader would take.
+  if (!v.is_scalar()) throw SpecError(v.where, what + " must be a number, not " + v.kind_name());
+  const bool digits = !v.quoted && !v.text.empty() && v.text.size() <= 10 &&
+                      std::all_of(v.text.begin(), v.text.end(), [](unsigned char c) { return std::isdigit(c); });
+  if (!digits || std::stoull(v.text) > 4294967295ULL)
+    throw SpecError(v.where, what + " must be a whole number from 0 to 4294967295 in decimal, not " +
+                                 (v.quoted ? "the string \"" + v.text + "\"" : "'" + v.text + "'"));
+  return static_cast<std::uint32_t>(std::stoull(v.text));
 }
 
 bool read_bool(const Value& v, const std::string& what) {

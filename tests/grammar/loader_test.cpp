@@ -906,12 +906,19 @@ TEST_F(Loader, ASeedIsAnyUnsigned32BitNumber) {
   const auto round = load_as<TaskSpec>("round.yaml");
   EXPECT_EQ(round.stage("solve")->parameters.at("seed"), "1000000000");  // not "1e+09", which reads back as 1
   EXPECT_EQ(round.stage("plan")->plan->seed, 0u);
-  for (const char* bad : {"4294967296", "-1", "1.5", "1e10"}) {
+  // As --seed takes it: decimal digits, so not 1e3, 1.0, +7 or the string "7", which are numbers elsewhere.
+  for (const char* bad : {"4294967296", "-1", "1.5", "1e10", "1e3", "1.0", "+7"}) {
     write("bad.yaml", task(std::string("  solve: {seed: ") + bad + "}\n"));
     const auto e = error_of("bad.yaml");
     ASSERT_TRUE(e) << bad;
-    EXPECT_EQ(e->report(), (dir_ / "bad.yaml").string() + ":8:17: error: seed must be a whole number from 0 to 4294967295, not '" + bad + "'");
+    EXPECT_EQ(e->report(),
+              (dir_ / "bad.yaml").string() + ":8:17: error: seed must be a whole number from 0 to 4294967295 in decimal, not '" + bad + "'");
   }
+  write("quoted.yaml", task("  plan: {seed: \"7\"}\n"));
+  const auto e = error_of("quoted.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->report(),
+            (dir_ / "quoted.yaml").string() + ":8:16: error: seed must be a whole number from 0 to 4294967295 in decimal, not the string \"7\"");
 }
 
 TEST_F(Loader, AReferenceNamingADirectoryIsNotAMisspeltFile) {
