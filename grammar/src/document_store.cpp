@@ -6,8 +6,13 @@
 
 #include <openssl/evp.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -295,14 +300,33 @@ void substitute(Value& v, Scope& scope) {
   }
 }
 
-std::string read_text_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
+
+std::string read_text_file(const fs::path& path, const SourceLocation& use_site) {
+  // open(2) and read(2): a file the user may not read said "empty document" through ifstream.
+  const auto fail = [&](int err) -> SpecError {
+    const std::string why = std::strerror(err);
+    if (use_site.file.empty()) return SpecError({path.string(), 0, 0}, "cannot read: " + why);
+    return SpecError(use_site, "cannot read '" + path.string() + "': " + why);
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw fail(errno);
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      throw fail(err);
+    }
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
 
 void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* near_misses) {
   if (base.is_map() && over.is_map()) {
@@ -381,7 +405,9 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
     throw SpecError(where, "no such file '" + name + "'" + file_hint(ref, {ref}));
   }
   std::error_code ec;
-  const fs::path start = from_file.empty() ? fs::current_path(ec) : fs::path(from_file).parent_path();
+  // A file with no directory (standard input, "<stdin>"): from the working directory.
+  const fs::path parent = fs::path(from_file).parent_path();
+  const fs::path start = parent.empty() ? fs::current_path(ec) : parent;
   fs::path dir = start;
   const bool explicit_relative = name.rfind("./", 0) == 0 || name.rfind("../", 0) == 0;
   for (;;) {
@@ -540,7 +566,7 @@ Value DocumentStore::raw_file(const fs::path& path, const SourceLocation& use_si
   if (!use_site.file.empty()) chain_.push_back(use_site);
   Value v;
   try {
-    v = raw(path, read_text_file(path), with_out);
+    v = raw(path, read_text_file(path, use_site), with_out);
   } catch (const SpecError& e) {
     const auto saved = e;
     open_.pop_back();

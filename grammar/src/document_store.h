@@ -26,6 +26,10 @@ struct Units {
 /// The units the `units:` map of `doc` declares (0 where it declares none). Throws on bad units.
 Units read_units(const Value& doc);
 
+/// The whole content of `path` (a regular file, a pipe, a device). Throws "cannot read" with
+/// the system's reason at `use_site`, or at the file itself when that is empty (the top document).
+std::string read_text_file(const std::filesystem::path& path, const SourceLocation& use_site);
+
 class DocumentStore {
  public:
   explicit DocumentStore(const LoadOptions& options) : options_(options) {}

@@ -116,10 +116,26 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
 LoadedSpec load_spec_file(const std::filesystem::path& path, const LoadOptions& options) {
   detail::DocumentStore store(options);
   DiagnosticSink sink;
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const auto abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
-  if (!ec && std::filesystem::is_directory(abs, ec)) throw SpecError({path.string(), 0, 0}, "is a directory, not a spec file");
-  if (ec || !std::filesystem::is_regular_file(abs, ec)) throw SpecError({path.string(), 0, 0}, "no such file");
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) {
+    // Not there; or a directory on its way the user may not search (EACCES), a loop, ...
+    if (!ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory)
+      throw SpecError({path.string(), 0, 0}, "no such file");
+    throw SpecError({path.string(), 0, 0}, "cannot read: " + ec.message());
+  }
+  if (fs::is_directory(st)) throw SpecError({path.string(), 0, 0}, "is a directory, not a spec file");
+  if (!fs::is_regular_file(st)) {
+    // A pipe (validate <(...)), a FIFO, a device: read once, under the name given (a
+    // canonical /dev/fd/63 is pipe:[...]); its references are found as any file's.
+    fs::path named = fs::absolute(path, ec).lexically_normal();
+    if (ec) named = path;
+    const Value doc = store.load_text(detail::read_text_file(path, {}), named);
+    return detail::finish(store, sink, doc, named.string());
+  }
+  const auto abs = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) throw SpecError({path.string(), 0, 0}, "cannot read: " + ec.message());
   const Value doc = store.load(abs, nullptr, {});
   return detail::finish(store, sink, doc, abs.string());
 }

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -155,7 +156,7 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> validate_specs;
   auto* validate = app.add_subcommand("validate", "check spec files; reports their errors as file:line:col (at most 20 per file)");
-  validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task)")->required();
+  validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task); - reads standard input")->required();
 
   std::string spec, out_dir;
   bool force = false;
@@ -281,15 +282,25 @@ int main(int argc, char** argv) {
 #ifdef TASKGRASP_HAS_PLANNER
   planner::set_ompl_logging(planner::OmplLogging::kWarnings);  // OMPL's INFO lines are not for our users
 #endif
+  for (const auto* arg : {&spec, &diff_a, &diff_b})
+    if (*arg == "-") {
+      std::cerr << "taskgrasp: error: - (standard input) is read by validate only; give " << app.get_subcommands().front()->get_name()
+                << " a spec file\n";
+      return kBadInput;
+    }
   std::vector<fs::path> dirs(include_dirs.begin(), include_dirs.end());
   grammar::LoadOptions opts = runtime::default_load_options(dirs);
   opts.max_errors = kMaxErrors;
   try {
     if (*validate) {
       int status = kOk;
+      if (std::count(validate_specs.begin(), validate_specs.end(), "-") > 1)
+        throw runtime::UsageError("- (standard input) can be validated once");
       for (const auto& s : validate_specs) {
         try {
-          const auto loaded = grammar::load_spec_file(s, opts);
+          // - is standard input; its references are found from the working directory.
+          const auto loaded = s == "-" ? grammar::load_spec_text(std::string(std::istreambuf_iterator<char>(std::cin), {}), "<stdin>", opts)
+                                       : grammar::load_spec_file(s, opts);
           print_warnings(loaded);
           runtime::check_runnable(loaded);
           std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";

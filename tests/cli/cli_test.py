@@ -5,6 +5,7 @@ schema (grammar/schema/grasp.schema.json), determinism, and no artefacts on bad 
 Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
 """
 import json
+import os
 import pathlib
 import shutil
 import subprocess
@@ -143,6 +144,40 @@ with tempfile.TemporaryDirectory() as tmp:
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
+    # An unreadable spec or hand says why (as root, the check runs as nobody).
+    ref = tmp / "ref"
+    ref.mkdir()
+    for n in ("hand.yaml", "object.yaml"):
+        shutil.copy(root / "tests/bad_input/support" / n, ref / n)
+    (ref / "task.yaml").write_text((root / "tests/bad_input/seed_too_large.yaml").read_text()
+                                   .replace("support/", "").replace("4294967296", "7"))
+    as_user = []
+    if os.geteuid() == 0:
+        as_user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+        tmp.chmod(0o755)
+        ref.chmod(0o755)
+    r = subprocess.run(as_user + [exe, "validate", str(ref / "task.yaml")], capture_output=True, text=True)
+    check(r.returncode == 0, f"the readable task validates ({r.returncode}: {r.stderr})")
+    (ref / "hand.yaml").chmod(0)
+    r = subprocess.run(as_user + [exe, "validate", str(ref / "task.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and f"task.yaml:3:7: error: cannot read '{ref / 'hand.yaml'}': Permission denied" in r.stderr,
+          f"an unreadable hand: cannot read, and why ({r.returncode}: {r.stderr})")
+    (ref / "task.yaml").chmod(0)
+    r = subprocess.run(as_user + [exe, "validate", str(ref / "task.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and r.stderr == f"{ref / 'task.yaml'}: error: cannot read: Permission denied\n",
+          f"an unreadable spec: cannot read, and why ({r.returncode}: {r.stderr})")
+    tmp.chmod(0o700)
+    # A pipe (validate <(cat spec)) and - (standard input) are read.
+    rfd, wfd = os.pipe()
+    os.write(wfd, base.encode())
+    os.close(wfd)
+    r = subprocess.run([exe, "validate", f"/dev/fd/{rfd}"], capture_output=True, text=True, pass_fds=(rfd,))
+    os.close(rfd)
+    check(r.returncode == 0 and r.stdout == f"/dev/fd/{rfd}: ok (task)\n", f"validate reads a pipe ({r.returncode}: {r.stderr})")
+    r = subprocess.run([exe, "validate", "-"], input=base, capture_output=True, text=True)
+    check(r.returncode == 0 and r.stdout == "-: ok (task)\n", f"validate - reads standard input ({r.returncode}: {r.stderr})")
+    r = subprocess.run([exe, "compile", "-", "-o", str(tmp / "nu")], capture_output=True, text=True)
+    check(r.returncode == 2 and "read by validate only" in r.stderr, f"compile - says validate alone reads stdin ({r.returncode}: {r.stderr})")
     # --max-boxes takes what the spec's max_boxes takes, with its words.
     r = solve("examples/default.yaml", tmp / "mb", "--max-boxes", "99999999999999999999")
     check(r.returncode == 2 and r.stderr.startswith("--max-boxes: must be a whole number of at most 1e9 in size, not '99999999999999999999'"),
