@@ -1,14 +1,67 @@
 #include "taskgrasp/grammar/value.h"
 
+#include "taskgrasp/grammar/utf8.h"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <sstream>
 #include <unordered_map>
 
 namespace taskgrasp::grammar {
+
+namespace {
+// The length of the well-formed UTF-8 character at s[i], or 0 (RFC 3629, table 3-7 of Unicode).
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;  // overlong
+    if (c == 0xED) hi = 0x9F;  // surrogates
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;  // overlong
+    if (c == 0xF4) hi = 0x8F;  // past U+10FFFF
+  } else
+    return 0;
+  if (i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+}  // namespace
+
+std::size_t invalid_utf8_at(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_length(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+std::string escape_invalid_utf8(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    if (const std::size_t n = utf8_length(s, i)) {
+      out.append(s.substr(i, n));
+      i += n;
+    } else {
+      static const char kHex[] = "0123456789ABCDEF";
+      const auto c = static_cast<unsigned char>(s[i++]);
+      out += {'\\', 'x', kHex[c >> 4], kHex[c & 15]};
+    }
+  }
+  return out;
+}
 
 const Value* Value::find(std::string_view key) const {
   for (const auto& e : entries)
@@ -179,6 +232,19 @@ void reject_second_document(std::string_view text, const std::string& file) {
 }  // namespace
 
 Value parse_yaml(std::string_view text, const std::string& file) {
+  // YAML is UTF-8 (or UTF-16/32 with a byte order mark, which no editor writes unasked); any
+  // other byte reached a JSON artefact and crashed it (a Latin-1 name: exit 70).
+  if (const std::size_t at = invalid_utf8_at(text); at != std::string_view::npos) {
+    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const std::size_t from = line_start == std::string_view::npos || at == 0 ? 0 : line_start + 1;
+    int column = 1;  // in characters, as an editor counts them
+    for (std::size_t k = from; k < at; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    static const char kHex[] = "0123456789ABCDEF";
+    const auto c = static_cast<unsigned char>(text[at]);
+    throw SpecError({file, line, column}, std::string("not UTF-8: byte 0x") + kHex[c >> 4] + kHex[c & 15] +
+                                              " here does not begin a UTF-8 character (a spec file is YAML, which is UTF-8; save it as UTF-8)");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));

@@ -5,6 +5,7 @@
 #include "taskgrasp/compiler/ir_text.h"
 #include "taskgrasp/compiler/planner_config.h"
 #include "taskgrasp/grammar/expression.h"
+#include "taskgrasp/grammar/utf8.h"
 #include "taskgrasp/runtime/compiled_task.h"
 #include "taskgrasp/runtime/run_directory.h"
 #include "taskgrasp/runtime/stage.h"
@@ -100,6 +101,15 @@ DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bo
   const fs::path task_dir = fs::path(t.loaded.files.front()).parent_path();
   std::string yaml = compiler::planner_yaml(t.task(), t.loaded.content_hash, task_dir, compiler::stage_settings(t.task()));
   return {canonical ? t.canonical : t.original, std::move(yaml)};
+}
+
+// The files a run reads, as its JSON artefacts would name them, must be UTF-8 (JSON is):
+// said before the stages run rather than after a solve (json_text refuses one too).
+void require_utf8_paths(const runtime::CompiledTask& t, const runtime::RunDirectory& out) {
+  for (const auto& f : t.loaded.files)
+    if (const std::string named = out.path_to(f); grammar::invalid_utf8_at(named) != std::string::npos)
+      throw runtime::UsageError(grammar::escape_invalid_utf8(f) + ": this path is not UTF-8, and the run's JSON artefacts (UTF-8) would name it (" +
+                                grammar::escape_invalid_utf8(named) + "); rename the file or directory");
 }
 
 // The planner configuration's provenance line (the spec's hash) and its task name (the
@@ -316,6 +326,7 @@ int main(int argc, char** argv) {
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
       print_warnings(task.loaded);
+      require_utf8_paths(task, out);
       if (!task.task().arm || !task.task().scene)
         throw runtime::UsageError(spec + ": the plan verb needs a task with `arm:` and `scene:`");
       std::vector<std::unique_ptr<runtime::Stage>> stages;
@@ -334,6 +345,7 @@ int main(int argc, char** argv) {
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
       print_warnings(task.loaded);
+      require_utf8_paths(task, out);
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
       else if (*solve) stages.push_back(runtime::make_solve_stage(limits));

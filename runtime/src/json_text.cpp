@@ -1,5 +1,8 @@
 #include "json_text.h"
 
+#include "taskgrasp/grammar/utf8.h"
+#include "taskgrasp/runtime/run_directory.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -34,6 +37,16 @@ std::string json_number(double x) {
 }
 
 namespace {
+// nlohmann's escaping; a string not UTF-8 (a path under a Latin-1 directory name) made it
+// throw type_error 316, an internal error. JSON holds only UTF-8, and a path written with
+// U+FFFD in its place would name another file: the run is refused (exit 2).
+std::string string_text(const std::string& s) {
+  if (grammar::invalid_utf8_at(s) != std::string::npos)
+    throw UsageError("an artefact would name '" + grammar::escape_invalid_utf8(s) +
+                     "', which is not UTF-8 as JSON must be; rename the file or directory");
+  return nlohmann::ordered_json(s).dump();
+}
+
 void write(const nlohmann::ordered_json& j, int depth, std::string& out) {
   const std::string indent(static_cast<std::size_t>(2 * (depth + 1)), ' '), close(static_cast<std::size_t>(2 * depth), ' ');
   switch (j.type()) {
@@ -45,7 +58,7 @@ void write(const nlohmann::ordered_json& j, int depth, std::string& out) {
       out += "{\n";
       bool first = true;
       for (const auto& [key, value] : j.items()) {
-        out += (first ? "" : ",\n") + indent + nlohmann::ordered_json(key).dump() + ": ";
+        out += (first ? "" : ",\n") + indent + string_text(key) + ": ";
         write(value, depth + 1, out);
         first = false;
       }
@@ -66,7 +79,8 @@ void write(const nlohmann::ordered_json& j, int depth, std::string& out) {
       return;
     }
     case nlohmann::ordered_json::value_t::number_float: out += json_number(j.get<double>()); return;
-    default: out += j.dump();  // strings (nlohmann's escaping), integers, booleans, null
+    case nlohmann::ordered_json::value_t::string: out += string_text(j.get_ref<const std::string&>()); return;
+    default: out += j.dump();  // integers, booleans, null
   }
 }
 }  // namespace

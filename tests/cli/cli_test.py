@@ -144,6 +144,19 @@ with tempfile.TemporaryDirectory() as tmp:
           f"diff reports the solve block's sigma ({r.returncode}: {r.stdout})")
     r = subprocess.run([exe, "diff", str(tmp / "d0.yaml"), str(tmp / "d2.yaml")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.startswith("~ order: "), f"diff reports contacts in another order ({r.returncode}: {r.stdout})")
+    # Not UTF-8 (a probe found exit 70, an internal error): a Latin-1 name in a spec is
+    # refused at it; a path that an artefact would name, before the run.
+    (tmp / "latin1_name.yaml").write_bytes(base.encode().replace(b"\nname: default\n", b"\nname: def\xc3ault\n"))
+    r = subprocess.run([exe, "compile", str(tmp / "latin1_name.yaml"), "-o", str(tmp / "nu")], capture_output=True)
+    check(r.returncode == 2 and b"latin1_name.yaml:5:10: error: not UTF-8: byte 0xC3" in r.stderr and not (tmp / "nu").exists(),
+          f"a name not UTF-8 is refused at it ({r.returncode}: {r.stderr})")
+    latin = bytes(tmp) + b"/lat\xe9n"
+    os.mkdir(latin)
+    with open(latin + b"/t.yaml", "w") as f:
+        f.write(base)
+    r = subprocess.run([exe, "run", latin + b"/t.yaml", "-o", str(tmp / "nu2")], capture_output=True)
+    check(r.returncode == 2 and b"lat\\xE9n/t.yaml: this path is not UTF-8" in r.stderr and not (tmp / "nu2").exists(),
+          f"a spec under a Latin-1 directory name is refused ({r.returncode}: {r.stderr})")
     # An unreadable spec or hand says why (as root, the check runs as nobody).
     ref = tmp / "ref"
     ref.mkdir()
