@@ -60,7 +60,14 @@ struct ElementLocations {
   std::unordered_map<std::string, SourceLocation> joints;
   std::unordered_map<std::string, std::size_t> joint_order;  ///< index of the <joint> in the file
   std::unordered_map<std::string, std::vector<SourceLocation>> collisions;  ///< per link, in order
+  /// The first start tag nested kMaxElementDepth deep, if any (file empty when none).
+  SourceLocation too_deep;
 };
+
+// urdfdom's TinyXML parses recursively: 60000 nested elements overflowed its stack (a
+// segfault after 10 s), 30000 took 15 s. A URDF nests 4 or 5 deep; the scan, linear, stops
+// one before urdfdom sees it.
+constexpr int kMaxElementDepth = 1000;
 
 std::string decode_xml_entities(std::string_view s) {
   std::string out;
@@ -166,6 +173,10 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
       }
       if (!complete) break;
       const SourceLocation where = location_at(tag_start);
+      if (depth >= kMaxElementDepth) {
+        out.too_deep = where;
+        return out;
+      }
       if (depth == 0 && tag == "robot") {
         out.robot = where;
       } else if (depth == 1) {
@@ -341,6 +352,11 @@ class Importer {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     text_ = buffer.str();
+    locations_ = scan_element_locations(text_, file_);
+    if (!locations_.too_deep.file.empty())
+      fail("URDF file '" + file_ + "' nests elements more than " + std::to_string(kMaxElementDepth) + " deep (at line " +
+           std::to_string(locations_.too_deep.line) + ", column " + std::to_string(locations_.too_deep.column) +
+           "; a URDF needs about 5); it is not parsed");
 
     std::vector<std::string> errors;
     model_ = parse_urdf_text(text_, errors);
@@ -348,7 +364,6 @@ class Importer {
       fail("cannot parse URDF file '" + file_ + "': " + (errors.empty() ? std::string("urdfdom gave no details") : join(errors, "; ")));
     }
     if (!model_->getRoot()) fail("URDF file '" + file_ + "' has no root link");
-    locations_ = scan_element_locations(text_, file_);
   }
 
   void choose_root() {

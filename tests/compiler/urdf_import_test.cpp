@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -510,6 +511,25 @@ TEST(UrdfImportErrors, UnparsableFile) {
   expect_import_error(request_for(write_file("garbage.urdf", "<robot name=\"x\"><link name=\"a\">")), "cannot parse");
   expect_import_error(request_for(write_file("two_roots.urdf", robot("  <link name=\"a\"/>\n  <link name=\"b\"/>\n"))),
                       "cannot parse");
+}
+
+// urdfdom's TinyXML recurses per element: 60000 deep crashed it. Refused before it parses,
+// at once; 1000 deep (one inside the robot less than the bound) still parses.
+TEST(UrdfImportErrors, NestingDeeperThan1000ElementsIsRefusedBeforeParsing) {
+  const auto nested = [](int n) {
+    std::string s = "<robot name=\"x\"><link name=\"a\"/>";
+    for (int i = 0; i < n; ++i) s += "<a>";
+    for (int i = 0; i < n; ++i) s += "</a>";
+    return s + "</robot>";
+  };
+  const auto start = std::chrono::steady_clock::now();
+  expect_import_error(request_for(write_file("deep.urdf", nested(100000))), "nests elements more than 1000 deep (at line 1, column 3030;");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  try {
+    import_urdf_hand(request_for(write_file("deep_ok.urdf", nested(999))));
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.message().find("nests"), std::string::npos) << e.message();
+  }
 }
 
 TEST(UrdfImportErrors, UniversalPairNotFound) {
