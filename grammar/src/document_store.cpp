@@ -1,10 +1,7 @@
 #include "document_store.h"
 
-#include "taskgrasp/grammar/file_digest.h"
-
 #include "taskgrasp/grammar/expression.h"
-
-#include <openssl/evp.h>
+#include "taskgrasp/grammar/file_digest.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -664,17 +661,6 @@ void DocumentStore::hash_data_file(const fs::path& file, const SourceLocation& w
   }
 }
 
-std::string DocumentStore::content_hash() const {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(hashed_.data(), hashed_.size(), digest, &len, EVP_sha256(), nullptr);
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < len; ++i) {
-    out.push_back(hex[digest[i] >> 4]);
-    out.push_back(hex[digest[i] & 15]);
-  }
-  return out;
-}
+std::string DocumentStore::content_hash() const { return sha256_hex(hashed_); }
 
 }  // namespace taskgrasp::grammar::detail
