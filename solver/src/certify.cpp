@@ -9,15 +9,27 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace taskgrasp::solver {
 
 namespace {
 
+using compiler::Equation;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A number for a reason text, in %.3g (std::to_string's fixed notation reads 1e-9 as
+/// 0.000000); a non-finite one in words, never "nan" or "inf".
+std::string number_text(double x) {
+  if (std::isnan(x)) return "undefined";
+  if (std::isinf(x)) return x > 0 ? "unbounded" : "-unbounded";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 }  // namespace
 
@@ -50,6 +62,11 @@ Certificate certify(const compiler::System& original, const std::vector<double>&
     else free.push_back(i);
   }
   const Eigen::MatrixXd j = ev.dense_jacobian(point);
+  // A non-finite derivative (an overflow) would turn both QRs below into NaN arithmetic.
+  for (int e = 0; e < ne; ++e)
+    if (!j.row(e).allFinite())
+      return fail("the Jacobian at the point is not finite (equation '" + original.equations[static_cast<std::size_t>(e)].tag +
+                  "' has an infinite or undefined derivative there)");
 
   // 2. Unknowns and fixed variables from a column-pivoted QR of the scaled free columns.
   Eigen::MatrixXd jf(ne, static_cast<Eigen::Index>(free.size()));
@@ -95,6 +112,19 @@ Certificate certify(const compiler::System& original, const std::vector<double>&
   // F(y0) enclosures and C F(y0).
   std::vector<Interval> fy0(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) fy0[static_cast<std::size_t>(r)] = ev.residual(cert.rows[static_cast<std::size_t>(r)], cert.box);
+  // An unbounded enclosure of F(y0) (interval evaluation giving up, e.g. a Bernstein
+  // polynomial beyond kMaxRestrictDegree) makes every K(X) unbounded: no box can be proven.
+  for (int r = 0; r < n; ++r) {
+    const Interval& f = fy0[static_cast<std::size_t>(r)];
+    if (std::isfinite(f.lo) && std::isfinite(f.hi)) continue;
+    const Equation& eq = original.equations[static_cast<std::size_t>(cert.rows[static_cast<std::size_t>(r)])];
+    std::string why;
+    if (eq.kind == Equation::Kind::kBernstein && (eq.f.degree_u > kMaxRestrictDegree || eq.f.degree_v > kMaxRestrictDegree))
+      why = " (its Bernstein polynomial has degree " + std::to_string(eq.f.degree_u) + " x " + std::to_string(eq.f.degree_v) +
+            ", beyond the " + std::to_string(kMaxRestrictDegree) + " that interval evaluation handles)";
+    return fail("the residual of equation '" + eq.tag + "' has no bounded interval enclosure at the point" + why +
+                ", so no box around the point can be proven");
+  }
   std::vector<Interval> center(static_cast<std::size_t>(n));  // y0 - C F(y0)
   for (int i = 0; i < n; ++i) {
     Interval s = point_interval(0.0);
@@ -110,7 +140,7 @@ Certificate certify(const compiler::System& original, const std::vector<double>&
     const Interval& ck = center[static_cast<std::size_t>(k)];
     if (!(ck.lo > y - allowed && ck.hi < y + allowed))
       return fail("the Newton correction at the point (" + original.variable(cert.unknowns[static_cast<std::size_t>(k)]).name +
-                  ": " + std::to_string(midpoint(ck) - y) + ") exceeds the largest box allowed");
+                  ": " + number_text(midpoint(ck) - y) + ") exceeds the largest box allowed");
   }
 
   std::vector<Interval> x(static_cast<std::size_t>(n)), kx(static_cast<std::size_t>(n)), dev(static_cast<std::size_t>(n));
@@ -167,7 +197,7 @@ Certificate certify(const compiler::System& original, const std::vector<double>&
       break;
     }
   }
-  if (!proven) return fail("Krawczyk test failed: K(X) not inside X up to relative radius " + std::to_string(cert.box_radius));
+  if (!proven) return fail("Krawczyk test failed: K(X) not inside X up to relative radius " + number_text(cert.box_radius));
   for (int k = 0; k < n; ++k) {
     const Interval b = intersect(kx[static_cast<std::size_t>(k)], x[static_cast<std::size_t>(k)]);
     cert.box[static_cast<std::size_t>(cert.unknowns[static_cast<std::size_t>(k)])] = b;
@@ -186,7 +216,7 @@ Certificate certify(const compiler::System& original, const std::vector<double>&
     cert.dropped_residual = std::max(cert.dropped_residual, magnitude(enc) / s);
   }
   if (cert.dropped_residual > options.dropped_tolerance)
-    return fail("dropped equations are not tight on the box (|enclosure| / scale = " + std::to_string(cert.dropped_residual) + ")");
+    return fail("dropped equations are not tight on the box (|enclosure| / scale = " + number_text(cert.dropped_residual) + ")");
 
   cert.within_ranges = true;
   for (int i = 0; i < nv; ++i) {

@@ -193,7 +193,8 @@ void bernstein_restrict(const IntervalBernstein& f, const Interval& u, const Int
   const int m = f.degree_u, n = f.degree_v;
   const std::size_t cols = static_cast<std::size_t>(n + 1);
   out.resize(f.c.size());
-  if (m > 15 || n > 15) {  // beyond the fixed work arrays: fall back to no information
+  static_assert(kMaxRestrictDegree < 16, "restrict_line's work arrays hold 16 coefficients");
+  if (m > kMaxRestrictDegree || n > kMaxRestrictDegree) {  // beyond the fixed work arrays: no information
     std::fill(out.begin(), out.end(), entire_interval());
     return;
   }

@@ -108,8 +108,63 @@ TEST(Certify, PerturbedPointsAreNotProven) {
                                << shift << " was certified (" << c.method << ")";
         EXPECT_EQ(c.method, "none");
         EXPECT_FALSE(c.reason.empty());
+        EXPECT_EQ(c.reason.find("nan"), std::string::npos) << c.reason;
       }
     }
+  }
+}
+
+// The reason a point is not proven is said in words and never shows a NaN (a probe found
+// "(ring.proximal.R.c.x: -nan)" on four fingertips on a degree-12 patch, whose normal equations
+// have degree 23: interval evaluation gives no enclosure of them, so the Newton correction was
+// the midpoint of (-inf, inf)).
+TEST(Certify, UnboundedEnclosuresAndInfiniteJacobiansAreSaidInWords) {
+  // t = f(u) with f(u) = u written in degree D, and u = 0.5: square, J = [[1, -1], [0, 1]].
+  auto identity_of_degree = [](int degree) {
+    System s;
+    s.add_variable("u", {0, 1});
+    s.add_variable("t", {0, 1});
+    Equation b;
+    b.kind = Equation::Kind::kBernstein;
+    b.tag = "t_of_u";
+    b.target = 1;
+    b.a = 0;
+    b.b = -1;
+    b.f.degree_u = degree;
+    b.f.degree_v = 0;
+    for (int i = 0; i <= degree; ++i) b.f.coefficients.push_back(static_cast<double>(i) / degree);
+    s.equations.push_back(b);
+    Equation e;
+    e.tag = "u_half";
+    e.poly = var(0) - Polynomial::constant(0.5);
+    s.equations.push_back(e);
+    return s;
+  };
+  {  // Within the interval evaluator's degrees: proven.
+    const auto c = certify(identity_of_degree(kMaxRestrictDegree), {0.5, 0.5});
+    ASSERT_TRUE(c.proven) << c.reason;
+    EXPECT_EQ(c.method, "krawczyk");
+  }
+  {  // One degree beyond: the residual's enclosure is the whole line; said so, by equation.
+    const auto c = certify(identity_of_degree(kMaxRestrictDegree + 1), {0.5, 0.5});
+    EXPECT_FALSE(c.proven);
+    EXPECT_EQ(c.method, "none");
+    EXPECT_NE(c.reason.find("the residual of equation 't_of_u' has no bounded interval enclosure at the point"), std::string::npos)
+        << c.reason;
+    EXPECT_NE(c.reason.find("degree 16 x 0, beyond the 15"), std::string::npos) << c.reason;
+    EXPECT_EQ(c.reason.find("nan"), std::string::npos) << c.reason;
+  }
+  {  // 1e308 (x^2 - 1) = 0 at x = 1: a true root, but the derivative 2e308 x overflows.
+    System s;
+    s.add_variable("x", {0, 2});
+    Equation e;
+    e.tag = "overflowing";
+    e.poly = (var(0) * var(0) - Polynomial::constant(1.0)) * 1e308;
+    s.equations.push_back(e);
+    const auto c = certify(s, {1.0});
+    EXPECT_FALSE(c.proven);
+    EXPECT_NE(c.reason.find("the Jacobian at the point is not finite (equation 'overflowing'"), std::string::npos) << c.reason;
+    EXPECT_EQ(c.reason.find("nan"), std::string::npos) << c.reason;
   }
 }
 

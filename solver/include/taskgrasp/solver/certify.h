@@ -15,7 +15,11 @@
 //    X = y0 + [-rho, rho], rho_i = radius max(1, |y0_i|), with epsilon-inflation up to
 //    max_radius: K(X) = y0 - C F(y0) + (I - C J(X)) (X - y0), C ~ J(y0)^{-1}. K(X) in the
 //    interior of X proves that X holds exactly one solution of the square system (with the
-//    fixed values), and that solution lies in K(X), which is the box reported.
+//    fixed values), and that solution lies in K(X), which is the box reported. Nothing can be
+//    proven when the Jacobian at the point is not finite (an overflow) or when an equation's
+//    residual has no bounded enclosure there (interval Bernstein evaluation gives up beyond
+//    kMaxRestrictDegree, interval.h: the normal equations of a degree-12 patch have degree 23);
+//    `reason` names the equation, in words.
 // 5. Honesty about dropped rows: the proof covers the reduced system only. The dropped rows'
 //    residual enclosures over the box must contain 0 and be tight (|enclosure| <= dropped_tolerance
 //    times the equation's scale), else the result is "not proven"; a proven certificate with
@@ -47,7 +51,7 @@ struct Certificate {
   bool proven = false;
   /// "krawczyk", "krawczyk (reduced, k rows dropped)", or "none" when not proven.
   std::string method = "none";
-  std::string reason;  ///< why it is not proven (empty when proven)
+  std::string reason;  ///< why it is not proven, in words (empty when proven; never a NaN)
   int dimension = 0;   ///< numerical d: free variables - rank of the Jacobian
   int predicted_dimension = 0;
   std::vector<int> parameters;  ///< zero-width-range variables, kept at the point's values

@@ -128,6 +128,11 @@ IntervalBernstein to_interval(const grammar::BernsteinPoly& f);
 IntervalBernstein derivative_u(const IntervalBernstein& f);
 IntervalBernstein derivative_v(const IntervalBernstein& f);
 
+/// Largest degree (in u or in v) that bernstein_restrict handles; beyond it every coefficient
+/// is the entire line (no information, still an enclosure). The normal of a degree-12 patch
+/// has degree 23 in each parameter, so its equations fall beyond.
+inline constexpr int kMaxRestrictDegree = 15;
+
 /// Coefficients (enclosures) of f restricted to u x v, reparametrised to [0,1]^2, into `out`
 /// (row-major, same degrees). u and v must be nonempty and bounded; a point interval gives
 /// enclosures of the value at that point.
