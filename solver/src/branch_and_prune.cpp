@@ -1,6 +1,5 @@
 #include "taskgrasp/solver/branch_and_prune.h"
 
-#include <chrono>
 #include <deque>
 #include <stdexcept>
 #include <thread>
@@ -44,6 +43,7 @@ std::uint64_t child_id(std::uint64_t parent, int side) {  // splitmix64 of the p
 
 /// What processing one box produced; merged into the search in box order.
 struct Outcome {
+  bool interrupted = false;  ///< the deadline passed first: the box (in children) is unprocessed
   bool empty = false;
   bool local_tried = false;
   std::optional<std::vector<double>> point;
@@ -53,15 +53,22 @@ struct Outcome {
 };
 
 Outcome process(Node node, const Box& initial, const std::vector<Contractor*>& contractors, const NodeLocalSolver& local,
-                const std::vector<int>& split_variables, const SearchOptions& o) {
+                const std::vector<int>& split_variables, const SearchOptions& o, const Deadline& deadline) {
   Outcome out;
   Box& b = node.box;
+  // Past the deadline the box goes back as it is (contracted so far, which is sound).
+  auto interrupt = [&] {
+    out.interrupted = true;
+    out.children.push_back(std::move(node));
+    return std::move(out);
+  };
   // Contract to a fixpoint (while the box keeps shrinking significantly).
   for (int round = 0; round < 50 && !out.empty; ++round) {
     const double before = relative_size(b, initial, split_variables, nullptr);
     for (Contractor* c : contractors) {
+      if (deadline.passed()) return interrupt();
       ++out.contractions[c->name()];
-      if (c->contract(b) == Contraction::kEmpty) {
+      if (c->contract_until(b, deadline) == Contraction::kEmpty) {
         ++out.emptied[c->name()];
         out.empty = true;
         break;
@@ -71,6 +78,7 @@ Outcome process(Node node, const Box& initial, const std::vector<Contractor*>& c
     const double after = relative_size(b, initial, split_variables, nullptr);
     if (!(after < (1.0 - o.min_shrink) * before)) break;
   }
+  if (deadline.passed()) return interrupt();
   const bool small = max_abs_width(b, split_variables) < o.sigma;
   if (local && (small || node.where.id % static_cast<std::uint64_t>(std::max(1, o.local_every)) == 0 || node.where.depth == 0)) {
     out.local_tried = true;
@@ -109,18 +117,17 @@ SearchResult branch_and_prune(const Box& initial, const std::vector<std::vector<
                               const NodeLocalSolver& local, const std::vector<int>& split_variables, const SearchOptions& o,
                               const Progress& progress) {
   if (contractors.empty()) throw std::invalid_argument("branch_and_prune: no worker");
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  auto last_report = t0;
+  const Deadline deadline(o.max_seconds, o.clock);
+  double last_report = 0.0;
   const std::size_t workers = contractors.size();
   SearchResult res;
   std::deque<Node> pending;
   pending.push_back({initial, {1, 0, 0}});
   bool unverified = false;
-  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto elapsed = [&] { return deadline.elapsed(); };
 
   while (!pending.empty()) {
-    if (elapsed() > o.max_seconds) {
+    if (deadline.passed()) {
       res.reason = "time limit";
       break;
     }
@@ -142,21 +149,28 @@ SearchResult branch_and_prune(const Box& initial, const std::vector<std::vector<
     std::vector<Outcome> outcomes(batch.size());
     for (std::size_t i = 0; i < batch.size(); ++i) batch[i].where.worker = static_cast<int>(i);
     if (batch.size() == 1) {
-      outcomes[0] = process(std::move(batch[0]), initial, contractors[0], local, split_variables, o);
+      outcomes[0] = process(std::move(batch[0]), initial, contractors[0], local, split_variables, o, deadline);
     } else {
       std::vector<std::thread> threads;
       for (std::size_t i = 1; i < batch.size(); ++i)
-        threads.emplace_back([&, i] { outcomes[i] = process(std::move(batch[i]), initial, contractors[i], local, split_variables, o); });
-      outcomes[0] = process(std::move(batch[0]), initial, contractors[0], local, split_variables, o);
+        threads.emplace_back(
+            [&, i] { outcomes[i] = process(std::move(batch[i]), initial, contractors[i], local, split_variables, o, deadline); });
+      outcomes[0] = process(std::move(batch[0]), initial, contractors[0], local, split_variables, o, deadline);
       for (auto& t : threads) t.join();
     }
     // Merge in box order; children of earlier boxes end nearer the top of the stack.
     int depth = 0;
     std::vector<Node> to_push;
+    bool interrupted = false;
     for (Outcome& out : outcomes) {
-      ++res.stats.boxes;
       for (const auto& [n, c] : out.contractions) res.stats.contractions[n] += c;
       for (const auto& [n, c] : out.emptied) res.stats.emptied[n] += c;
+      if (out.interrupted) {  // not processed: back on the stack, and the search stops
+        interrupted = true;
+        to_push.push_back(std::move(out.children.front()));
+        continue;
+      }
+      ++res.stats.boxes;
       if (out.local_tried) ++res.stats.local_attempts;
       if (out.empty) {
         ++res.stats.discarded;
@@ -188,9 +202,13 @@ SearchResult branch_and_prune(const Box& initial, const std::vector<std::vector<
     } else {
       for (auto& c : to_push) pending.push_back(std::move(c));
     }
-    if (progress && std::chrono::duration<double>(clock::now() - last_report).count() > 0.5) {
-      last_report = clock::now();
-      res.stats.seconds = elapsed();
+    if (interrupted) {
+      res.reason = "time limit";
+      break;
+    }
+    if (progress && elapsed() - last_report > 0.5) {
+      last_report = elapsed();
+      res.stats.seconds = last_report;
       progress(res.stats, depth);
     }
   }

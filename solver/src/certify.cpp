@@ -17,9 +17,9 @@ namespace taskgrasp::solver {
 namespace {
 
 using compiler::Equation;
-using Clock = std::chrono::steady_clock;
+using Steady = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Steady::time_point t0) { return std::chrono::duration<double>(Steady::now() - t0).count(); }
 
 /// A number for a reason text, in %.3g (std::to_string's fixed notation reads 1e-9 as
 /// 0.000000); a non-finite one in words, never "nan" or "inf".
@@ -34,7 +34,7 @@ std::string number_text(double x) {
 }  // namespace
 
 Certificate certify(const compiler::System& original, const std::vector<double>& point, const CertifyOptions& options) {
-  const auto t0 = Clock::now();
+  const auto t0 = Steady::now();
   Certificate cert;
   const int nv = original.nv(), ne = original.ne();
   const auto unv = static_cast<std::size_t>(nv);

@@ -7,7 +7,6 @@
 #include "taskgrasp/solver/propagation.h"
 
 #include <atomic>
-#include <chrono>
 #include <memory>
 #include <thread>
 
@@ -74,8 +73,7 @@ PostureBounds bounds_of(const grammar::TaskSpec& task, const compiler::System& o
 
 GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::System& original,
                              const compiler::System& canonical, const GraspSolveOptions& options, const Progress& progress) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+  const Deadline deadline(options.search.max_seconds, options.search.clock);
   const int workers = std::max(1, options.search.threads);
   GraspSolveResult out;
   const PostureSearch posture(task);
@@ -84,7 +82,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
 
   auto attempt = [&](const PostureBounds& b, std::uint64_t seed) -> std::optional<std::pair<compiler::Configuration, std::vector<double>>> {
     ++posture_runs;
-    PostureResult r = posture.solve(b, seed);
+    PostureResult r = posture.solve(b, seed, deadline);
     if (!r.converged) return std::nullopt;
     auto x = lifter.lift(r.config, options.accept_residual);
     if (!x) return std::nullopt;
@@ -103,13 +101,13 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
       out.stats.emptied["hc4"] = 1;
       out.status = SearchStatus::kExhausted;
       out.reason = "every box discarded";
-      out.stats.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+      out.stats.seconds = deadline.elapsed();
       return out;
     }
   }
   // 1. Root sampling, in rounds of `workers` attempts; the smallest successful index wins.
   const PostureBounds root_bounds = bounds_of(task, original, root);
-  for (int first = 0; first < options.root_attempts && !out.point; first += workers) {
+  for (int first = 0; first < options.root_attempts && !out.point && !deadline.passed(); first += workers) {
     const int n = std::min(workers, options.root_attempts - first);
     std::vector<std::optional<std::pair<compiler::Configuration, std::vector<double>>>> found(static_cast<std::size_t>(n));
     std::vector<std::thread> threads;
@@ -124,7 +122,6 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
         out.root_attempt = first + i;
         break;
       }
-    if (std::chrono::duration<double>(clock::now() - t0).count() > options.search.max_seconds) break;
   }
 
   std::vector<std::unique_ptr<PropagationContractor>> hc4;
@@ -145,7 +142,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     }
     NodeLocalSolver local = [&](const Box& box, const NodeContext& where) -> std::optional<std::vector<double>> {
       const PostureBounds b = bounds_of(task, original, box);
-      for (int j = 0; j < options.box_attempts; ++j)
+      for (int j = 0; j < options.box_attempts && !deadline.passed(); ++j)
         if (auto f = attempt(b, mix(mix(options.seed, where.id), static_cast<std::uint64_t>(j) + 1000003ULL)))
           return std::move(f->second);
       return std::nullopt;
@@ -154,7 +151,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     for (int i = 0; i < original.nv(); ++i)
       if (original.variables[static_cast<std::size_t>(i)].range.width() > 0) split.push_back(i);
     SearchOptions so = options.search;
-    so.max_seconds = std::max(0.0, options.search.max_seconds - std::chrono::duration<double>(clock::now() - t0).count());
+    so.max_seconds = std::max(0.0, deadline.remaining());
     so.max_boxes = options.search.max_boxes - 1;  // the root's propagation above was the first box
     SearchResult res = branch_and_prune(root, sets, local, split, so, progress);
     res.stats.contractions["hc4"] += out.stats.contractions["hc4"];
@@ -172,8 +169,8 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     out.reason = "solution found by root sampling";
   }
   out.posture_runs = posture_runs.load();
-  out.stats.seconds = std::chrono::duration<double>(clock::now() - t0).count();
-  if (out.point) out.certificate = certify(original, *out.point);
+  out.stats.seconds = deadline.elapsed();
+  if (out.point) out.certificate = certify(original, *out.point);  // bounded: not cut by the deadline (deadline.h)
   return out;
 }
 

@@ -283,11 +283,18 @@ struct LpContractor::Impl {
     return status;
   }
 
-  Contraction contract(Box& box);
-  bool pass(Box& box, bool& moved, bool& empty);
+  // CLP's own wall-clock limit for every solve of this call, so that one long LP cannot overrun
+  // the deadline either. A little after it: the deadline's own check, on its clock, decides.
+  void arm(const Deadline& deadline) {
+    const double left = deadline.remaining();
+    model.setMaximumWallSeconds(std::isfinite(left) ? std::max(0.0, left) + 0.005 : -1.0);
+  }
+
+  Contraction contract(Box& box, const Deadline& deadline);
+  bool pass(Box& box, bool& moved, bool& empty, const Deadline& deadline, bool& interrupted);
 };
 
-bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
+bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty, const Deadline& deadline, bool& interrupted) {
   using Sel = LpContractorOptions::Selection;
   const auto t_build = std::chrono::steady_clock::now();
   build(box);
@@ -339,6 +346,10 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
       continue;
     }
     if (!(xk.hi > xk.lo) || xk.hi - xk.lo <= options.min_width) continue;
+    if (deadline.passed()) {
+      interrupted = true;
+      break;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     if (!first) {
       if (objective_var != k) model.setObjectiveCoefficient(objective_var, 0.0);
@@ -356,10 +367,20 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
     ++stats.lps;
     int status = model.problemStatus();
     int iterations = model.numberIterations();
+    // Past the deadline (CLP may have stopped this LP at it) the LP is dropped: no bound, no
+    // retry. Every bound moved before it was certified.
+    auto out_of_time = [&] {
+      if (!deadline.passed()) return false;
+      stats.iterations += iterations;
+      interrupted = true;
+      return true;
+    };
+    if (out_of_time()) break;
     if (status != 0 && status != 1) {  // limits or numerical trouble: retry cold
       status = resolve_cold();
       iterations += model.numberIterations();
       refactor = true;
+      if (out_of_time()) break;
     }
     LpRecord rec;
     rec.variable = k;
@@ -383,6 +404,7 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
         iterations += model.numberIterations();
         refactor = true;
         if (status == 1) proved = ray_proves_infeasible();
+        else if (out_of_time()) break;
       }
       if (status == 1 || proved) {
         finish_record();
@@ -396,7 +418,7 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
     if (status != 0) ++stats.failures;
     // Any multipliers give a valid bound; those of an optimal basis give a tight one.
     double L = certified_from_duals(k, sign);
-    if (status == 0 && options.repair_loss >= 0.0) {
+    if (status == 0 && options.repair_loss >= 0.0 && !deadline.passed()) {
       // Unscaling can leave the duals of the scaled optimum dual infeasible (Clp secondary
       // status 3: the "optimum" is then not one), and reduced costs within the dual tolerance
       // still cost |d_j| x width in the bound (1e-7 x 360 mm): re-solve unscaled from this
@@ -450,25 +472,26 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty) {
       }
     }
   }
-  if (options.warm_start && model.problemStatus() == 0) {
+  if (options.warm_start && !interrupted && model.problemStatus() == 0) {
     const unsigned char* s = model.statusArray();
     basis.assign(s, s + n + m);
   }
   return true;
 }
 
-Contraction LpContractor::Impl::contract(Box& box) {
+Contraction LpContractor::Impl::contract(Box& box, const Deadline& deadline) {
   if (box.size() != static_cast<std::size_t>(n)) throw std::invalid_argument("LpContractor: box size does not match the system");
   ++stats.calls;
   if (box.is_empty()) return Contraction::kEmpty;
-  bool moved = false, empty = false;
-  for (int p = 0; p < std::max(1, options.max_passes); ++p) {
+  arm(deadline);
+  bool moved = false, empty = false, interrupted = false;
+  for (int p = 0; p < std::max(1, options.max_passes) && !interrupted; ++p) {
     const Box before = box;
     bool moved_now = false;
-    const bool ran = pass(box, moved_now, empty);
+    const bool ran = pass(box, moved_now, empty, deadline, interrupted);
     moved = moved || moved_now;
     if (empty) return Contraction::kEmpty;
-    if (!ran || !moved_now) break;
+    if (!ran || !moved_now || interrupted) break;
     double gain = 0.0;
     for (std::size_t k = 0; k < box.size(); ++k) {
       const double w0 = before.x[k].hi - before.x[k].lo;
@@ -476,13 +499,15 @@ Contraction LpContractor::Impl::contract(Box& box) {
     }
     if (gain < options.pass_gain) break;
   }
+  if (interrupted) ++stats.interrupted;
   return moved ? Contraction::kContracted : Contraction::kUnchanged;
 }
 
 LpContractor::LpContractor(const compiler::System& canonical, LpContractorOptions options)
     : impl_(std::make_unique<Impl>(canonical, options)) {}
 LpContractor::~LpContractor() = default;
-Contraction LpContractor::contract(Box& box) { return impl_->contract(box); }
+Contraction LpContractor::contract(Box& box) { return impl_->contract(box, Deadline{}); }
+Contraction LpContractor::contract_until(Box& box, const Deadline& deadline) { return impl_->contract(box, deadline); }
 const LpStats& LpContractor::stats() const { return impl_->stats; }
 void LpContractor::reset_stats() { impl_->stats = {}; }
 const LpContractorOptions& LpContractor::options() const { return impl_->options; }

@@ -113,7 +113,7 @@ void PostureSearch::residual(const std::vector<double>& x, const compiler::Confi
   }
 }
 
-PostureResult PostureSearch::solve(const PostureBounds& bounds, std::uint64_t seed) const {
+PostureResult PostureSearch::solve(const PostureBounds& bounds, std::uint64_t seed, const Deadline& deadline) const {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   compiler::Configuration start;
@@ -149,10 +149,10 @@ PostureResult PostureSearch::solve(const PostureBounds& bounds, std::uint64_t se
   }
   start.object_rotation = rot;
   start.object_position_mm = h - rot * ref.object.evaluate(p[2], p[3]);
-  return solve_from(std::move(start), bounds);
+  return solve_from(std::move(start), bounds, deadline);
 }
 
-PostureResult PostureSearch::solve_from(compiler::Configuration base, const PostureBounds& bounds) const {
+PostureResult PostureSearch::solve_from(compiler::Configuration base, const PostureBounds& bounds, const Deadline& deadline) const {
   const std::size_t na = free_angles_.size();
   const std::size_t n = na + 6 + 4 * contacts_.size();
   std::vector<double> lo(n, -std::numeric_limits<double>::infinity()), hi(n, std::numeric_limits<double>::infinity());
@@ -206,6 +206,10 @@ PostureResult PostureSearch::solve_from(compiler::Configuration base, const Post
     out.iterations = it;
     if (measure(r)) {
       out.converged = true;
+      break;
+    }
+    if (deadline.passed()) {
+      out.interrupted = true;
       break;
     }
     // Forward-difference Jacobian.

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <memory>
 #include <random>
 
 namespace taskgrasp {
@@ -164,6 +166,52 @@ TEST(SolveInfeasible, ALimitIsNeverReportedAsInfeasible) {
   const auto r = solver::solve_grasp(p.task, p.original, p.canonical, o);
   EXPECT_EQ(r.status, solver::SearchStatus::kLimit) << r.reason;
   EXPECT_EQ(r.stats.boxes, 5) << "max_boxes counts every box, the root's propagation included";
+}
+
+// --max-time on a fake clock that reads 0, 1, 2, ... s: the deadline passes at a known reading,
+// and solves whose deadlines pass one reading apart must differ by at most one LP. The deadline
+// is consulted before every LP (and every contractor call and local search): checked only
+// between boxes, as it was, one more reading could let a whole box of up to lp_budget LPs run
+// (a probe's box in metres cost 1.2 s a box, and --max-time 2 took 3.4 s).
+TEST(SolveDeadline, OneMoreClockReadingLetsAtMostOneMoreLpRun) {
+  const Problem p = make_problem(wide_pinch("index", 500.0));
+  auto solve_until = [&](long k) {
+    auto readings = std::make_shared<std::atomic<long>>(0);
+    solver::GraspSolveOptions o = fast_options(1);
+    o.root_attempts = 0;  // straight to the tree search, with LPs on every box
+    o.search.max_seconds = static_cast<double>(k) + 0.5;
+    o.search.clock = [readings] { return static_cast<double>((*readings)++); };
+    return solver::solve_grasp(p.task, p.original, p.canonical, o);
+  };
+  long most = 0;
+  for (long k : {20L, 45L, 70L, 95L, 120L}) {
+    const auto a = solve_until(k), b = solve_until(k + 1);
+    for (const auto* r : {&a, &b}) {
+      EXPECT_EQ(r->status, solver::SearchStatus::kLimit) << k << ": " << r->reason;
+      EXPECT_EQ(r->reason, "time limit") << k;
+      EXPECT_LE(r->lps, k) << k;
+    }
+    EXPECT_LE(b.lps - a.lps, 1) << "deadline at reading " << k << ": " << a.lps << " then " << b.lps << " LPs";
+    EXPECT_LE(b.posture_runs - a.posture_runs, 1) << k;
+    most = std::max(most, b.lps);
+    std::printf("  deadline at reading %ld: %ld LPs, %ld boxes; one reading later %ld LPs\n", k, a.lps, a.stats.boxes, b.lps);
+  }
+  EXPECT_GT(most, 10) << "the deadlines must fall among the LPs";
+}
+
+TEST(SolveDeadline, TheLocalSearchStopsAtTheDeadline) {
+  const Problem p = make_problem(wide_pinch("index", 500.0));  // infeasible: no run converges
+  const solver::PostureSearch ps(p.task);
+  const auto unlimited = ps.solve({}, 7);
+  ASSERT_FALSE(unlimited.converged);
+  ASSERT_GT(unlimited.iterations, 5);
+  EXPECT_FALSE(unlimited.interrupted);
+  std::atomic<long> readings{0};
+  const solver::Deadline deadline(3.5, [&] { return static_cast<double>(readings++); });  // passes at the 4th reading after
+  const auto cut = ps.solve({}, 7, deadline);
+  EXPECT_TRUE(cut.interrupted);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_EQ(cut.iterations, 3) << "one reading per iteration";
 }
 
 TEST(SolveDeterminism, SameSeedSameAnswerForOneAndTwoThreads) {

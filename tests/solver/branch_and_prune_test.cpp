@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 namespace taskgrasp {
 namespace {
 
@@ -85,6 +87,70 @@ TEST(BranchAndPrune, BoxLimitIsALimit) {
   const auto r = run(circle_and_line(0.5), false, o);
   EXPECT_EQ(r.status, solver::SearchStatus::kLimit);
   EXPECT_EQ(r.reason, "box limit");
+}
+
+// ---- the time limit, on a fake clock -------------------------------------------------------
+
+// Fake seconds that pass only when the test's contractor spends them.
+struct FakeClock {
+  std::atomic<long> seconds{0};
+  solver::Clock clock() {
+    return [this] { return static_cast<double>(seconds.load()); };
+  }
+};
+
+// Costs one fake second per call and shrinks every variable by a fifth about its midpoint (a
+// stand-in for a contractor creeping on a huge box: not a sound one, which this test does not
+// need), so the fixpoint of a box would run its 50 rounds.
+class CreepingContractor : public solver::Contractor {
+ public:
+  explicit CreepingContractor(FakeClock& clock) : clock_(clock) {}
+  std::string name() const override { return "creep"; }
+  solver::Contraction contract(solver::Box& box) override {
+    ++calls;
+    ++clock_.seconds;
+    for (auto& x : box.x) {
+      const double m = 0.5 * (x.lo + x.hi), r = 0.4 * (x.hi - x.lo);
+      x = {m - r, m + r};
+    }
+    return solver::Contraction::kContracted;
+  }
+  int calls = 0;
+
+ private:
+  FakeClock& clock_;
+};
+
+TEST(BranchAndPrune, TheDeadlineIsConsultedInsideTheFixpointOfABox) {
+  const auto canonical = compiler::to_canonical(circle_and_line(0.5));
+  FakeClock fake;
+  CreepingContractor creep(fake);
+  solver::SearchOptions o;
+  o.max_seconds = 3.5;
+  o.clock = fake.clock();
+  const auto r = solver::branch_and_prune(solver::Box::initial(canonical), {&creep}, {}, {0, 1}, o);
+  // Calls at 0, 1, 2 and 3 s; at 4 s the deadline has passed and the box goes back unprocessed.
+  // Consulted only between boxes, the first box would have run all 50 rounds (50 s).
+  EXPECT_EQ(creep.calls, 4);
+  EXPECT_EQ(r.stats.seconds, 4.0);
+  EXPECT_EQ(r.status, solver::SearchStatus::kLimit);
+  EXPECT_EQ(r.reason, "time limit");
+  EXPECT_EQ(r.stats.boxes, 0) << "an interrupted box is not a processed one";
+  EXPECT_EQ(r.stats.discarded, 0);
+  EXPECT_EQ(r.stats.contractions.at("creep"), 4);
+}
+
+TEST(BranchAndPrune, ADeadlineThatNeverPassesChangesNothing) {
+  solver::SearchOptions o;
+  const auto a = run(circle_and_line(0.5), true, o);
+  FakeClock frozen;  // never moves: the deadline never passes
+  o.clock = frozen.clock();
+  const auto b = run(circle_and_line(0.5), true, o);
+  ASSERT_EQ(a.status, solver::SearchStatus::kFound);
+  ASSERT_EQ(b.status, solver::SearchStatus::kFound);
+  EXPECT_EQ(*a.point, *b.point);
+  EXPECT_EQ(a.stats.boxes, b.stats.boxes);
+  EXPECT_EQ(b.stats.seconds, 0.0);
 }
 
 }  // namespace

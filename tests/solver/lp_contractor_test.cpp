@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -224,6 +225,43 @@ TEST(LpContractor, FullPassesKeepThePlantedSolution) {
     for (std::size_t k = 0; k < b.size(); ++k) {
       const double x = pl.point[k], tol = 1e-9 * (1 + std::abs(x));
       ASSERT_TRUE(b.x[k].lo <= x + tol && x - tol <= b.x[k].hi) << pl.canonical.variables[k].name;
+    }
+  }
+}
+
+// The deadline, on a fake clock one second later at every reading: the contractor consults it
+// before every LP, so a deadline k readings away lets at most k LPs run, and what it returns
+// still holds the planted solution.
+TEST(LpContractor, TheDeadlineIsConsultedBeforeEveryLp) {
+  const Planted pl = planted(3);
+  LpContractorOptions o;
+  o.selection = LpContractorOptions::Selection::kRoundRobin;  // 60 LPs a call, as in the search
+  o.budget = 60;
+  o.skip_attained = false;
+  std::mt19937 rng(3);
+  const Box b0 = box_around(pl.canonical, pl.point, rng, false, false);
+  LpContractor unlimited(pl.canonical, o);
+  Box full = b0;
+  ASSERT_NE(unlimited.contract(full), Contraction::kEmpty);
+  ASSERT_GT(unlimited.stats().lps, 40);
+  EXPECT_EQ(unlimited.stats().interrupted, 0);
+  for (long k : {0L, 3L, 12L, 40L}) {
+    std::atomic<long> readings{0};
+    const solver::Deadline deadline(static_cast<double>(k) + 0.5, [&] { return static_cast<double>(readings++); });
+    LpContractor lp(pl.canonical, o);
+    Box b = b0;
+    ASSERT_NE(lp.contract_until(b, deadline), Contraction::kEmpty) << k;
+    EXPECT_LE(lp.stats().lps, k);
+    EXPECT_LT(lp.stats().lps, unlimited.stats().lps);
+    EXPECT_EQ(lp.stats().interrupted, 1);
+    if (k == 0) {
+      EXPECT_EQ(lp.stats().lps, 0);
+    }
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const double x = pl.point[i], tol = 1e-9 * (1 + std::abs(x));
+      ASSERT_TRUE(b.x[i].lo <= x + tol && x - tol <= b.x[i].hi) << k << ": " << pl.canonical.variables[i].name;
+      // Only bounds an LP certified moved: the box lies within the initial one.
+      EXPECT_TRUE(b0.x[i].lo <= b.x[i].lo && b.x[i].hi <= b0.x[i].hi);
     }
   }
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "taskgrasp/compiler/system.h"
+#include "taskgrasp/solver/deadline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -72,6 +73,13 @@ class Contractor {
   virtual ~Contractor() = default;
   virtual std::string name() const = 0;
   virtual Contraction contract(Box& box) = 0;
+  /// The same, but a contractor whose call can run long stops once `deadline` has passed,
+  /// leaving a valid (less contracted) box; never kEmpty for a box it did not prove empty.
+  /// Contractors whose calls are short ignore the deadline.
+  virtual Contraction contract_until(Box& box, const Deadline& deadline) {
+    (void)deadline;
+    return contract(box);
+  }
 };
 
 }  // namespace taskgrasp::solver

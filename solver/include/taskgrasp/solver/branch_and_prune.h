@@ -32,6 +32,10 @@ struct SearchOptions {
   double min_shrink = 0.1;     ///< repeat the contractors while a box shrinks by at least this fraction
   int local_every = 1;         ///< try the local solver on every k-th box (and on every solution box)
   int threads = 1;             ///< workers; branch_and_prune needs one contractor set per worker
+  /// The clock max_seconds is measured on (empty: steady_clock; tests pass a fake one). The
+  /// deadline is consulted before every contractor call of a box's fixpoint and inside the
+  /// contractors (deadline.h); a box it interrupts is left unprocessed, never discarded.
+  Clock clock;
 };
 
 enum class SearchStatus { kFound, kExhausted, kLimit };

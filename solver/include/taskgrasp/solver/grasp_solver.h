@@ -13,6 +13,11 @@
 //     contact-parameter ranges. Completeness (the infeasibility proof) rests only on the
 //     contractors, which are rigorous; the local search can only find points.
 //  3. The accepted point is certified (certify.h: Krawczyk on a square subsystem).
+// The time limit (search.max_seconds, --max-time) is a deadline consulted inside every loop
+// that can run long, on search.clock (deadline.h): root attempts, each local search's
+// iterations, each box's contractor fixpoint and the LPs of the LP contractor; a solve returns
+// within about one LP or one local-search iteration of it, plus the certification of a point
+// found in time.
 // The caller (the solve stage) re-verifies the configuration independently of all of this.
 #pragma once
 

@@ -91,6 +91,7 @@ struct LpStats {
   long failures = 0;             ///< LPs stopped on limits or numerical trouble
   long repairs = 0;              ///< LPs re-solved unscaled for a tighter certified bound
   long cleaned = 0;              ///< bounds recomputed from duals cleaned of junk entries
+  long interrupted = 0;          ///< calls cut short by their deadline
   double build_seconds = 0.0;    ///< relaxation + LP load
   double lp_seconds = 0.0;       ///< simplex + certification
   std::vector<LpRecord> records;
@@ -107,6 +108,10 @@ class LpContractor : public Contractor {
 
   std::string name() const override { return "lp"; }
   Contraction contract(Box& box) override;
+  /// Consults the deadline before every LP (and CLP stops one LP at it, on the wall clock): once
+  /// passed, the call returns the bounds certified so far. A box is never emptied by an LP the
+  /// deadline cut short.
+  Contraction contract_until(Box& box, const Deadline& deadline) override;
 
   const LpStats& stats() const;
   void reset_stats();

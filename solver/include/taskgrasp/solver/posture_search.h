@@ -20,6 +20,7 @@
 #include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/compiler/kinematic_tree.h"
 #include "taskgrasp/grammar/spec.h"
+#include "taskgrasp/solver/deadline.h"
 
 #include <array>
 #include <cstdint>
@@ -50,16 +51,18 @@ struct PostureResult {
   double max_misalignment = 0.0;  ///< max over contacts of 1 + n_h . n_o
   int iterations = 0;
   bool converged = false;
+  bool interrupted = false;  ///< stopped by the deadline
 };
 
 class PostureSearch {
  public:
   explicit PostureSearch(const grammar::TaskSpec& task, PostureSearchOptions options = {});
 
-  /// One bounded LM run from a random start drawn from `seed` within `bounds`.
-  PostureResult solve(const PostureBounds& bounds, std::uint64_t seed) const;
+  /// One bounded LM run from a random start drawn from `seed` within `bounds`. The run stops
+  /// (unconverged, unless it already was) at the first iteration that finds `deadline` passed.
+  PostureResult solve(const PostureBounds& bounds, std::uint64_t seed, const Deadline& deadline = {}) const;
   /// One bounded LM run from the given start (its angles and contact parameters are clamped).
-  PostureResult solve_from(compiler::Configuration start, const PostureBounds& bounds) const;
+  PostureResult solve_from(compiler::Configuration start, const PostureBounds& bounds, const Deadline& deadline = {}) const;
 
   /// The angles that move a contacted link and are not coupling followers: the search's unknowns.
   const std::vector<std::string>& free_angles() const { return free_angles_; }
