@@ -132,6 +132,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     LpContractorOptions lpo;
     lpo.selection = LpContractorOptions::Selection::kRoundRobin;
     lpo.budget = options.lp_budget;
+    lpo.stall_lps = options.lp_stall;
     for (int w = 0; w < workers; ++w) {
       hc4.push_back(std::make_unique<PropagationContractor>(canonical));
       sets.push_back({hc4.back().get()});

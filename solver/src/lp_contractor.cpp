@@ -338,7 +338,9 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty, const Deadline
   int objective_var = jobs.front().first;
   bool first = true, refactor = false;
   const int keep = options.warm_start ? 1 : 0;
-  for (const auto& [k, sign] : jobs) {
+  int stall = 0;  // LPs in a row that moved their bound by less than stall_gain of the width
+  for (std::size_t job = 0; job < jobs.size(); ++job) {
+    const auto [k, sign] = jobs[job];
     const auto uk = static_cast<std::size_t>(k);
     Interval& xk = box.x[uk];
     if (options.skip_attained && (sign > 0 ? attained_lo[uk] : attained_hi[uk])) {
@@ -442,6 +444,7 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty, const Deadline
       }
     }
     bool changed = false;
+    const double width_before = xk.hi - xk.lo;
     if (sign > 0) {
       rec.safe_value = L;
       if (L > xk.lo) xk.lo = L, changed = true;
@@ -469,6 +472,17 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty, const Deadline
         const double tol = 1e-7 * (b.hi - b.lo);
         if (x[j] <= b.lo + tol) attained_lo[uj] = 1;
         if (x[j] >= b.hi - tol) attained_hi[uj] = 1;
+      }
+    }
+    if (options.stall_lps > 0) {
+      const double gain = changed ? (sign > 0 ? xk.lo - rec.before : rec.before - xk.hi) : 0.0;
+      stall = gain >= options.stall_gain * width_before ? 0 : stall + 1;
+      if (stall >= options.stall_lps) {
+        ++stats.stalled;
+        // The LPs not run get their turn first in the next call.
+        if (options.selection == Sel::kRoundRobin && job + 1 < jobs.size())
+          rr_cursor = 2 * jobs[job + 1].first + (jobs[job + 1].second > 0 ? 0 : 1);
+        break;
       }
     }
   }

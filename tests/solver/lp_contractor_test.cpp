@@ -266,6 +266,54 @@ TEST(LpContractor, TheDeadlineIsConsultedBeforeEveryLp) {
   }
 }
 
+// A pass stops after stall_lps LPs in a row that each gain less than stall_gain of the width,
+// and round robin resumes at the first LP it did not run.
+TEST(LpContractor, AStallingPassStopsAndTheNextResumesWhereItStopped) {
+  // x0 + x1 + x2 + x3 = 2 on [0, 1]^4: every bound is attained, no LP can move one.
+  System tight;
+  tight.form = compiler::Form::kCanonical;
+  for (int i = 0; i < 4; ++i) tight.add_variable("x" + std::to_string(i), {0, 1});
+  tight.equations.push_back(linear({{0, 1.0}, {1, 1.0}, {2, 1.0}, {3, 1.0}}, -2.0, "sum"));
+  LpContractorOptions o;
+  o.selection = LpContractorOptions::Selection::kRoundRobin;
+  o.budget = 8;  // both bounds of the four
+  o.skip_attained = false;
+  o.record = true;
+  {
+    LpContractor lp(tight, o);
+    Box b = Box::initial(tight);
+    EXPECT_EQ(lp.contract(b), Contraction::kUnchanged);
+    EXPECT_EQ(lp.stats().lps, 8) << "no stall rule: the whole budget";
+    EXPECT_EQ(lp.stats().stalled, 0);
+  }
+  o.stall_lps = 3;
+  LpContractor lp(tight, o);
+  Box b = Box::initial(tight);
+  EXPECT_EQ(lp.contract(b), Contraction::kUnchanged);
+  EXPECT_EQ(lp.stats().lps, 3) << "min x0, max x0, min x1: three LPs that gained nothing";
+  EXPECT_EQ(lp.stats().stalled, 1);
+  EXPECT_EQ(lp.contract(b), Contraction::kUnchanged);
+  ASSERT_EQ(lp.stats().records.size(), 6u);
+  EXPECT_EQ(lp.stats().records[3].variable, 1) << "the second call starts at the first LP not run: max x1";
+  EXPECT_TRUE(lp.stats().records[3].maximize);
+
+  // x0 + x1 = 1 on [0, 5]^2: each minimum gains nothing, each maximum cuts 5 to 1. No three in
+  // a row gain nothing, so all four run.
+  System loose;
+  loose.form = compiler::Form::kCanonical;
+  for (int i = 0; i < 2; ++i) loose.add_variable("x" + std::to_string(i), {0, 5});
+  loose.equations.push_back(linear({{0, 1.0}, {1, 1.0}}, -1.0, "sum"));
+  o.budget = 4;
+  o.stall_lps = 2;
+  LpContractor paying(loose, o);
+  Box c = Box::initial(loose);
+  EXPECT_EQ(paying.contract(c), Contraction::kContracted);
+  EXPECT_EQ(paying.stats().lps, 4);
+  EXPECT_EQ(paying.stats().stalled, 0);
+  EXPECT_LE(c.x[0].hi, 1.0 + 1e-9);
+  EXPECT_LE(c.x[1].hi, 1.0 + 1e-9);
+}
+
 // ---- (2) boxes far from solutions are contracted or emptied ---------------------------------
 
 TEST(LpContractor, EmptiesBoxesThatViolateAUnitVector) {

@@ -39,6 +39,7 @@ struct GraspSolveOptions {
   int box_attempts = 2;           ///< local searches per box of the tree
   bool use_lp = true;             ///< LP box shrinking (CLP) after propagation
   int lp_budget = 64;             ///< LPs per box (round robin over the bounds)
+  int lp_stall = 16;              ///< a box's LPs stop after this many in a row gain < 1% each (LpContractorOptions::stall_lps)
   std::uint64_t seed = 1;
   /// A polished point is accepted when max_i |r_i| / scale_i is at most this.
   double accept_residual = 1e-10;

@@ -51,6 +51,13 @@ struct LpContractorOptions {
   /// shrank by at least pass_gain (relative).
   int max_passes = 1;
   double pass_gain = 0.2;
+  /// Stop a pass after this many LPs in a row that each moved their bound by less than
+  /// stall_gain of the variable's width (0: never). Why: on some boxes every LP of a pass pays
+  /// nothing (found on a probe's object in metres: after one productive pass, each following
+  /// box spent 25-40 LPs of 1000-2300 simplex iterations, about 2.5 s, moving no bound at all;
+  /// synergy/oil_bottle has passes of 64 such LPs). Round robin resumes at the first LP not run.
+  int stall_lps = 0;
+  double stall_gain = 0.01;
   /// Keep basis and factorisation between LPs and between calls.
   bool warm_start = true;
   /// Simplex iteration limit per LP (a stopped LP still yields a valid, weaker bound).
@@ -92,6 +99,7 @@ struct LpStats {
   long repairs = 0;              ///< LPs re-solved unscaled for a tighter certified bound
   long cleaned = 0;              ///< bounds recomputed from duals cleaned of junk entries
   long interrupted = 0;          ///< calls cut short by their deadline
+  long stalled = 0;              ///< passes stopped by stall_lps
   double build_seconds = 0.0;    ///< relaxation + LP load
   double lp_seconds = 0.0;       ///< simplex + certification
   std::vector<LpRecord> records;
