@@ -68,7 +68,9 @@ std::string closest_match(const std::string& word, const std::vector<std::string
     const std::size_t longer = std::max(word.size(), c.size()), shorter = std::min(word.size(), c.size());
     if (longer - shorter >= best_distance) continue;  // the distance is at least the length difference
     const std::size_t d = edit_distance(word, c);
-    if (d < best_distance) {
+    // And at least half of the longer name kept: any one-letter name is one edit from any other
+    // ('x' is no near miss of 'r'), while 'rr' is one of 'r'.
+    if (d < best_distance && 2 * d <= longer) {
       best_distance = d;
       best = c;
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace taskgrasp::grammar::detail {
@@ -128,22 +129,51 @@ struct Scope {
     // Memoised: a chain of parameters each using the previous one twice would otherwise take
     // exponential time.
     if (const auto hit = resolved_cache.find(path); hit != resolved_cache.end()) return hit->second;
+    // A cycle is reported at the value of the parameter it names, where it starts: the message
+    // and its place then agree (not at the use that closes it, in another parameter's value).
     if (const auto it = std::find(resolving.begin(), resolving.end(), path); it != resolving.end()) {
       std::string cycle;
       for (auto c = it; c != resolving.end(); ++c) cycle += *c + " -> ";
-      throw SpecError(use, "parameter '" + path + "' is defined in terms of itself (" + cycle + path + ")");
+      throw SpecError(p->where, "parameter '" + path + "' is defined in terms of itself (" + cycle + path + ")");
     }
     if (resolving.size() > 64) throw SpecError(use, "parameters refer to each other too deeply");
     Value copy = *p;
     // A parameter's value sees the parameters, not the loop variables around the place of use.
-    std::vector<std::pair<std::string, double>> outer_loop;
-    outer_loop.swap(loop);
-    resolving.push_back(path);
-    substitute(copy, *this);
-    resolving.pop_back();
-    loop.swap(outer_loop);
+    // Restored however the expansion ends: the scope is used again after an error.
+    struct Inside {
+      Scope& scope;
+      std::vector<std::pair<std::string, double>> outer_loop;
+      Inside(Scope& s, const std::string& path) : scope(s) {
+        outer_loop.swap(scope.loop);
+        scope.resolving.push_back(path);
+      }
+      ~Inside() {
+        scope.resolving.pop_back();
+        scope.loop.swap(outer_loop);
+      }
+    };
+    {
+      Inside inside(*this, path);
+      substitute(copy, *this);
+    }
     resolved_cache.emplace(path, copy);
     return copy;
+  }
+  /// The names an expression here may use, for a "did you mean": the loop variables and every
+  /// parameter's dotted path.
+  std::vector<std::string> known_names() const {
+    std::vector<std::string> out;
+    for (const auto& l : loop) out.push_back(l.first);
+    constexpr std::size_t kMaxNames = 10'000;  // a hint, not a cost: huge parameter maps are cut
+    const std::function<void(const Value&, const std::string&)> add = [&](const Value& m, const std::string& prefix) {
+      for (const auto& e : m.entries) {
+        if (out.size() >= kMaxNames) return;
+        out.push_back(prefix + e.key);
+        if (e.value.is_map()) add(e.value, prefix + e.key + ".");
+      }
+    };
+    if (parameters) add(*parameters, "");
+    return out;
   }
   std::optional<double> number(const std::string& name, const SourceLocation& use) {
     for (auto it = loop.rbegin(); it != loop.rend(); ++it)
@@ -205,7 +235,7 @@ void substitute_scalar(Value& v, Scope& scope) {
                                        ", not a number");
         return std::nullopt;
       };
-      out += format_number(evaluate_expression(expr, lookup, v.where));
+      out += format_number(evaluate_expression(expr, lookup, v.where, [&] { return scope.known_names(); }));
     }
     pos = close + 1;
   }
@@ -604,10 +634,26 @@ Value DocumentStore::finish(Value tree, const Value* with, const SourceLocation&
   tree.erase("parameters");
   Scope scope;
   scope.parameters = &params;
-  substitute(tree, scope);
   // A parameter no value uses is still checked: a cycle or a bad expression in it is a
-  // mistake whether or not anything uses it yet.
-  for (const auto& e : params.entries) scope.resolved(e.key, e.value.where);
+  // mistake whether or not anything uses it yet. A template error stops the document, so the
+  // one reported is the first in the file: the parameters' own, unless a value before them in
+  // the same file has one. A parameter written in another file (a base's, a `with:` argument)
+  // comes before the values, as its `use:` or reference does.
+  std::optional<SpecError> in_parameters;
+  try {
+    for (const auto& e : params.entries) scope.resolved(e.key, e.value.where);
+  } catch (const SpecError& e) {
+    in_parameters = e;
+  }
+  try {
+    substitute(tree, scope);
+  } catch (const SpecError& e) {
+    const auto before = [](const SourceLocation& a, const SourceLocation& b) {
+      return a.file == b.file && std::pair(a.line, a.column) < std::pair(b.line, b.column);
+    };
+    if (!in_parameters || before(e.where(), in_parameters->where())) throw;
+  }
+  if (in_parameters) throw *in_parameters;
   return tree;
 }
 

@@ -39,8 +39,8 @@ namespace {
 // unary := '-' unary | power; power := atom ('^' unary)?; atom := number | name | name(args) | (sum).
 class Parser {
  public:
-  Parser(std::string_view s, const NumberLookup& lookup, const SourceLocation& where)
-      : s_(s), lookup_(lookup), where_(where) {}
+  Parser(std::string_view s, const NumberLookup& lookup, const SourceLocation& where, const KnownNames& known)
+      : s_(s), lookup_(lookup), where_(where), known_(known) {}
 
   double parse() {
     const double v = sum();
@@ -126,7 +126,10 @@ class Parser {
       if (eat('(')) return call(name);
       if (name == "pi") return std::numbers::pi;
       if (auto v = lookup_(name)) return *v;
-      fail("unknown parameter '" + name + "'");
+      std::string hint;
+      if (known_)
+        if (const std::string close = closest_match(name, known_()); !close.empty()) hint = " (did you mean '" + close + "'?)";
+      fail("unknown parameter '" + name + "'" + hint);
     }
     fail("unexpected '" + std::string(1, c) + "'");
   }
@@ -166,6 +169,7 @@ class Parser {
   std::string_view s_;
   const NumberLookup& lookup_;
   const SourceLocation& where_;
+  const KnownNames& known_;
   std::size_t pos_ = 0;
   int depth_ = 0;
   static constexpr int kMaxDepth = 200;
@@ -173,8 +177,9 @@ class Parser {
 
 }  // namespace
 
-double evaluate_expression(std::string_view expression, const NumberLookup& lookup, const SourceLocation& where) {
-  const double v = Parser(expression, lookup, where).parse();
+double evaluate_expression(std::string_view expression, const NumberLookup& lookup, const SourceLocation& where,
+                           const KnownNames& known) {
+  const double v = Parser(expression, lookup, where, known).parse();
   if (!std::isfinite(v)) throw SpecError(where, "expression '${" + std::string(expression) + "}' is not finite");
   return v;
 }

@@ -355,6 +355,27 @@ TEST_F(Loader, ParameterValuesMayUseOtherParameters) {
   EXPECT_EQ(t.name, "index.tip");
 }
 
+TEST_F(Loader, AParameterCycleIsReportedAtTheValueOfTheParameterItNames) {
+  // a's value uses b, b's uses a: "parameter 'a' ... (a -> b -> a)" is at a's value (4:24), not
+  // at b's, where the use that closes the cycle is.
+  write("c.yaml", "kind: object\nname: c\nunits: {length: mm}\nparameters: {r: 25, a: \"${b}\", b: \"${a * 2}\"}\n"
+                  "patches:\n  - {name: p, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  const auto e = error_of("c.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message(), "parameter 'a' is defined in terms of itself (a -> b -> a)");
+  EXPECT_EQ(e->where().line, 4);
+  EXPECT_EQ(e->where().column, 24);
+}
+
+TEST(NearMiss, KeepsAtLeastHalfOfTheLongerName) {
+  EXPECT_EQ(closest_match("rr", {"r", "w"}), "r");
+  EXPECT_EQ(closest_match("axsi", {"axis", "angle"}), "axis");
+  // Any one-letter name is one edit from any other: no hint.
+  EXPECT_EQ(closest_match("x", {"r", "w"}), "");
+  EXPECT_EQ(closest_match("u", {"s", "t"}), "");
+  EXPECT_EQ(closest_match("ab", {"cd"}), "");
+}
+
 TEST_F(Loader, NameValuedParametersAreSubstitutedAsText) {
   write("object.yaml", R"(kind: object
 name: block

@@ -10,14 +10,20 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace taskgrasp::grammar {
 
 /// Looks a parameter up by dotted name; nullopt when it does not exist or is not a number.
 using NumberLookup = std::function<std::optional<double>(const std::string& name)>;
+/// The names an expression may use there (parameters, loop variables), asked for only when a
+/// name is unknown, for the "did you mean" of its message.
+using KnownNames = std::function<std::vector<std::string>()>;
 
-/// Evaluates one expression (the text between `${` and `}`). Errors throw SpecError at `where`.
-double evaluate_expression(std::string_view expression, const NumberLookup& lookup, const SourceLocation& where);
+/// Evaluates one expression (the text between `${` and `}`). Errors throw SpecError at `where`;
+/// an unknown name gets a hint from `known`, when given.
+double evaluate_expression(std::string_view expression, const NumberLookup& lookup, const SourceLocation& where,
+                           const KnownNames& known = {});
 
 /// Shortest decimal text that parses back to exactly `x` (std::to_chars), e.g. 0.1, 145.43, 1e-07.
 std::string format_number(double x);
