@@ -340,8 +340,10 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
       if (hand_ok && std::find(hand_patches.begin(), hand_patches.end(), s.hand_patch) == hand_patches.end()) {
         const bool other_side = std::find(object_patches.begin(), object_patches.end(), s.hand_patch) != object_patches.end();
         swapped = other_side && std::find(hand_patches.begin(), hand_patches.end(), s.object_patch) != hand_patches.end();
-        throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" +
-                                      (other_side ? " (it is an object patch)" : hint(s.hand_patch, hand_patches)));
+        const std::string why = swapped      ? " (it is an object patch, and '" + s.object_patch + "' a hand patch: hand and object swapped?)"
+                                : other_side ? " (it is an object patch)"
+                                             : hint(s.hand_patch, hand_patches);
+        throw SpecError(hv.where, "hand '" + t.hand.name + "' has no patch '" + s.hand_patch + "'" + why);
       }
     });
     ok &= swapped || recover(ctx, [&] {
