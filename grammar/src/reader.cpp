@@ -8,13 +8,36 @@
 
 namespace taskgrasp::grammar::detail {
 
-MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store)
+namespace {
+// `override:` written where a reference's long form is not: at the top of a document (the
+// keys beside a `use:` override its base), or in an item.
+const KeyAdvice kEverywhere = {
+    {"override", "override goes in a reference, as in hand: {use: FILE, override: {...}}; a document that starts with "
+                 "`use: FILE` overrides FILE by the keys written beside the `use:`"},
+};
+
+const std::string* advice_for(const std::string& key, const KeyAdvice* advice) {
+  for (const KeyAdvice* list : {advice, &kEverywhere})
+    if (list)
+      for (const auto& [k, why] : *list)
+        if (k == key) return &why;
+  return nullptr;
+}
+}  // namespace
+
+MapReader::MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store, const KeyAdvice* advice)
     : v_(v), what_(std::move(what)) {
   if (!v.is_map()) throw SpecError(v.where, what_ + " must be a map, not " + v.kind_name());
   for (const auto& e : v.entries) {
     bool ok = false;
     for (const auto& a : allowed) ok |= a == e.key;
     if (!ok) {
+      if (const std::string* why = advice_for(e.key, advice)) {
+        SpecError error(e.key_where, "unknown key '" + e.key + "' in " + what_ + " (" + *why + ")");
+        if (!store || !store->collecting()) throw error;
+        store->collect(error);
+        continue;
+      }
       // Near misses among the keys not written already beside it: {s: .., u: ..} means t, not
       // s (a key a base document gave still counts: `jionts` may mean to override `joints`).
       std::vector<std::string> absent;

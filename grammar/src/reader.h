@@ -30,12 +30,19 @@ struct ReadContext {
   bool angles_complete = true;
 };
 
+/// Keys a map does not allow that are a known confusion, each with what to write instead: said
+/// in the unknown key's message in place of a "did you mean" (`u` in a contact region means s).
+using KeyAdvice = std::vector<std::pair<std::string, std::string>>;
+
 class MapReader {
  public:
   /// `store`, when it collects errors, records the unknown keys instead of stopping at the first.
-  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store = nullptr);
-  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, ReadContext& ctx)
-      : MapReader(v, std::move(what), std::move(allowed), &ctx.store) {}
+  /// `advice` (may be null) explains some unknown keys; `override`, a key of references, is
+  /// explained in every map that does not allow it.
+  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, DocumentStore* store = nullptr,
+            const KeyAdvice* advice = nullptr);
+  MapReader(const Value& v, std::string what, std::vector<std::string> allowed, ReadContext& ctx, const KeyAdvice* advice = nullptr)
+      : MapReader(v, std::move(what), std::move(allowed), &ctx.store, advice) {}
   /// Asking for a missing key that a recorded unknown key was a near miss of throws
   /// ItemAbandoned: the misspelling is the one mistake to report, not what its absence causes.
   const Value* get(std::string_view key) const;

@@ -39,6 +39,7 @@ MUST_REJECT = [
     "unknown_length_unit.yaml",
     "inline_hand_unknown_key.yaml",
     "reference_unknown_key.yaml",
+    "override_at_top_level.yaml",
     "sphere_unknown_key.yaml",
     "for_extra_key.yaml",
     "missing_kind.yaml",
