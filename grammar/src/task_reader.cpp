@@ -315,6 +315,23 @@ void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t,
   }
 }
 
+// A region's `s` (or `t`) on an object patch of degree 0 along u (or v) would restrict
+// nothing (the compiler subdivides along the patch's parameters): a curve [M, 0] has s only,
+// a curve [0, N] t only, a point neither.
+void check_region_parameter(const PatchSpec& patch, const std::string& object, const char* key,
+                            const std::vector<Value::Entry>& region, const Value& value) {
+  const int degree = key[0] == 's' ? patch.patch.degree_u() : patch.patch.degree_v();
+  if (degree > 0) return;
+  SourceLocation at = value.where;
+  for (const auto& e : region)
+    if (e.key == key) at = e.key_where;
+  const std::string degrees = "[" + std::to_string(patch.patch.degree_u()) + ", " + std::to_string(patch.patch.degree_v()) + "]";
+  const std::string what = patch.patch.is_point() ? "a point (degree " + degrees + "), with no parameters: remove the region"
+                                                  : std::string("a curve (degree ") + degrees + ") with one parameter, " +
+                                                        (key[0] == 's' ? "t" : "s") + ": remove " + key;
+  throw SpecError(at, std::string("region ") + key + " restricts nothing: patch '" + patch.name + "' of object '" + object + "' is " + what);
+}
+
 // The task's contacts: each names a patch of its hand and one of its object (checked only
 // when that side was read without errors).
 void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::vector<std::string>& hand_patches,
@@ -355,9 +372,24 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
     });
     ok &= recover(ctx, [&] {
       if (const Value* reg = cr.get("region")) {
-        MapReader rr(*reg, "a contact region", keys_of("region"), ctx);
-        if (const Value* x = rr.get("s")) s.object_s = read_unit_range(*x, "region s");
-        if (const Value* x = rr.get("t")) s.object_t = read_unit_range(*x, "region t");
+        // A patch's own parameters are u and v; a contact's object side calls them s and t.
+        static const KeyAdvice region_keys = {
+            {"u", "a region is given in the object patch's parameters s and t: write s for its u"},
+            {"v", "a region is given in the object patch's parameters s and t: write t for its v"},
+        };
+        MapReader rr(*reg, "a contact region", keys_of("region"), ctx, &region_keys);
+        const PatchSpec* patch = nullptr;
+        if (object_ok)
+          for (const auto& p : t.object.patches)
+            if (p.name == s.object_patch) patch = &p;
+        for (const char* key : {"s", "t"}) {
+          const Value* x = rr.get(key);
+          if (!x) continue;
+          recover(ctx, [&] {
+            (key[0] == 's' ? s.object_s : s.object_t) = read_unit_range(*x, std::string("region ") + key);
+            if (patch) check_region_parameter(*patch, t.object.name, key, rr.value().entries, *x);
+          });
+        }
       }
     });
     if (!ok) throw ItemAbandoned{};  // reported

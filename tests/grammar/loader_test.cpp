@@ -884,6 +884,36 @@ stages:
   EXPECT_EQ(t.stage("comply"), nullptr);
 }
 
+TEST_F(Loader, ARegionGivesOnlyTheParametersTheObjectPatchHas) {
+  // A curve [0, N] runs along t (its v), so s would restrict nothing; a point has neither. A
+  // curve [M, 0] takes s, a surface both.
+  write("object.yaml", R"(kind: object
+name: rod
+units: {length: mm, angle: deg}
+patches:
+  - {name: along_v, degree: [0, 1], control_points: [[[0, 0, 10], [0, 10, 10]]]}
+  - {name: along_u, degree: [1, 0], control_points: [[[0, 0, 10]], [[10, 0, 10]]]}
+  - {name: tip, degree: [0, 0], control_points: [[[0, 0, 10]]]}
+)");
+  write("hand.yaml", kTemplateHand);
+  const auto task = [&](const std::string& contact) {
+    write("task.yaml", "kind: task\nname: touch\nhand: hand.yaml\nobject: object.yaml\ncontacts:\n  - " + contact + "\n");
+  };
+  task("{hand: finger.tip, object: along_v, region: {s: [0, 0.5]}}");
+  auto e = error_of("task.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message(), "region s restricts nothing: patch 'along_v' of object 'rod' is a curve (degree [0, 1]) with one parameter, t: remove s");
+  EXPECT_EQ(e->where().column, 50);  // at the key
+  task("{hand: finger.tip, object: tip, region: {t: [0, 0.5]}}");
+  e = error_of("task.yaml");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message(), "region t restricts nothing: patch 'tip' of object 'rod' is a point (degree [0, 0]), with no parameters: remove the region");
+  task("{hand: finger.tip, object: along_v, region: {t: [0, 0.5]}}");
+  EXPECT_EQ(load_as<TaskSpec>("task.yaml").contacts.at(0).object_t, (Range{0.0, 0.5}));
+  task("{hand: finger.tip, object: along_u, region: {s: [0.5, 1]}}");
+  EXPECT_EQ(load_as<TaskSpec>("task.yaml").contacts.at(0).object_s, (Range{0.5, 1.0}));
+}
+
 TEST_F(Loader, AFileHoldsOneDocument) {
   // yaml-cpp reads a stream's first document: the others were dropped without a word, even an
   // invalid one. A leading `---` and a trailing `...` still frame the one document.

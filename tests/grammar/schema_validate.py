@@ -59,6 +59,7 @@ MUST_REJECT = [
     "seed_too_large.yaml",
     "solve_threads_too_many.yaml",
     "region_outside.yaml",
+    "region_u_for_s.yaml",
     "object_patch_with_link.yaml",
     "hand_collision_without_link.yaml",
     "geometry_two_shapes.yaml",
