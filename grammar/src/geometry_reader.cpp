@@ -46,7 +46,7 @@ Pose read_pose(const Value& v, ReadContext& ctx, const std::string& what) {
 PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
   MapReader r(v, "a patch", keys_of("patch"), ctx);
   PatchSpec p;
-  p.where = v.where;
+  p.where = item_where(v);
   p.name = read_identifier(r.require("name"), "patch name");
   if (on_hand) p.link = read_string(r.require("link"), "patch link");
   else if (const Value* l = r.get("link")) throw SpecError(l->where, "object patches have no 'link' (they are in the object frame)");

@@ -43,7 +43,7 @@ Range read_range(const Value& v, ReadContext& ctx, const std::string& what, bool
 JointSpec read_joint(const Value& v, ReadContext& ctx) {
   MapReader r(v, "a joint", keys_of("joint"), ctx);
   JointSpec j;
-  j.where = v.where;
+  j.where = item_where(v);
   j.name = read_identifier(r.require("name"), "joint name");
   const Value& type = r.require("type");
   const std::string t = read_string(type, "joint type");
@@ -98,14 +98,14 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
     for (const auto& a : angles->items) {
       MapReader ar(a, "a joint angle", keys_of("angle"), ctx);
       JointAngleSpec s;
-      s.where = a.where;
+      s.where = item_where(a);
       s.name = j.name + "." + read_identifier(ar.require("name"), "angle name");
       s.limits = read_range(ar.require("limits"), ctx, "angle limits", true);
       j.angles.push_back(s);
     }
     if (j.angles[0].name == j.angles[1].name) {
       const Value& second = *angles->items[1].find("name");  // read above, so present
-      throw SpecError(second.where, "duplicate angle name '" + second.text + "' in universal joint '" + j.name + "'");
+      throw SpecError(angles->items[1].alias.file.empty() ? second.where : angles->items[1].alias, "duplicate angle name '" + second.text + "' in universal joint '" + j.name + "'");
     }
   } else if (moving) {
     if (angles) throw SpecError(angles->where, "only universal joints have 'angles'; use 'limits'");
@@ -235,7 +235,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     links_ok = section(ctx, [&] {
       return each_item(ctx, require_sequence(r.require("links"), "links"), [&](const Value& l) {
         LinkSpec link;
-        link.where = l.where;
+        link.where = item_where(l);
         if (l.is_map()) {
           MapReader lr(l, "a link", keys_of("link"), ctx);
           link.name = read_identifier(lr.require("name"), "link name");

@@ -86,6 +86,10 @@ inline std::string first_place(const SourceLocation& first, const SourceLocation
   return "(" + words + " " + first.str() + ")";
 }
 
+/// Where an item of a list was written, for what is said of the item as a whole (that it is a
+/// duplicate): for an item a YAML alias repeats, the alias, not its anchor.
+inline const SourceLocation& item_where(const Value& v) { return v.alias.file.empty() ? v.where : v.alias; }
+
 template <typename T>
 void check_unique(const std::vector<T>& items, const std::string& what) {
   std::map<std::string, SourceLocation> seen;

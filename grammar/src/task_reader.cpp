@@ -342,7 +342,7 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
   each_item(ctx, cs, [&](const Value& c) {
     MapReader cr(c, "a contact", keys_of("contact"), ctx);
     ContactSpec s;
-    s.where = c.where;
+    s.where = item_where(c);
     const Value& hv = cr.require("hand");
     const Value& ov = cr.require("object");
     s.hand_patch = read_string(hv, "contact hand patch");
@@ -394,7 +394,7 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
     });
     if (!ok) throw ItemAbandoned{};  // reported
     auto [pos, fresh] = seen.emplace(s.name(), s.where);
-    if (!fresh) throw SpecError(c.where, "duplicate contact '" + s.name() + "' " + first_place(pos->second, c.where, "first at"));
+    if (!fresh) throw SpecError(s.where, "duplicate contact '" + s.name() + "' " + first_place(pos->second, s.where, "first at"));
     t.contacts.push_back(s);
   });
 }

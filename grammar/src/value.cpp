@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <deque>
+#include <optional>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -107,25 +109,75 @@ constexpr long kMaxNodes = 2'000'000;  // guards against alias bombs
 // 2 million nodes (about 600 MB of values) at which kMaxNodes would.
 constexpr int kMaxExpansionsPerPosition = 10'000;
 
+std::uint64_t position_key(const YAML::Mark& m) { return static_cast<std::uint64_t>(m.line) << 32 | static_cast<std::uint32_t>(m.column); }
+
+// The aliases of a text, from its parser events: a yaml-cpp node an alias repeats is the
+// anchor's node, which knows only the anchor's place. By the position of the anchored node,
+// the places of the aliases to it, in the order written.
+struct AliasEvents : YAML::EventHandler {
+  std::map<YAML::anchor_t, std::uint64_t> anchored;  // anchor -> position of its node
+  std::map<std::uint64_t, std::deque<YAML::Mark>> aliases;
+  void anchor(const YAML::Mark& m, YAML::anchor_t a) {
+    if (a != YAML::NullAnchor) anchored[a] = position_key(m);
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { anchor(m, a); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
+    if (const auto it = anchored.find(a); it != anchored.end()) aliases[it->second].push_back(m);
+  }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a, const std::string&) override { anchor(m, a); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override { anchor(m, a); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override { anchor(m, a); }
+  void OnMapEnd() override {}
+};
+
 struct Converter {
   const std::string& file;
   long nodes = 0;
   std::unordered_map<std::uint64_t, int> expansions;  ///< conversions per position (line << 32 | column)
+  /// The aliases not yet met (AliasEvents::aliases); empty for a text without any.
+  std::map<std::uint64_t, std::deque<YAML::Mark>> aliases;
+  std::unordered_map<std::uint64_t, int> visits;  ///< values met per position, while aliases are tracked (not keys:
+                                                  ///< a block map and its first key share a position)
+  int repeating = 0;                              ///< > 0 inside a repeated node: its aliases were met with it
 
   SourceLocation at(const YAML::Mark& m) const {
     if (m.is_null()) return {file, 0, 0};
     return {file, m.line + 1, m.column + 1};
   }
 
+  // A node met again is an alias of it (or inside one); the outermost such meeting is the next
+  // alias written to it, whose place it returns. nullopt for a node met the first time.
+  std::optional<YAML::Mark> repeated(const YAML::Node& node) {
+    const YAML::Mark m = node.Mark();
+    if (aliases.empty() || m.is_null() || ++visits[position_key(m)] == 1) return std::nullopt;
+    YAML::Mark alias;
+    if (repeating == 0)
+      if (const auto it = aliases.find(position_key(m)); it != aliases.end() && !it->second.empty()) {
+        alias = it->second.front();
+        it->second.pop_front();
+      }
+    return alias;
+  }
+
   Value convert(const YAML::Node& node, int depth) {
     if (++nodes > kMaxNodes) throw SpecError(at(node.Mark()), "document too large (alias expansion?)");
-    if (const YAML::Mark m = node.Mark();
-        !m.is_null() && ++expansions[static_cast<std::uint64_t>(m.line) << 32 | static_cast<std::uint32_t>(m.column)] > kMaxExpansionsPerPosition)
+    if (const YAML::Mark m = node.Mark(); !m.is_null() && ++expansions[position_key(m)] > kMaxExpansionsPerPosition)
       throw SpecError(at(m), "document too large: aliases repeat this value more than " + std::to_string(kMaxExpansionsPerPosition) +
                                  " times");
     if (depth > kMaxDepth) throw SpecError(at(node.Mark()), "document nested too deeply");
     Value v;
     v.where = at(node.Mark());
+    const std::optional<YAML::Mark> alias = repeated(node);
+    if (alias && !alias->is_null()) v.alias = at(*alias);
+    struct Repeating {
+      int& depth;
+      bool on;
+      ~Repeating() { depth -= on; }
+    } inside{repeating, alias.has_value()};
+    repeating += inside.on;
     switch (node.Type()) {
       case YAML::NodeType::Undefined:
       case YAML::NodeType::Null:
@@ -147,6 +199,11 @@ struct Converter {
           const SourceLocation kw = at(kv.first.Mark());
           if (!kv.first.IsScalar()) throw SpecError(kw, "map keys must be plain names");
           const std::string key = kv.first.Scalar();
+          // yaml-cpp reads `<<: *base` as a key named "<<"; its keys would then be unknown ones,
+          // and those of the base missing: one mistake, said once, here.
+          if (key == "<<" && kv.first.Tag() == "?")
+            throw SpecError(kw, "YAML merge keys (<<) are not supported: write the keys out (an alias may still repeat a "
+                                "whole value, as in control_points: *points; or make the value a parameter, \"${points}\")");
           if (auto it = seen.find(key); it != seen.end())
             throw SpecError(kw, "duplicate key '" + key + "' (first given at " + it->second.str() + ")");
           seen.emplace(key, kw);
@@ -270,7 +327,18 @@ Value parse_yaml(std::string_view text, const std::string& file) {
     throw SpecError(where, "YAML syntax: " + msg);
   }
   reject_second_document(text, file);
-  Converter c{file, 0, {}};
+  Converter c{file, 0, {}, {}, {}, 0};
+  // Aliases need an anchor (&) and an asterisk; only then is the text parsed for their places.
+  if (text.find('&') != std::string_view::npos && text.find('*') != std::string_view::npos) {
+    std::istringstream in{std::string(text)};
+    YAML::Parser parser(in);
+    AliasEvents events;
+    try {
+      parser.HandleNextDocument(events);
+      c.aliases = std::move(events.aliases);
+    } catch (const YAML::Exception&) {  // parsed once already: no alias places, then
+    }
+  }
   try {
     return c.convert(root, 0);
   } catch (const YAML::Exception& e) {

@@ -26,6 +26,9 @@ struct Value {
   std::vector<Value> items;    ///< sequence items
   std::vector<Entry> entries;  ///< map entries, in document order
   SourceLocation where;
+  /// For a value a YAML alias (`*name`) repeats: where that alias is written (`where` stays the
+  /// anchor's, whose text it is). An empty file otherwise.
+  SourceLocation alias;
 
   bool is_null() const { return kind == Kind::kNull; }
   bool is_scalar() const { return kind == Kind::kScalar; }
