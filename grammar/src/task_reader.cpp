@@ -267,6 +267,7 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         if (!sv->is_null()) {
           MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
           for (const auto& e : sv->entries) {
+            if (e.value.is_null()) continue;  // as if not given (it may delete a base's value): the default
             const bool value_ok = recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
             values_ok &= value_ok;
             // A seed in full decimal: the stages read it back with stoul, and the canonical

@@ -327,6 +327,30 @@ double point_x(Loader& self, const std::string& params, const std::string& expr)
   return std::get<HandSpec>(load_spec_text(text, fs::temp_directory_path() / "t.yaml").spec).joints[0].point_mm.x();
 }
 
+TEST_F(Loader, ANullValueRemovesTheKeyABaseGave) {
+  // tests/grammar/accepted/null_removes_inherited.yaml (which the schema accepts too) writes
+  // null over its base's description, quality, region, solve settings and plan goal: each is as
+  // if never given.
+  const fs::path root = TASKGRASP_SOURCE_DIR;
+  const auto base = std::get<TaskSpec>(load_spec_file(root / "tests/grammar/accepted/task_base.yaml").spec);
+  ASSERT_TRUE(base.stage("plan") && base.stage("plan")->plan && base.stage("plan")->plan->goal);
+  EXPECT_EQ(base.stage("solve")->solve->max_time_s, 5.0);
+  const auto t = std::get<TaskSpec>(load_spec_file(root / "tests/grammar/accepted/null_removes_inherited.yaml").spec);
+  EXPECT_EQ(t.description, "");
+  EXPECT_TRUE(t.quality.criteria.empty());
+  ASSERT_EQ(t.contacts.size(), 1u);
+  EXPECT_EQ(t.contacts[0].object_s, (Range{0.0, 1.0}));
+  const SolveBlockSpec defaults;
+  ASSERT_TRUE(t.stage("solve") && t.stage("solve")->solve);
+  EXPECT_EQ(t.stage("solve")->solve->max_time_s, defaults.max_time_s);
+  EXPECT_EQ(t.stage("solve")->solve->sigma, defaults.sigma);
+  EXPECT_TRUE(t.stage("solve")->solve->depth_first);
+  EXPECT_TRUE(t.stage("solve")->parameters.empty());
+  ASSERT_TRUE(t.stage("plan") && t.stage("plan")->plan);
+  EXPECT_FALSE(t.stage("plan")->plan->goal);
+  EXPECT_EQ(t.stage("plan")->plan->max_time_s, PlanBlockSpec{}.max_time_s);
+}
+
 TEST_F(Loader, TemplateArithmetic) {
   const std::string p = "{a: 3, b: 4, nested: {deep: {v: 10}}}";
   EXPECT_DOUBLE_EQ(point_x(*this, p, "${a + b * 2}"), 11);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -113,6 +114,56 @@ TEST(Schema, EveryKeyIsDocumented) {
       }
     }
   }
+}
+
+// A key written as null is as if not given (MapReader::get), which in a `use:` document or an
+// override removes the base's value: every optional key admits null. Not a required key, nor
+// `kind` and `units`, nor a document's `use`, `with` and `parameters` (read before any reader).
+bool admits_null(const json& s) {
+  bool constrained = false;  // a schema of nothing but a description takes any value
+  for (const char* k : {"type", "anyOf", "allOf", "oneOf", "$ref", "const", "enum"}) constrained |= s.contains(k);
+  if (!constrained) return true;
+  if (s.contains("type")) {
+    const json& t = s.at("type");
+    if (t == "null" || (t.is_array() && std::find(t.begin(), t.end(), json("null")) != t.end())) return true;
+  }
+  if (s.contains("anyOf"))
+    for (const auto& sub : s.at("anyOf"))
+      if (admits_null(sub)) return true;
+  return false;
+}
+
+TEST(Schema, EveryOptionalKeyMayBeNull) {
+  for (const auto& [name, def] : schema().at("definitions").items()) {
+    if (!def.contains("properties") || name == "units") continue;
+    const bool document = name == "document" || name.ends_with("_document");
+    const std::string base = name.ends_with("_document") ? name.substr(0, name.size() - std::string("_document").size()) : name;
+    std::set<std::string> required;
+    for (const json* d : {&def, &definition(base)})
+      if (d->contains("required"))
+        for (const auto& k : d->at("required")) required.insert(k.get<std::string>());
+    for (const auto& [key, prop] : def.at("properties").items()) {
+      const bool may_be_null = !required.count(key) && key != "kind" && key != "units" &&
+                               !(document && (key == "use" || key == "with" || key == "parameters" || key == "name"));
+      EXPECT_EQ(admits_null(prop), may_be_null) << name << "." << key;
+    }
+  }
+}
+
+// The specs of tests/grammar/accepted/ (which schema_validate.py checks against the schema)
+// load: they show what the schema must accept because the loader does.
+TEST(Schema, TheAcceptedExamplesLoad) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(kRoot / "tests" / "grammar" / "accepted")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++n;
+    try {
+      load_spec_file(entry.path());
+    } catch (const SpecError& e) {
+      ADD_FAILURE() << e.report();
+    }
+  }
+  EXPECT_GE(n, 2);
 }
 
 TEST(Schema, EnumerationsMatchTheLoader) {

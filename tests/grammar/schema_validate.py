@@ -7,8 +7,9 @@ Run by ctest (tests/grammar/CMakeLists.txt); needs python3-jsonschema and python
 
 Without FILE arguments it checks
   * every *.yaml / *.yml under specs/ and examples/ (and the valid helper documents in
-    tests/bad_input/support/) is accepted by the schema: the schema must never reject a spec the
-    loader accepts, since editors would then flag correct files;
+    tests/bad_input/support/, and tests/grammar/accepted/: valid specs that show what no bundled
+    spec does, such as `key: null`) is accepted by the schema: the schema must never reject a
+    spec the loader accepts, since editors would then flag correct files;
   * the bad-input cases listed in MUST_REJECT below are rejected: mistakes the schema can see
     without loading anything (unknown keys, enum values, types), so that an over-permissive
     schema fails too.
@@ -164,7 +165,7 @@ def main():
         good, bad = list(args.files), []
     else:
         good = []
-        for top in ("specs", "examples", "tests/bad_input/support"):
+        for top in ("specs", "examples", "tests/bad_input/support", "tests/grammar/accepted"):
             d = root / top
             if d.is_dir():
                 good += sorted(p for p in d.rglob("*") if p.suffix in (".yaml", ".yml") and p.is_file())
