@@ -43,6 +43,8 @@ std::string kind_of(const Spec& spec) {
   return names[spec.index()];
 }
 
+std::string a_or_an(const std::string& kind) { return (kind == "object" || kind == "arm" ? "an " : "a ") + kind; }
+
 namespace detail {
 namespace {
 

@@ -4,9 +4,6 @@
 
 namespace taskgrasp::grammar::detail {
 
-// "an object", "an arm", "a hand": the document kinds with their article.
-std::string a_or_an(const std::string& kind) { return (kind == "object" || kind == "arm" ? "an " : "a ") + kind; }
-
 // "'a', 'b' and 'c'"; past eight names, the first eight and how many more.
 std::string quoted_list(const std::vector<std::string>& names) {
   constexpr std::size_t kShown = 8;

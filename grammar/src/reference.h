@@ -16,8 +16,6 @@
 
 namespace taskgrasp::grammar::detail {
 
-/// "an object", "an arm", "a hand": the document kinds with their article.
-std::string a_or_an(const std::string& kind);
 /// "'a', 'b' and 'c'"; past eight names, the first eight and how many more.
 std::string quoted_list(const std::vector<std::string>& names);
 /// The document's `kind`, checked to be a known kind and, unless `wanted` is empty, `wanted`.

@@ -91,7 +91,7 @@ DiffSide diff_side(const std::string& path, const grammar::LoadOptions& opts, bo
                               "planner.yaml) or two .eqs files; compare two planner.yaml files with diff(1)");
   grammar::LoadedSpec loaded = grammar::load_spec_file(path, opts);
   if (!std::holds_alternative<grammar::TaskSpec>(loaded.spec))
-    throw runtime::UsageError("diff compares two tasks or two .eqs files; " + path + " is a " + grammar::kind_of(loaded.spec) +
+    throw runtime::UsageError("diff compares two tasks or two .eqs files; " + path + " is " + grammar::a_or_an(grammar::kind_of(loaded.spec)) +
                               " (diff two tasks that use it)");
   runtime::CompiledTask t = runtime::compile_task(std::move(loaded));
   print_warnings(t.loaded);

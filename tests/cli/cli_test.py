@@ -115,6 +115,8 @@ with tempfile.TemporaryDirectory() as tmp:
     run_verb("compile", "examples/default.yaml", tmp / "compiled")
     r = subprocess.run([exe, "diff", str(tmp / "compiled/planner.yaml"), str(tmp / "compiled/planner.yaml")], capture_output=True, text=True)
     check(r.returncode == 2 and "is a planner.yaml artefact, not a spec" in r.stderr, f"diff of two artefacts says why ({r.stderr.strip()})")
+    r = subprocess.run([exe, "diff", str(root / "specs/objects/can.yaml"), str(root / "specs/objects/can.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "can.yaml is an object (diff two tasks that use it)" in r.stderr, f"diff of two objects says why ({r.stderr.strip()})")
     # The same hand from URDF (metres) differs from the YAML one (millimetres) by rounding
     # only: diff says so exactly, and --tolerance 1e-12 calls them equal.
     (tmp / "d_urdf.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

@@ -57,5 +57,7 @@ LoadedSpec load_spec_text(std::string_view text, const std::filesystem::path& vi
 
 /// Kind name of a loaded spec: "hand", "object", "arm", "scene" or "task".
 std::string kind_of(const Spec& spec);
+/// A kind name with its article, for messages: "an object", "an arm", "a hand".
+std::string a_or_an(const std::string& kind);
 
 }  // namespace taskgrasp::grammar
