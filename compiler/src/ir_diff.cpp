@@ -117,7 +117,7 @@ SystemDiff diff_systems(const System& before, const System& after, const DiffOpt
       ++d.changed;
     }
   };
-  header("task", before.task, after.task);
+  header("task", quoted_task_name(before.task), quoted_task_name(after.task));
   header("form", before.form == Form::kOriginal ? "original" : "canonical", after.form == Form::kOriginal ? "original" : "canonical");
   header("redundant", std::to_string(before.redundant), std::to_string(after.redundant));
   std::map<std::string, Interval> va, vb;

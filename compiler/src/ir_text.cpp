@@ -4,6 +4,7 @@
 #include "taskgrasp/grammar/expression.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -43,6 +44,19 @@ const char* kind_word(Equation::Kind k) {
 
 }  // namespace
 
+// A task's name may be any text without control characters (spec-language.md): quoted unless
+// plain, so that `my task: v2 # draft` reads as one name.
+std::string quoted_task_name(const std::string& name) {
+  const auto plain = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '.' || c == '-'; };
+  if (!name.empty() && std::all_of(name.begin(), name.end(), plain)) return name;
+  std::string out = "\"";
+  for (const char c : name) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 std::string print_polynomial(const Polynomial& p, const System& s) {
   struct T {
     int degree;
@@ -78,7 +92,7 @@ std::string print_system(const System& s) {
   o << kMagic << "\n";
   o << "tool " << s.tool_version << "\n";
   o << "spec " << s.spec_hash << "\n";
-  o << "task " << s.task << "\n";
+  o << "task " << quoted_task_name(s.task) << "\n";
   o << "form " << (s.form == Form::kOriginal ? "original" : "canonical") << "\n";
   o << "redundant " << s.redundant << "\n";
   for (const auto& v : s.variables) {
@@ -152,6 +166,22 @@ class LineParser {
     return *x;
   }
   std::string_view rest() const { return line_.substr(pos_); }
+  /// The task name after `task `: in double quotes with \" and \\ escapes, or else the rest
+  /// of the line as it is (a plain name, and the unquoted names of files before quoting).
+  std::string task_name() {
+    if (rest().empty()) return "";
+    if (pos_ + 1 >= line_.size() || line_[pos_ + 1] != '"') return std::string(rest().substr(1));
+    pos_ += 2;
+    std::string out;
+    while (pos_ < line_.size() && line_[pos_] != '"') {
+      if (line_[pos_] == '\\' && pos_ + 1 < line_.size()) ++pos_;
+      out += line_[pos_++];
+    }
+    if (pos_ >= line_.size()) fail("the task name's closing '\"' is missing");
+    ++pos_;
+    if (!at_end()) fail("text after the task name's closing '\"'");
+    return out;
+  }
   std::size_t pos() const { return pos_; }
 
  private:
@@ -255,7 +285,7 @@ System parse_system(std::string_view text, const std::string& file) {
     const std::string kw = p.word();
     if (kw == "tool") s.tool_version = p.word(), header_done[1] = true;
     else if (kw == "spec") s.spec_hash = p.word(), header_done[2] = true;
-    else if (kw == "task") s.task = std::string(p.rest().substr(1)), header_done[3] = true;
+    else if (kw == "task") s.task = p.task_name(), header_done[3] = true;
     else if (kw == "form") {
       const std::string f = p.word();
       if (f == "original") s.form = Form::kOriginal;

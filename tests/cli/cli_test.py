@@ -117,6 +117,20 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 2 and "is a planner.yaml artefact, not a spec" in r.stderr, f"diff of two artefacts says why ({r.stderr.strip()})")
     r = subprocess.run([exe, "diff", str(root / "specs/objects/can.yaml"), str(root / "specs/objects/can.yaml")], capture_output=True, text=True)
     check(r.returncode == 2 and "can.yaml is an object (diff two tasks that use it)" in r.stderr, f"diff of two objects says why ({r.stderr.strip()})")
+    # A task's name may be any text: the .eqs header and planner.yaml quote it (and escape '"' and
+    # '\\'), the .eqs parser reads it back, and diff names it quoted.
+    name = 'my "task": v2 # draft \\ x'
+    default = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+    (tmp / "named.yaml").write_text(default.replace("name: default", "name: " + json.dumps(name), 1))
+    run_verb("compile", tmp / "named.yaml", tmp / "named")
+    eqs = (tmp / "named/system.eqs").read_text().splitlines()
+    check(eqs[3] == 'task "my \\"task\\": v2 # draft \\\\ x"', f"the .eqs header quotes the task name ({eqs[3]})")
+    planner_task = [l for l in (tmp / "named/planner.yaml").read_text().splitlines() if l.startswith("task: ")][0]
+    check(json.loads(planner_task[len("task: "):]) == name, f"planner.yaml quotes the task name ({planner_task})")
+    (tmp / "renamed.eqs").write_text("\n".join(eqs[:3] + ["task plain.name"] + eqs[4:]) + "\n")
+    r = subprocess.run([exe, "diff", str(tmp / "named/system.eqs"), str(tmp / "renamed.eqs")], capture_output=True, text=True)
+    check(r.returncode == 1 and r.stdout.splitlines()[0] == '~ task: "my \\"task\\": v2 # draft \\\\ x" -> plain.name',
+          f"the .eqs parser reads a quoted name back, and diff quotes it ({r.returncode}: {r.stdout[:300]})")
     # The same hand from URDF (metres) differs from the YAML one (millimetres) by rounding
     # only: diff says so exactly, and --tolerance 1e-12 calls them equal.
     (tmp / "d_urdf.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

@@ -106,6 +106,27 @@ TEST(Compile, IrRoundTripsExactly) {
   }
 }
 
+TEST(Compile, IrQuotesATaskNameThatIsNotPlain) {
+  // A task's name is any text without control characters: the header quotes it unless it is
+  // letters, digits, '_', '.' and '-', and the parser reads both forms back.
+  const std::string body = "form original\nredundant 0\nvar a [0, 1]\n";
+  const std::string quoted = "taskgrasp-eqs 1\ntool t\nspec s\ntask \"my \\\"task\\\": v2 # draft \\\\ x\"\n" + body;
+  const auto s = compiler::parse_system(quoted, "x.eqs");
+  EXPECT_EQ(s.task, "my \"task\": v2 # draft \\ x");
+  EXPECT_EQ(compiler::print_system(s), quoted);
+  const std::string plain = "taskgrasp-eqs 1\ntool t\nspec s\ntask scalpel.upholding\n" + body;
+  EXPECT_EQ(compiler::parse_system(plain, "x.eqs").task, "scalpel.upholding");
+  EXPECT_EQ(compiler::print_system(compiler::parse_system(plain, "x.eqs")), plain);
+  EXPECT_EQ(compiler::quoted_task_name("a b"), "\"a b\"");
+  try {
+    compiler::parse_system("taskgrasp-eqs 1\ntool t\nspec s\ntask \"open\n" + body, "x.eqs");
+    FAIL() << "no error";
+  } catch (const grammar::SpecError& e) {
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.message(), "the task name's closing '\"' is missing");
+  }
+}
+
 TEST(Compile, IrParserReportsLocations) {
   try {
     compiler::parse_system("taskgrasp-eqs 1\nvar a [0, 1]\neq t @1: a + b = 0\n", "x.eqs");

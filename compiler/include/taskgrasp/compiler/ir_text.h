@@ -7,7 +7,7 @@
 //   taskgrasp-eqs 1
 //   tool 0.1.0
 //   spec 3f2a...
-//   task scalpel.upholding
+//   task scalpel.upholding           (a name with other characters in quotes: task "my task: v2")
 //   form original
 //   redundant 9
 //   var index.proximal.r.x [-180.7, 180.7]
@@ -29,5 +29,8 @@ std::string print_system(const System& system);
 System parse_system(std::string_view text, const std::string& file = "<ir>");
 /// The polynomial as IR prints it (terms by descending degree, then by names).
 std::string print_polynomial(const Polynomial& p, const System& system);
+/// A task name as the header prints it: as it is when made of letters, digits, '_', '.' and
+/// '-' (scalpel.upholding), else in double quotes with '"' and '\' escaped by a backslash.
+std::string quoted_task_name(const std::string& name);
 
 }  // namespace taskgrasp::compiler
