@@ -89,7 +89,9 @@ PostureSet parse_postures_csv(const std::string& text, const std::string& name, 
         if (c.text.empty()) throw SpecError(at, "empty column name in the posture header");
         if (!seen.insert(c.text).second) throw SpecError(at, "duplicate column '" + c.text + "'");
         if (!limits.count(c.text)) {
-          std::string known;
+          // A misspelling gets its closest angle, as every other unknown name does; else the list.
+          std::string known = grammar::closest_match(c.text, all);
+          if (!known.empty()) throw SpecError(at, "hand '" + hand.name + "' has no angle '" + c.text + "' (did you mean '" + known + "'?)");
           for (const auto& n : all) known += (known.empty() ? "" : ", ") + n;
           throw SpecError(at, "hand '" + hand.name + "' has no angle '" + c.text + "' (angles: " + known + ")");
         }

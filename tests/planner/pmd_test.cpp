@@ -132,8 +132,10 @@ TEST(Pmd, CsvErrorsCarryFileLineAndColumn) {
   EXPECT_NE(expect_error("# c\n" + h + "\n" + bad + "\n").find("postures.csv:3:7: error: 'xx' is not a number"), std::string::npos);
   // Too few cells.
   EXPECT_NE(expect_error(h + "\n" + row + "\n10,10\n").find("postures.csv:3:1: error: a posture row has 2 cells"), std::string::npos);
-  // Unknown column, at its column.
-  EXPECT_NE(expect_error("ring.mcp.abduction,pinky.pip\n").find("postures.csv:1:20: error: hand 'sah' has no angle 'pinky.pip'"),
+  // Unknown column, at its column: the hand's angles listed, or the closest one.
+  EXPECT_NE(expect_error("ring.mcp.abduction,elbow\n").find("postures.csv:1:20: error: hand 'sah' has no angle 'elbow' (angles: "),
+            std::string::npos);
+  EXPECT_NE(expect_error("ring.mcp.abduction,thumb.bse\n").find("postures.csv:1:20: error: hand 'sah' has no angle 'thumb.bse' (did you mean 'thumb.base'?)"),
             std::string::npos);
   // Missing column.
   EXPECT_NE(expect_error("ring.mcp.abduction\n1\n").find("postures.csv:1:1: error: the posture header has no column for angle"),
