@@ -400,14 +400,19 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
   });
 }
 
-// Force closure (thesis §4.3) with a linearised friction cone: `mu`, the friction coefficient
-// (positive), and `cone_generators`, its edges (a whole number, at least 2: a planar cone).
-void check_force_closure_parameters(const Value& ps) {
-  static const std::vector<std::string> known = {"mu", "cone_generators"};
+// A criterion's parameters. Force closure (thesis §4.3) with a linearised friction cone takes
+// `mu`, the friction coefficient (positive), and `cone_generators`, its edges (a whole number,
+// at least 2: the planar cone of a planar hand, tasks/planar/circles.yaml, thesis Fig. 4.9; 3
+// or more span a cone in space). The other indices take none.
+void check_parameters(const std::string& index, const Value& ps) {
+  const std::vector<std::string> known = index == "force_closure" ? std::vector<std::string>{"mu", "cone_generators"} : std::vector<std::string>{};
   for (const auto& e : ps.entries) {
     if (std::find(known.begin(), known.end(), e.key) == known.end()) {
+      if (known.empty())
+        throw SpecError(e.key_where, index + " has no parameter '" + e.key + "' (it takes none" +
+                                         (e.key == "mu" || e.key == "cone_generators" ? "; " + e.key + " is force_closure's)" : ")"));
       const std::string h = hint(e.key, known);
-      throw SpecError(e.key_where, "force_closure has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
+      throw SpecError(e.key_where, index + " has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
     }
     if (e.key == "mu" && !(read_number(e.value, "mu") > 0)) throw SpecError(e.value.where, "the friction coefficient mu must be positive");
     if (e.key == "cone_generators" && read_int(e.value, "cone_generators") < 2)
@@ -436,13 +441,20 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
         s.index = read_string(iv, "quality index");
         if (std::find(indices.begin(), indices.end(), s.index) == indices.end())
           throw SpecError(iv.where, "unknown quality index '" + s.index + "'" + hint(s.index, indices));
-        if (const Value* ps = ir.get("parameters")) {
-          if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
-          for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
-          if (s.index == "force_closure") check_force_closure_parameters(*ps);
-        }
         bool ok = recover(ctx, [&] {
-          if (const Value* x = ir.get("threshold")) s.threshold = read_number(*x, "threshold");
+          if (const Value* ps = ir.get("parameters")) {
+            if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
+            check_parameters(s.index, *ps);
+            for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
+          }
+        });
+        ok &= recover(ctx, [&] {
+          if (const Value* x = ir.get("threshold")) {
+            s.threshold = read_number(*x, "threshold");
+            // Every index is 0 or more (0 for a grasp without force closure, which threshold 0
+            // accepts): below 0 a threshold excludes nothing, and was meant as something else.
+            if (s.threshold < 0) throw SpecError(x->where, "threshold must not be negative (the quality indices are 0 or more; 0 accepts every grasp)");
+          }
         });
         ok &= recover(ctx, [&] {
           if (const Value* x = ir.get("weight")) {

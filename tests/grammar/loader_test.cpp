@@ -725,15 +725,15 @@ TEST_F(Loader, AHandWithOtherErrorsStillHasItsPatchesLookedUp) {
 }
 
 TEST_F(Loader, TheIndependentFieldsOfAnItemAreEachTheirOwnMistake) {
-  // A joint's axis and its parent link, a contact's patch and region, a criterion's weight
-  // and threshold: each mistake reported, none of what follows from them.
+  // A joint's axis and its parent link, a contact's patch and region, a criterion's weight,
+  // threshold and parameters: each mistake reported, none of what follows from them.
   write("h.yaml", "kind: hand\nname: mini\nunits: {length: mm, angle: deg}\nlinks: [palm, finger]\njoints:\n"
                   "  - {name: knuckle, type: revolute, parent: plam, child: finger, axis: [0, 0, 0], limits: [0, 90]}\n"
                   "patches:\n  - {name: tip, link: finger, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
   write("block.yaml", kPointBlock);
   write("t.yaml", "kind: task\nname: t\nhand: h.yaml\nobject: block.yaml\ncontacts:\n"
                   "  - {hand: tpi, object: top, region: {s: [1, 0]}}\n"
-                  "quality:\n  criteria:\n    - {index: manipulability, weight: -1, threshold: x}\n");
+                  "quality:\n  criteria:\n    - {index: manipulability, weight: -1, threshold: x, parameters: {foo: 1}}\n");
   const auto e = error_of("t.yaml", going_on());
   ASSERT_TRUE(e);
   const std::string h = (dir_ / "h.yaml").string(), t = (dir_ / "t.yaml").string();
@@ -741,7 +741,8 @@ TEST_F(Loader, TheIndependentFieldsOfAnItemAreEachTheirOwnMistake) {
                              ":3:7\n" + h + ":6:72: error: joint axis has zero length\n  included from " + t + ":3:7\n" + t +
                              ":6:12: error: hand 'mini' has no patch 'tpi' (did you mean 'tip'?)\n" + t +
                              ":6:42: error: region s must satisfy 0 <= first < last <= 1\n" + t +
-                             ":9:39: error: weight must not be negative\n" + t + ":9:54: error: threshold must be a number, not 'x'");
+                             ":9:39: error: weight must not be negative\n" + t + ":9:54: error: threshold must be a number, not 'x'\n" + t +
+                             ":9:70: error: manipulability has no parameter 'foo' (it takes none)");
 }
 
 TEST_F(Loader, AMisspeltSectionLeavesOutThatSectionOnly) {

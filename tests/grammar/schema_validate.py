@@ -56,6 +56,7 @@ MUST_REJECT = [
     "wrong_type_contacts_map.yaml",
     "name_not_string.yaml",
     "negative_sigma.yaml",
+    "negative_threshold.yaml",
     "negative_weight.yaml",
     "seed_too_large.yaml",
     "solve_threads_too_many.yaml",
