@@ -250,62 +250,50 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     for (const auto& l : h.links) link_names.push_back(l.name);
     if (links_ok) ok &= recover(ctx, [&] { check_name_at(r.value(), "root", link_names, "root link", " is not among the links"); });
     std::vector<std::string> angle_names;
-    angles_ok = section(ctx, [&] {
-      const Value* js = r.get("joints");
-      return !js || each_item(ctx, require_sequence(*js, "joints"), [&](const Value& j) {
-        // Its links are looked up even when the joint itself is left out: another mistake.
-        const Value* name = j.is_map() ? j.find("name") : nullptr;
-        const std::string joint_name = name && name->is_scalar() ? name->text : "";
-        const bool read = recover(ctx, [&] {
-          JointSpec joint = read_joint(j, ctx);
-          for (const auto& a : joint.angles) angle_names.push_back(a.name);
-          h.joints.push_back(std::move(joint));
-        });
-        const bool linked = !links_ok || recover(ctx, [&] {
-          check_name_at(j, "parent", link_names, "joint '" + joint_name + "': unknown parent link");
-          check_name_at(j, "child", link_names, "joint '" + joint_name + "': unknown child link");
-        });
-        if (!read || !linked) throw ItemAbandoned{};  // reported
+    angles_ok = each_listed(ctx, r, "joints", [&](const Value& j) {
+      // Its links are looked up even when the joint itself is left out: another mistake.
+      const Value* name = j.is_map() ? j.find("name") : nullptr;
+      const std::string joint_name = name && name->is_scalar() ? name->text : "";
+      const bool read = recover(ctx, [&] {
+        JointSpec joint = read_joint(j, ctx);
+        for (const auto& a : joint.angles) angle_names.push_back(a.name);
+        h.joints.push_back(std::move(joint));
       });
+      const bool linked = !links_ok || recover(ctx, [&] {
+        check_name_at(j, "parent", link_names, "joint '" + joint_name + "': unknown parent link");
+        check_name_at(j, "child", link_names, "joint '" + joint_name + "': unknown child link");
+      });
+      if (!read || !linked) throw ItemAbandoned{};  // reported
     });
     ok &= angles_ok;
-    ok &= section(ctx, [&] {
-      const Value* cs = r.get("couplings");
-      return !cs || each_item(ctx, require_sequence(*cs, "couplings"), [&](const Value& c) {
-        MapReader cr(c, "a coupling", keys_of("coupling"), ctx);
-        if (angles_ok) {
-          check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
-          check_name_at(c, "follower", angle_names, "coupling names unknown joint angle");
-        }
-        CouplingSpec s;
-        s.where = c.where;
-        s.leader = read_string(cr.require("leader"), "coupling leader");
-        s.follower = read_string(cr.require("follower"), "coupling follower");
-        if (const Value* x = cr.get("ratio")) {
-          s.ratio = read_number(*x, "coupling ratio");
-          if (s.ratio == 0.0) throw SpecError(x->where, "coupling ratio must not be zero");
-        }
-        if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
-        h.couplings.push_back(s);
-      });
+    ok &= each_listed(ctx, r, "couplings", [&](const Value& c) {
+      MapReader cr(c, "a coupling", keys_of("coupling"), ctx);
+      if (angles_ok) {
+        check_name_at(c, "leader", angle_names, "coupling names unknown joint angle");
+        check_name_at(c, "follower", angle_names, "coupling names unknown joint angle");
+      }
+      CouplingSpec s;
+      s.where = c.where;
+      s.leader = read_string(cr.require("leader"), "coupling leader");
+      s.follower = read_string(cr.require("follower"), "coupling follower");
+      if (const Value* x = cr.get("ratio")) {
+        s.ratio = read_number(*x, "coupling ratio");
+        if (s.ratio == 0.0) throw SpecError(x->where, "coupling ratio must not be zero");
+      }
+      if (const Value* x = cr.get("offset")) s.offset = read_angle(*x, ctx, "coupling offset");
+      h.couplings.push_back(s);
     });
   }
   ok &= links_ok;
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
-  patches_ok = section(ctx, [&] {
-    const Value* ps = r.get("patches");
-    return !ps || each_item(ctx, require_sequence(*ps, "patches"), [&](const Value& p) {
-      h.patches.push_back(read_patch(p, ctx, true));
-      if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
-    });
+  patches_ok = each_listed(ctx, r, "patches", [&](const Value& p) {
+    h.patches.push_back(read_patch(p, ctx, true));
+    if (links_ok) check_name_at(p, "link", link_names, "patch '" + h.patches.back().name + "' is on unknown link");
   });
-  section(ctx, [&] {
-    const Value* cs = r.get("collision");
-    return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) {
-      h.collision.push_back(read_geometry(g, ctx, true));
-      if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
-    });
+  each_listed(ctx, r, "collision", [&](const Value& g) {
+    h.collision.push_back(read_geometry(g, ctx, true));
+    if (links_ok) check_name_at(g, "link", link_names, "collision geometry on unknown link");
   });
   recover(ctx, [&] {
     if (const Value* pv = r.get("postures")) {

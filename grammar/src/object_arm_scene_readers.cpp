@@ -18,10 +18,7 @@ ObjectSpec read_object(const Value& v, ReadContext& ctx) {
   const bool patches_ok = section(ctx, [&] {
     return each_item(ctx, require_sequence(r.require("patches"), "patches"), [&](const Value& p) { o.patches.push_back(read_patch(p, ctx, false)); });
   });
-  section(ctx, [&] {
-    const Value* cs = r.get("collision");
-    return !cs || each_item(ctx, require_sequence(*cs, "collision"), [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
-  });
+  each_listed(ctx, r, "collision", [&](const Value& g) { o.collision.push_back(read_geometry(g, ctx, false)); });
   recover(ctx, [&] { check_unique(o.patches, "patch"); });  // as a hand's: the rest of the object still reads
   warn_inward_normals(o.patches, o.collision, ctx);
   ctx.patches_complete = patches_ok;
@@ -77,10 +74,7 @@ SceneSpec read_scene(const Value& v, ReadContext& ctx) {
   s.where = v.where;
   s.source_file = v.where.file;
   recover(ctx, [&] { read_common(r, s.name, nullptr); });
-  section(ctx, [&] {
-    const Value* obs = r.get("obstacles");
-    return !obs || each_item(ctx, require_sequence(*obs, "obstacles"), [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
-  });
+  each_listed(ctx, r, "obstacles", [&](const Value& g) { s.obstacles.push_back(read_geometry(g, ctx, false)); });
   recover(ctx, [&] {
     if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
   });

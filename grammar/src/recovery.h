@@ -70,4 +70,14 @@ bool section(ReadContext& ctx, F&& read) {
   return ok && items_ok;
 }
 
+// The optional list `key` of a map as a section: each item under each_item(). True when the
+// list is absent or the whole section was read.
+template <typename F>
+bool each_listed(ReadContext& ctx, const MapReader& r, const char* key, F&& read) {
+  return section(ctx, [&] {
+    const Value* list = r.get(key);
+    return !list || each_item(ctx, require_sequence(*list, key), read);
+  });
+}
+
 }  // namespace taskgrasp::grammar::detail

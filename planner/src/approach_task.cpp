@@ -57,7 +57,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   if (!task.arm) throw SpecError(where, "the plan stage needs an `arm:`");
   if (!task.scene) throw SpecError(where, "the plan stage needs a `scene:`");
   auto s = std::make_unique<ApproachSetup>(ApproachSetup{ArmModel::from_spec(*task.arm), task.hand, *task.scene, task.object,
-                                                          nullptr, nullptr, std::nullopt, "", {}, {}, "", -1, ""});
+                                                          nullptr, nullptr, std::nullopt, "", {}, {}, "", std::nullopt, ""});
   s->model = std::make_unique<CollisionModel>(s->arm, s->hand, s->scene, &s->object);
   s->space = std::make_unique<HandArmSpace>(s->arm, s->hand, *s->model);
   s->problem.world_base = to_isometry(s->scene.arm_base);
@@ -143,7 +143,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
       if (d < best) {
         best = d;
         s->problem.goal.arm_rad = sol.q_rad;
-        s->goal_ik_branch = sol.branch.index();
+        s->goal_ik_branch = sol.branch;
       }
     }
     if (!std::isfinite(best)) {

@@ -97,9 +97,8 @@ class PlanStage final : public Stage {
     j["strategy"] = p.strategy == planner::ArmStrategy::kSphere ? "sphere" : "linear";
     j["seed"] = p.seed;
     j["goal_source"] = setup->goal_source;
-    if (setup->goal_ik_branch >= 0) {  // a palm pose's goal: which of the arm's IK solutions (the free one nearest the start)
-      const int b = setup->goal_ik_branch;
-      j["goal_ik_branch"] = {{"index", b}, {"shoulder", (b & 4) != 0}, {"elbow", (b & 2) != 0}, {"wrist", (b & 1) != 0}};
+    if (const auto& b = setup->goal_ik_branch) {  // a palm pose's goal: which of the arm's IK solutions (the free one nearest the start)
+      j["goal_ik_branch"] = {{"index", b->index()}, {"shoulder", b->shoulder}, {"elbow", b->elbow}, {"wrist", b->wrist}};
     }
     j["postures"] = ctx.out.path_to(setup->postures_file);
     // Joint names: the arm's, then every hand angle (followers from their couplings).

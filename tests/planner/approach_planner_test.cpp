@@ -220,7 +220,7 @@ TEST(ApproachTask, GraspGoalsAreNearContactAndCaged) {
     back.translation() -= 60 * back.linear().col(0);
     bool found = false;
     for (const IkSolution& x : ArmIk(s->arm).solve_palm(back)) {
-      if (x.branch.index() != s->goal_ik_branch) continue;
+      if (x.branch != s->goal_ik_branch) continue;
       Configuration b = goal;
       b.arm_rad = x.q_rad;
       EXPECT_FALSE(check_path(s->arm, s->hand, *s->model, {goal, b}, goal, b).ok);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "taskgrasp/planner/approach_planner.h"
+#include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/arm_model.h"
 #include "taskgrasp/planner/collision_model.h"
 #include "taskgrasp/planner/hand_arm_space.h"
@@ -46,7 +47,7 @@ struct ApproachSetup {
   ApproachProblem problem;
   PlannerParameters parameters;
   std::string goal_source;  ///< "joints", "palm pose", "grasp.json"
-  int goal_ik_branch = -1;  ///< IkBranch::index() of the chosen goal (palm goals)
+  std::optional<IkBranch> goal_ik_branch;  ///< the IK branch of the chosen goal (palm goals)
   /// Why a goal from a grasp cannot be reached (out of reach, or every IK solution in
   /// collision); empty otherwise. The grasp is an answer, not the spec's mistake: the plan
   /// stage reports it as its outcome.
