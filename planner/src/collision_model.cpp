@@ -623,6 +623,8 @@ bool CollisionModel::environment_collision(const Configuration& x) const {
   return impl_->any(impl_->environment, impl_->environment_hint, impl_->place(x));
 }
 
+void CollisionModel::set_object_pose(const Eigen::Isometry3d& world_object) { impl_->world_object = world_object; }
+
 std::vector<BodyPair> CollisionModel::colliding_pairs(const Configuration& x) const {
   const auto t = impl_->place(x);
   std::vector<BodyPair> out;

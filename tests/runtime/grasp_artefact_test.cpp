@@ -86,6 +86,14 @@ TEST(GraspInterference, ReportsTheLinksInsideTheObjectButNotTheOnesInContact) {
   EXPECT_NE(std::find(uncontacted.begin(), uncontacted.end(), std::pair<std::string, std::string>{"hand:index.distal", "object"}),
             uncontacted.end());
   task.contacts.front().hand_patch = "index.tip";
+  // One check for many grasps (the solver's refusals) moves the object: it answers as a fresh
+  // model at each pose, in any order.
+  const runtime::GraspInterferenceCheck check(task);
+  for (const Eigen::Vector3d& p : {middle, Eigen::Vector3d(1000, 0, 0), distal, middle}) {
+    compiler::Configuration c = open;
+    c.object_position_mm = p;
+    EXPECT_EQ(check(c)->pairs, at(p).pairs) << p.transpose();
+  }
   // The artefact says what was checked.
   runtime::GraspReport r{"feasible", &cfg, "residual", "test", {}, inside};
   const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));

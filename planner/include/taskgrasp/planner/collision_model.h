@@ -79,6 +79,9 @@ class CollisionModel {
   CollisionModel(CollisionModel&&) noexcept;
   CollisionModel& operator=(CollisionModel&&) noexcept;
 
+  /// Moves the object body to `world_object` (mm): a grasp check tries many object poses in
+  /// the palm frame on one model, without building its hierarchies again.
+  void set_object_pose(const Eigen::Isometry3d& world_object);
   /// Self or environment collision.
   bool in_collision(const Configuration& x) const;
   bool in_collision(const JointVector& x) const;

@@ -13,6 +13,7 @@
 #include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/grammar/spec.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,9 +28,28 @@ struct GraspInterference {
   std::vector<std::string> contact_links;  ///< not checked against the object, in hand order
 };
 
-/// The overlaps at `config` (its angles, and the object's pose in the palm frame), or nothing
-/// when this build has no collision checker (the planner library, with FCL). Throws
-/// grammar::SpecError for an unreadable collision mesh.
+/// The check of one task's grasps: the hand's and the object's collision bodies built once,
+/// the object moved to each grasp's pose. Not for concurrent use (one caller at a time).
+class GraspInterferenceCheck {
+ public:
+  /// Throws grammar::SpecError for an unreadable collision mesh.
+  explicit GraspInterferenceCheck(const grammar::TaskSpec& task);
+  ~GraspInterferenceCheck();
+  GraspInterferenceCheck(const GraspInterferenceCheck&) = delete;
+  GraspInterferenceCheck& operator=(const GraspInterferenceCheck&) = delete;
+
+  /// False when this build has no collision checker (the planner library, with FCL).
+  static bool available();
+  /// The overlaps at `config` (its angles, and the object's pose in the palm frame), or
+  /// nothing when !available().
+  std::optional<GraspInterference> operator()(const compiler::Configuration& config) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// GraspInterferenceCheck(task)(config), for a single grasp.
 std::optional<GraspInterference> grasp_interference(const grammar::TaskSpec& task, const compiler::Configuration& config);
 
 }  // namespace taskgrasp::runtime
