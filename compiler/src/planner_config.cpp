@@ -148,6 +148,7 @@ void solve_block(std::ostringstream& o, const StageSettings& s) {
   o << "  root_attempts: " << b.root_attempts << "\n";
   o << "  lp: " << (b.lp ? "true" : "false") << "\n";
   o << "  eliminate_positions: " << (b.eliminate_positions ? "true" : "false") << "\n";
+  o << "  interference: " << (b.refuse_interference ? "refuse" : "report") << "\n";
 }
 
 // One line per criterion, so that changing one is a one-line diff.

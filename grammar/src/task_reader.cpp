@@ -65,6 +65,12 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
     const std::string o = read_string(v, key);
     if (o != "depth_first" && o != "breadth_first")
       throw SpecError(v.where, "unknown search order '" + o + "'" + hint(o, {"depth_first", "breadth_first"}));
+  } else if (key == "interference") {
+    const std::string rule = read_string(v, key);
+    if (rule != "report" && rule != "refuse") {
+      const std::string h = hint(rule, {"report", "refuse"});
+      throw SpecError(v.where, "unknown interference rule '" + rule + "'" + (h.empty() ? " (it is report or refuse)" : h));
+    }
   } else if (key == "strategy") {
     const std::string s = read_string(v, key);
     if (s != "linear" && s != "sphere") throw SpecError(v.where, "unknown sampling strategy '" + s + "'" + hint(s, {"linear", "sphere"}));
@@ -148,6 +154,7 @@ SolveBlockSpec read_solve_block(const Value& block) {
   if (const Value* x = get("lp")) b.lp = read_bool(*x, "lp");
   if (const Value* x = get("eliminate_positions")) b.eliminate_positions = read_bool(*x, "eliminate_positions");
   if (const Value* x = get("seed")) b.seed = read_seed(*x, "seed");
+  if (const Value* x = get("interference")) b.refuse_interference = read_string(*x, "interference") == "refuse";
   return b;
 }
 

@@ -1,15 +1,18 @@
 // The solve stage (thesis §3.3): solver::solve_grasp on the compiled task, then an independent
 // re-verification of the answer (check_grasp: forward kinematics, the original equations,
 // joint limits) before anything is called feasible; then the overlaps of the hand's collision
-// geometry at that grasp, which the equations do not exclude (grasp_interference.h). Writes
-// grasp.json.
+// geometry at that grasp, which the equations do not exclude (grasp_interference.h): reported,
+// or with `interference: refuse` made an acceptance test inside the search, which then goes on
+// past overlapping grasps. Writes grasp.json.
 #include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/runtime/grasp_artefact.h"
+#include "taskgrasp/runtime/grasp_interference.h"
 #include "taskgrasp/runtime/stage.h"
 #include "taskgrasp/solver/grasp_solver.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace taskgrasp::runtime {
@@ -35,6 +38,22 @@ class SolveStage final : public Stage {
     o.root_attempts = block.root_attempts;
     o.use_lp = block.lp;
     o.seed = block.seed;
+    // The hand's collision bodies, built when first needed: by the refusals during the search
+    // (interference: refuse) or by the report on the grasp found.
+    std::optional<GraspInterferenceCheck> interference;
+    auto check_interference = [&](const compiler::Configuration& c) {
+      if (!interference) interference.emplace(t.task());
+      return (*interference)(c);
+    };
+    if (block.refuse_interference) {
+      if (!GraspInterferenceCheck::available())
+        throw std::runtime_error("solve: interference: refuse needs the collision checker, and this build has none (it was configured without the planner library, FCL)");
+      o.accept = [&](const compiler::Configuration& c) -> std::optional<std::string> {
+        const std::optional<GraspInterference> i = check_interference(c);
+        if (i->pairs.empty()) return std::nullopt;
+        return i->pairs.front().first + " / " + i->pairs.front().second;
+      };
+    }
 
     auto progress = [&](const solver::SearchStats& s, int depth) {
       if (!ctx.progress) return;
@@ -59,6 +78,7 @@ class SolveStage final : public Stage {
                     {"lps", double(res.lps)},
                     {"nv", double(t.canonical.nv())},
                     {"ne", double(t.canonical.ne())}};
+    if (block.refuse_interference) report.stats["refused"] = double(res.refused);
     for (const auto& [name, n] : res.stats.contractions) report.stats["contractions." + name] = double(n);
     for (const auto& [name, n] : res.stats.emptied) report.stats["emptied." + name] = double(n);
     StageOutcome out;
@@ -76,7 +96,7 @@ class SolveStage final : public Stage {
         }
         report.status = "feasible";
         report.config = &*res.config;
-        report.interference = grasp_interference(t.task(), *res.config);
+        report.interference = check_interference(*res.config);
         // kind: krawczyk (every equation in the proof), krawczyk-reduced (a square subsystem
         // proven, the dropped equations only shown tight on the box), residual (not proven).
         const auto& cert = res.certificate;
@@ -85,11 +105,16 @@ class SolveStage final : public Stage {
                                         ? " (" + std::to_string(cert.dropped.size()) + " redundant equations not in the proof)"
                                         : "";
         {
-          char line[200];
-          std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s), certificate: %s%s", res.stats.seconds,
-                        res.root_attempt >= 0 ? "root sampling" : "branch and prune", report.certificate.c_str(), dropped.c_str());
+          const std::string refused = res.refused == 0 ? std::string()
+                                                       : "; " + std::to_string(res.refused) + " overlapping grasp" +
+                                                             (res.refused == 1 ? "" : "s") + " refused first";
+          char line[300];
+          std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s%s), certificate: %s%s", res.stats.seconds,
+                        res.root_attempt >= 0 ? "root sampling" : "branch and prune", refused.c_str(), report.certificate.c_str(),
+                        dropped.c_str());
           out.message = line;
         }
+
         if (report.interference && !report.interference->pairs.empty()) {
           const auto& pairs = report.interference->pairs;
           out.message += "; but the hand's collision geometry overlaps at " + std::to_string(pairs.size()) + " pair" +
@@ -121,7 +146,15 @@ class SolveStage final : public Stage {
         report.certificate = "none";
         report.certificate_detail = res.reason;
         out.status = StageStatus::kLimit;
-        out.message = "no grasp found before the limit (" + res.reason + "); nothing was proven";
+        out.message = "no grasp found before the limit (" + res.reason + ")";
+        if (res.refused > 0) {
+          const std::string refusals = std::to_string(res.refused) + " grasp" + (res.refused == 1 ? "" : "s") +
+                                       " satisfied the equations but were refused: the hand's collision geometry overlapped (first: " +
+                                       res.first_refusal + ")";
+          report.certificate_detail += "; " + refusals;
+          out.message += "; " + refusals;
+        }
+        out.message += "; nothing was proven";
         break;
     }
     ctx.out.write("grasp.json", grasp_json(t.task(), report));

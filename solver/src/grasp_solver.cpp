@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 namespace taskgrasp::solver {
@@ -80,13 +81,33 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
   const Lifter lifter(task, original);
   std::atomic<long> posture_runs{0};
 
-  auto attempt = [&](const PostureBounds& b, std::uint64_t seed) -> std::optional<std::pair<compiler::Configuration, std::vector<double>>> {
+  // Refusals by the caller's acceptance test: counted, and the first one's reason kept by the
+  // lowest key (root attempt index, then box id after them) so that it does not depend on
+  // thread timing.
+  std::mutex accept_mutex;
+  std::atomic<long> refused{0};
+  std::uint64_t first_refusal_key = ~std::uint64_t{0};
+  std::string first_refusal;
+  using Found = std::optional<std::pair<compiler::Configuration, std::vector<double>>>;
+  auto attempt = [&](const PostureBounds& b, std::uint64_t seed, std::uint64_t key) -> Found {
     ++posture_runs;
     PostureResult r = posture.solve(b, seed, deadline);
     if (!r.converged) return std::nullopt;
     auto x = lifter.lift(r.config, options.accept_residual);
     if (!x) return std::nullopt;
-    return std::make_pair(compiler::configuration_from_point(task, original, *x), std::move(*x));
+    compiler::Configuration cfg = compiler::configuration_from_point(task, original, *x);
+    if (options.accept) {
+      const std::lock_guard<std::mutex> lock(accept_mutex);
+      if (std::optional<std::string> why = options.accept(cfg)) {
+        ++refused;
+        if (key < first_refusal_key) {
+          first_refusal_key = key;
+          first_refusal = std::move(*why);
+        }
+        return std::nullopt;
+      }
+    }
+    return std::make_pair(std::move(cfg), std::move(*x));
   };
 
   // 0. Propagation on the initial box (tens of microseconds): a task whose contacts are out of
@@ -106,14 +127,20 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     }
   }
   // 1. Root sampling, in rounds of `workers` attempts; the smallest successful index wins.
+  //    Points refused by the acceptance test extend the rounds to refused_root_attempts: the
+  //    equations are easy there, and another draw is cheaper than the tree.
   const PostureBounds root_bounds = bounds_of(task, original, root);
-  for (int first = 0; first < options.root_attempts && !out.point && !deadline.passed(); first += workers) {
-    const int n = std::min(workers, options.root_attempts - first);
-    std::vector<std::optional<std::pair<compiler::Configuration, std::vector<double>>>> found(static_cast<std::size_t>(n));
+  int root_limit = options.root_attempts;
+  for (int first = 0; first < root_limit && !out.point && !deadline.passed(); first += workers) {
+    const int n = std::min(workers, root_limit - first);
+    std::vector<Found> found(static_cast<std::size_t>(n));
     std::vector<std::thread> threads;
-    for (int i = 1; i < n; ++i)
-      threads.emplace_back([&, i] { found[static_cast<std::size_t>(i)] = attempt(root_bounds, mix(options.seed, static_cast<std::uint64_t>(first + i))); });
-    found[0] = attempt(root_bounds, mix(options.seed, static_cast<std::uint64_t>(first)));
+    auto run = [&](int i) {
+      const auto k = static_cast<std::uint64_t>(first + i);
+      found[static_cast<std::size_t>(i)] = attempt(root_bounds, mix(options.seed, k), k);
+    };
+    for (int i = 1; i < n; ++i) threads.emplace_back(run, i);
+    run(0);
     for (auto& t : threads) t.join();
     for (int i = 0; i < n; ++i)
       if (found[static_cast<std::size_t>(i)]) {
@@ -122,6 +149,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
         out.root_attempt = first + i;
         break;
       }
+    if (refused > 0) root_limit = std::max(root_limit, options.refused_root_attempts);
   }
 
   std::vector<std::unique_ptr<PropagationContractor>> hc4;
@@ -144,7 +172,8 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     NodeLocalSolver local = [&](const Box& box, const NodeContext& where) -> std::optional<std::vector<double>> {
       const PostureBounds b = bounds_of(task, original, box);
       for (int j = 0; j < options.box_attempts && !deadline.passed(); ++j)
-        if (auto f = attempt(b, mix(mix(options.seed, where.id), static_cast<std::uint64_t>(j) + 1000003ULL)))
+        if (auto f = attempt(b, mix(mix(options.seed, where.id), static_cast<std::uint64_t>(j) + 1000003ULL),
+                             (std::uint64_t{1} << 62) + where.id))
           return std::move(f->second);
       return std::nullopt;
     };
@@ -170,6 +199,8 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     out.reason = "solution found by root sampling";
   }
   out.posture_runs = posture_runs.load();
+  out.refused = refused.load();
+  out.first_refusal = std::move(first_refusal);
   out.stats.seconds = deadline.elapsed();
   if (out.point) out.certificate = certify(original, *out.point);  // bounded: not cut by the deadline (deadline.h)
   return out;

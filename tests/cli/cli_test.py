@@ -56,6 +56,26 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 4, f"box limit exits 4 (got {r.returncode})")
     d = json.loads((tmp / "lim/grasp.json").read_text())
     check(d["status"] == "limit" and d["certificate"]["kind"] == "none", "box limit reports status limit")
+    # interference: refuse. The guitar chord is found clear of the hand's collision geometry after
+    # some refusals (the shipped task, which reports, keeps an overlapping grasp); the scalpel
+    # pinch has only overlapping grasps, so the search ends at a limit that counts them.
+    r = solve("examples/guitar_playing_clear.yaml", tmp / "clear")
+    check(r.returncode == 0, f"guitar_playing_clear exits 0 (got {r.returncode}: {r.stderr.strip()})")
+    d = json.loads((tmp / "clear/grasp.json").read_text())
+    jsonschema.validate(d, schema)
+    check(d["interference"]["checked"] and d["interference"]["pairs"] == [], "a refusing solve's grasp has no overlaps")
+    check(d["stats"]["refused"] > 0, f"overlapping grasps were refused first ({d['stats'].get('refused')})")
+    check("overlapping grasp" in r.stderr + r.stdout, "the solve line says grasps were refused")
+    solve("specs/tasks/guitar/playing.yaml", tmp / "kept")
+    d = json.loads((tmp / "kept/grasp.json").read_text())
+    check(d["interference"]["pairs"] != [] and "refused" not in d["stats"], "the reporting task keeps an overlapping grasp")
+    r = solve("tests/cli/refuse_scalpel.yaml", tmp / "refused", "--max-time", "1")
+    check(r.returncode == 4, f"a search whose every grasp is refused exits 4 (got {r.returncode}: {r.stderr.strip()})")
+    d = json.loads((tmp / "refused/grasp.json").read_text())
+    jsonschema.validate(d, schema)
+    check(d["status"] == "limit" and "were refused: the hand's collision geometry overlapped (first: hand:" in d["certificate"]["detail"],
+          f"the limit says why: {d['certificate']['detail']}")
+    check("grasps satisfied the equations but were refused" in r.stderr, f"and so does the message: {r.stderr.strip()}")
     # Bad input: exit 2, file:line:col, no output directory.
     bad = tmp / "bad.yaml"
     bad.write_text("kind: task\nname: x\nhand: nowhere.yaml\n")

@@ -11,6 +11,7 @@ solve:  # run skips this stage (the plan block gives its goal); taskgrasp solve 
   root_attempts: 16
   lp: true
   eliminate_positions: false
+  interference: report
 quality: null
 hand:
   name: "sah"

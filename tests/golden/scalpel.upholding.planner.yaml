@@ -11,6 +11,7 @@ solve:
   root_attempts: 16
   lp: true
   eliminate_positions: false
+  interference: report
 quality:  # read by no stage yet (the optimize stage, thesis ch.4, has not landed)
   combination: serial
   criteria:

@@ -82,7 +82,8 @@ TEST(SolveBlock, TheLanguagesDefaultsAreTheSolversAndABlockSetsThem) {
   const std::string task = "kind: task\nname: t\nhand: " + testing::source_path("specs/hands/sah.yaml") +
                            "\nobject: " + testing::source_path("specs/objects/scalpel.yaml") +
                            "\ncontacts:\n  - {hand: index.tip, object: handle.left}\nstages:\n  solve: {sigma: 0.5, order: breadth_first, "
-                           "max_time: 3, max_boxes: 70, threads: 1, root_attempts: 4, lp: off, eliminate_positions: yes}\n";
+                           "max_time: 3, max_boxes: 70, threads: 1, root_attempts: 4, lp: off, eliminate_positions: yes, "
+                           "interference: refuse}\n";
   const auto loaded = grammar::load_spec_text(task, testing::source_path("tests/t.yaml"));
   const grammar::SolveBlockSpec& b = *std::get<grammar::TaskSpec>(loaded.spec).stage("solve")->solve;
   EXPECT_EQ(b.sigma, 0.5);
@@ -93,6 +94,9 @@ TEST(SolveBlock, TheLanguagesDefaultsAreTheSolversAndABlockSetsThem) {
   EXPECT_EQ(b.root_attempts, 4);
   EXPECT_FALSE(b.lp);
   EXPECT_TRUE(b.eliminate_positions);
+  EXPECT_TRUE(b.refuse_interference);
+  EXPECT_FALSE(block.refuse_interference) << "report by default";
+  EXPECT_FALSE(solver.accept) << "no acceptance test by default";
 }
 
 TEST(SolvePlanted, HundredPlantedProblemsAreSolvedAndVerified) {
@@ -281,6 +285,58 @@ TEST(PostureSearch, ConvergesFromThePlantedConfigurationAndStaysInBounds) {
       EXPECT_EQ(prm[2], 0.5);
     }
   }
+}
+
+// The acceptance test (GraspSolveOptions::accept, what `interference: refuse` plugs in): a
+// refused point is counted with its reason and the search goes on; refusing every point never
+// turns a feasible problem into "infeasible", and refusing changes nothing on an infeasible one.
+TEST(SolveAcceptance, ARefusedPointIsCountedAndTheSearchGoesOn) {
+  compiler::Configuration planted;
+  const Problem p = make_problem(testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 4), planted));
+  solver::GraspSolveOptions o = fast_options(3);
+  const auto free = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  ASSERT_EQ(free.status, solver::SearchStatus::kFound) << free.reason;
+  EXPECT_EQ(free.refused, 0);
+  int calls = 0;
+  o.accept = [&](const compiler::Configuration& c) -> std::optional<std::string> {
+    EXPECT_TRUE(runtime::check_grasp(p.task, c).ok(1e-8)) << "only verified points are offered";
+    ++calls;
+    return calls <= 3 ? std::optional<std::string>("refusal " + std::to_string(calls)) : std::nullopt;
+  };
+  const auto r = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  ASSERT_EQ(r.status, solver::SearchStatus::kFound) << r.reason;
+  EXPECT_EQ(r.refused, 3);
+  EXPECT_EQ(r.first_refusal, "refusal 1");
+  EXPECT_EQ(calls, 4);
+  EXPECT_GT(r.root_attempt, free.root_attempt) << "a later attempt than the unrefused search's";
+  EXPECT_NE(*r.point, *free.point);
+  EXPECT_TRUE(runtime::check_grasp(p.task, *r.config).ok(1e-8));
+}
+
+TEST(SolveAcceptance, RefusingEveryPointEndsAtALimitNeverInfeasible) {
+  compiler::Configuration planted;
+  const Problem p = make_problem(testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 4), planted));
+  solver::GraspSolveOptions o = fast_options(3);
+  o.root_attempts = 2;
+  o.refused_root_attempts = 6;
+  o.box_attempts = 1;
+  o.lp_budget = 4;
+  o.search.max_boxes = 40;
+  o.search.threads = 2;
+  o.accept = [](const compiler::Configuration&) -> std::optional<std::string> { return "never"; };
+  const auto r = solver::solve_grasp(p.task, p.original, p.canonical, o);
+  EXPECT_EQ(r.status, solver::SearchStatus::kLimit) << r.reason;
+  EXPECT_FALSE(r.point);
+  EXPECT_GE(r.refused, 1);
+  EXPECT_EQ(r.first_refusal, "never");
+  EXPECT_GE(r.posture_runs, 6) << "a refusal extends the root attempts to refused_root_attempts";
+
+  const Problem out_of_reach = make_problem(wide_pinch("index", 500.0));
+  solver::GraspSolveOptions refuse_all = fast_options(3);
+  refuse_all.accept = o.accept;
+  const auto inf = solver::solve_grasp(out_of_reach.task, out_of_reach.original, out_of_reach.canonical, refuse_all);
+  EXPECT_EQ(inf.status, solver::SearchStatus::kExhausted) << inf.reason;
+  EXPECT_EQ(inf.refused, 0);
 }
 
 class SolveTable32 : public ::testing::TestWithParam<const char*> {};

@@ -250,6 +250,9 @@ struct SolveBlockSpec {
   int root_attempts = 16;          ///< local searches from random postures before the tree search
   bool lp = true;                  ///< shrink boxes with linear programs
   bool eliminate_positions = false;
+  /// interference: refuse. A grasp whose hand's collision geometry overlaps the object or
+  /// itself is refused and the search goes on; report (false) keeps it and lists the overlaps.
+  bool refuse_interference = false;
   unsigned seed = 1;
 };
 

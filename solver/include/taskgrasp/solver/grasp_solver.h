@@ -13,6 +13,11 @@
 //     contact-parameter ranges. Completeness (the infeasibility proof) rests only on the
 //     contractors, which are rigorous; the local search can only find points.
 //  3. The accepted point is certified (certify.h: Krawczyk on a square subsystem).
+// A caller's acceptance test (GraspSolveOptions::accept) can refuse points the equations allow,
+// e.g. a hand whose collision geometry passes into the object: a refused point is counted and
+// the search goes on (more root attempts, then the tree, whose box stays open and is split).
+// Completeness is unchanged: "every box discarded" still means the equations have no solution;
+// boxes that hold only refused points are never discarded, so the search then ends at a limit.
 // The time limit (search.max_seconds, --max-time) is a deadline consulted inside every loop
 // that can run long, on search.clock (deadline.h): root attempts, each local search's
 // iterations, each box's contractor fixpoint and the LPs of the LP contractor; a solve returns
@@ -28,6 +33,8 @@
 #include "taskgrasp/solver/certify.h"
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -43,6 +50,13 @@ struct GraspSolveOptions {
   std::uint64_t seed = 1;
   /// A polished point is accepted when max_i |r_i| / scale_i is at most this.
   double accept_residual = 1e-10;
+  /// Further acceptance of a verified point: empty to accept, else why it is refused. Called
+  /// from the worker threads, one call at a time (the solver serialises the calls).
+  std::function<std::optional<std::string>(const compiler::Configuration&)> accept;
+  /// Root attempts made when every one so far was refused (accept) rather than unconverged:
+  /// a task whose equations are easy but whose first points overlap gets more draws before
+  /// the tree search.
+  int refused_root_attempts = 256;
 };
 
 struct GraspSolveResult {
@@ -55,6 +69,8 @@ struct GraspSolveResult {
   long lps = 0;               ///< linear programs solved
   long posture_runs = 0;      ///< minimal-coordinate local searches
   long root_attempt = -1;     ///< index of the root attempt that found the point, if one did
+  long refused = 0;           ///< verified points the acceptance test refused
+  std::string first_refusal;  ///< its reason for the first of them (lowest attempt, then first box)
 };
 
 /// `original` and `canonical` are the task's systems as compiled (canonical = to_canonical of
