@@ -234,6 +234,7 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
                    const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx);
 void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx);
 void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx);
+void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_runs, ReadContext& ctx);
 
 }  // namespace
 
@@ -319,6 +320,35 @@ void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t,
       ctx.sink.warn(e.key_where, stage + " is not implemented yet; its block is ignored");
     } else if (e.key == "solve" && plan_runs && plan && plan->plan && !plan->plan->goal_from_grasp()) {
       ctx.sink.warn(e.key_where, stage + " will not run: the plan block gives its goal (only `taskgrasp solve` reads this block)");
+    }
+  }
+  warn_missing_geometry(stages, t, plan_runs, ctx);
+}
+
+// Collision geometry that a running check needs but the task's hand or object lacks: the plan
+// stage's approach passes through a body without geometry, and `interference: refuse` cannot
+// see the object without it. Warned at the block that relies on it (the hand and object read
+// without error only: after a mistake in them their geometry is not known).
+void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_runs, ReadContext& ctx) {
+  const bool object_known = !t.object.name.empty() && !t.object.patches.empty();
+  const bool hand_known = !t.hand.name.empty() && !t.hand.links.empty();
+  const auto none = [](const std::string& kind, const std::string& name) {
+    return kind + " '" + name + "' has no collision geometry (no `collision:`)";
+  };
+  for (const auto& e : stages.entries) {
+    if (e.key == "plan" && plan_runs) {
+      if (hand_known && t.hand.collision.empty())
+        ctx.sink.warn(e.key_where, none("hand", t.hand.name) + ": the approach cannot keep it out of the scene or the object");
+      if (object_known && t.object.collision.empty())
+        ctx.sink.warn(e.key_where, none("object", t.object.name) + ": the approach does not avoid it");
+    } else if (e.key == "solve") {
+      const StageSpec* solve = t.stage("solve");
+      const Value* rule = e.value.is_map() ? e.value.find("interference") : nullptr;
+      if (!rule || !solve || !solve->solve || !solve->solve->refuse_interference) continue;
+      if (hand_known && t.hand.collision.empty())
+        ctx.sink.warn(rule->where, "interference: refuse checks nothing: " + none("hand", t.hand.name));
+      else if (object_known && t.object.collision.empty())
+        ctx.sink.warn(rule->where, "interference: refuse checks the hand against itself only: " + none("object", t.object.name));
     }
   }
 }

@@ -141,7 +141,10 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
     if (r.interference) {
       json pairs = json::array();
       for (const auto& [a, b] : r.interference->pairs) pairs.push_back(json::array({a, b}));
-      j["interference"] = {{"checked", true}, {"pairs", pairs}, {"contact_links", r.interference->contact_links}};
+      j["interference"] = {{"checked", true},
+                           {"pairs", pairs},
+                           {"contact_links", r.interference->contact_links},
+                           {"without_geometry", r.interference->without_geometry}};
     } else {
       j["interference"] = {{"checked", false}, {"reason", "this build has no collision checker (the planner library, with FCL)"}};
     }

@@ -9,6 +9,7 @@ namespace taskgrasp::runtime {
 struct GraspInterferenceCheck::Impl {
   std::set<std::string> touching;  // links bearing a contact
   std::vector<std::string> contact_links;
+  std::vector<std::string> without_geometry;
   planner::CollisionModel model;
 
   static std::set<std::string> touching_links(const grammar::TaskSpec& task) {
@@ -21,8 +22,13 @@ struct GraspInterferenceCheck::Impl {
 
   explicit Impl(const grammar::TaskSpec& task)
       : touching(touching_links(task)), model(task.hand, task.object, Eigen::Isometry3d::Identity()) {
-    for (const auto& l : task.hand.links)
+    std::set<std::string> with_geometry;
+    for (const auto& g : task.hand.collision) with_geometry.insert(g.link);
+    for (const auto& l : task.hand.links) {
       if (touching.count(l.name)) contact_links.push_back(l.name);
+      if (!with_geometry.count(l.name)) without_geometry.push_back("hand:" + l.name);
+    }
+    if (task.object.collision.empty()) without_geometry.push_back("object");
   }
 };
 
@@ -34,6 +40,7 @@ bool GraspInterferenceCheck::available() { return true; }
 std::optional<GraspInterference> GraspInterferenceCheck::operator()(const compiler::Configuration& config) const {
   GraspInterference out;
   out.contact_links = impl_->contact_links;
+  out.without_geometry = impl_->without_geometry;
   Eigen::Isometry3d object_in_palm = Eigen::Isometry3d::Identity();
   object_in_palm.linear() = config.object_rotation;
   object_in_palm.translation() = config.object_position_mm;

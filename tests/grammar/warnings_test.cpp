@@ -186,6 +186,33 @@ TEST(Warnings, ASolveBlockIsIdleWhenThePlanBlockGivesItsGoal) {
             (std::vector<std::string>{at + "11:3: warning: stage 'plan' will not run: the task has no arm"}));
 }
 
+TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
+  // The corpus's hand (with collision geometry) and an inline object without: the approach
+  // would pass through the object, and interference: refuse could not see it.
+  const std::string at = kVirtual.string() + ":";
+  const auto bare = [](const std::string& more) {
+    return load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
+                "object: {name: bare, patches: [{name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], "
+                "[[10, 0, 10], [10, 10, 10]]]}]}\ncontacts:\n  - {hand: finger.tip, object: top}\n" + more);
+  };
+  EXPECT_EQ(warning_lines(bare(kArm + kScene + "stages:\n  solve: {interference: refuse}\n  plan: ~\n")),
+            (std::vector<std::string>{
+                at + "11:25: warning: interference: refuse checks the hand against itself only: object 'bare' has no collision "
+                     "geometry (no `collision:`)",
+                at + "12:3: warning: object 'bare' has no collision geometry (no `collision:`): the approach does not avoid it",
+            }));
+  // Reporting (the default) asks nothing of the object, and without arm and scene no plan runs.
+  EXPECT_TRUE(bare("stages:\n  solve: {interference: report}\n").warnings.empty());
+  EXPECT_TRUE(bare("stages:\n  solve: ~\n").warnings.empty());
+  // A hand without any: refuse checks nothing at all.
+  const auto bare_hand = load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand:\n  use: ../bad_input/support/hand.yaml\n"
+                              "  override: {collision: []}\nobject: ../bad_input/support/object.yaml\ncontacts:\n"
+                              "  - {hand: finger.tip, object: block.top}\nstages: {solve: {interference: refuse}}\n");
+  EXPECT_EQ(warning_lines(bare_hand),
+            (std::vector<std::string>{at + "10:32: warning: interference: refuse checks nothing: hand 'mini' has no collision "
+                                           "geometry (no `collision:`)"}));
+}
+
 TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
   // The inline hand's axis warns at its own position inside the task file.
   const auto loaded = load(R"(kind: task

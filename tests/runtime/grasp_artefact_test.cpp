@@ -100,6 +100,15 @@ TEST(GraspInterference, ReportsTheLinksInsideTheObjectButNotTheOnesInContact) {
   EXPECT_EQ(j["interference"]["checked"], true);
   EXPECT_EQ(j["interference"]["pairs"][0].size(), 2u);
   EXPECT_EQ(j["interference"]["contact_links"], nlohmann::json::array({"index.distal"}));
+  EXPECT_EQ(j["interference"]["without_geometry"], nlohmann::json::array()) << "every SA hand link and the ball have geometry";
+  // What has no geometry is in no pair, and the artefact says so rather than claim it clear.
+  task.object.collision.clear();
+  task.hand.collision.erase(std::remove_if(task.hand.collision.begin(), task.hand.collision.end(),
+                                           [](const grammar::GeometrySpec& g) { return g.link == "thumb.base"; }),
+                            task.hand.collision.end());
+  const auto bare = at(middle);
+  EXPECT_EQ(bare.without_geometry, (std::vector<std::string>{"hand:thumb.base", "object"}));
+  for (const auto& [a, b] : bare.pairs) EXPECT_NE(b, "object") << a;
 }
 #endif
 

@@ -25,3 +25,6 @@ patches:
     control_points:
       - [[10, -20, 10], [10, 20, 10]]
       - [[10, -20, 40], [10, 20, 40]]
+collision:
+  - {link: palm, box: [20, 40, 50], pose: {position: [20, 0, 25]}}
+  - {link: finger, capsule: {radius: 4, length: 20}, pose: {position: [10, 0, -4], rpy: [0, 90, 0]}}

@@ -13,3 +13,5 @@ patches:
     control_points:
       - [[0, 0, 0], [0, 0, 10]]
       - [[10, 0, 0], [10, 0, 10]]
+collision:
+  - {box: [10, 10, 10], pose: {position: [5, 5, 5]}}

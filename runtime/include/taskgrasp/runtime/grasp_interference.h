@@ -26,6 +26,9 @@ struct GraspInterference {
   /// moving joints apart), then each hand link against the object.
   std::vector<std::pair<std::string, std::string>> pairs;
   std::vector<std::string> contact_links;  ///< not checked against the object, in hand order
+  /// Bodies without collision geometry, so in no checked pair: "hand:<link>" in hand order,
+  /// then "object". Empty for every bundled task.
+  std::vector<std::string> without_geometry;
 };
 
 /// The check of one task's grasps: the hand's and the object's collision bodies built once,
