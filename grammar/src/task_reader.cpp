@@ -7,7 +7,10 @@
 #include "reference.h"
 #include "taskgrasp/grammar/expression.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -234,6 +237,7 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
                    const std::vector<std::string>& object_patches, TaskSpec& t, ReadContext& ctx);
 void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx);
 void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t, ReadContext& ctx);
+void warn_scale(const Value& object_ref, const HandSpec& hand, const ObjectSpec& object, ReadContext& ctx);
 void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_runs, ReadContext& ctx);
 
 }  // namespace
@@ -257,6 +261,7 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
     object_read = true;
   });
   const bool object_ok = object_read && ctx.patches_complete;
+  if (hand_ok && object_ok) warn_scale(r.require("object"), t.hand, t.object, ctx);
   std::vector<std::string> hand_patches, object_patches;
   for (const auto& p : t.hand.patches) hand_patches.push_back(p.name);
   for (const auto& p : t.object.patches) object_patches.push_back(p.name);
@@ -323,6 +328,49 @@ void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t,
     }
   }
   warn_missing_geometry(stages, t, plan_runs, ctx);
+}
+
+// A units slip: an object written in metres under `units: {length: mm}` (a 60 mm can as 0.06,
+// so 0.06 mm) or the reverse, is a legal document that no contact can reach, and the solve
+// stage only finds that out at its time limit. The hand's size is its reach at zero angles (the
+// farthest joint point or hand patch control point from the root, each chained through its
+// joints' points and reference orientations); the object's is the diagonal of its patches'
+// control points' bounding box. Warned at the task's `object:` when they differ by more than
+// 100 times (every bundled task is within 4: the SA hand reaches 275 mm, its objects span
+// 77-836 mm).
+void warn_scale(const Value& object_ref, const HandSpec& hand, const ObjectSpec& object, ReadContext& ctx) {
+  std::map<std::string, Eigen::Isometry3d> frame{{hand.root, Eigen::Isometry3d::Identity()}};
+  double reach = 0.0;
+  for (bool grew = true; grew;) {  // joints in any order: place each child once its parent is placed
+    grew = false;
+    for (const auto& j : hand.joints) {
+      const auto parent = frame.find(j.parent);
+      if (parent == frame.end() || frame.count(j.child)) continue;
+      Eigen::Isometry3d child = parent->second;
+      child.translate(j.point_mm);
+      child.rotate(j.reference);
+      reach = std::max(reach, child.translation().norm());
+      frame.emplace(j.child, child);
+      grew = true;
+    }
+  }
+  for (const auto& p : hand.patches)
+    if (const auto f = frame.find(p.link); f != frame.end())
+      for (const auto& c : p.patch.control_points()) reach = std::max(reach, (f->second * c).norm());
+  Eigen::AlignedBox3d box;
+  for (const auto& p : object.patches)
+    for (const auto& c : p.patch.control_points()) box.extend(c);
+  if (box.isEmpty() || !(reach > 0)) return;
+  const double size = box.diagonal().norm();
+  if (size * 100 >= reach && size <= 100 * reach) return;
+  const auto mm = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, x < 1000 ? "%.3g mm" : "%.0f mm", x);
+    return std::string(b);
+  };
+  ctx.sink.warn(object_ref.where, "object '" + object.name + "' spans " + mm(size) + " and hand '" + hand.name + "' reaches " + mm(reach) +
+                                      ": " + (size < reach ? "smaller" : "larger") +
+                                      " by more than 100 times; are its lengths in the units its document declares (units: {length: mm | cm | m})?");
 }
 
 // Collision geometry that a running check needs but the task's hand or object lacks: the plan

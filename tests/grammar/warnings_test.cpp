@@ -213,6 +213,29 @@ TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
                                            "geometry (no `collision:`)"}));
 }
 
+TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {
+  // The corpus's hand reaches 54.1 mm (its fingertip patch's far corner); a flat 10 mm block
+  // (diagonal 14.1 mm) written in metres under `units: {length: mm}` is 0.01 mm, and in
+  // millimetres under `units: {length: m}` 10 m. Both are legal, and no contact could be reached.
+  const std::string at = kVirtual.string() + ":";
+  const auto block = [](const std::string& units, const std::string& edge) {
+    return load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
+                "object: {name: block, units: {length: " + units + "}, patches: [{name: top, degree: [1, 1], control_points: "
+                "[[[0, 0, " + edge + "], [0, " + edge + ", " + edge + "]], [[" + edge + ", 0, " + edge + "], [" + edge + ", " + edge + ", " +
+                edge + "]]]}]}\ncontacts:\n  - {hand: finger.tip, object: top}\n");
+  };
+  EXPECT_TRUE(block("mm", "10").warnings.empty());
+  EXPECT_TRUE(block("m", "0.01").warnings.empty());
+  EXPECT_EQ(warning_lines(block("mm", "0.01")),
+            (std::vector<std::string>{at + "5:9: warning: object 'block' spans 0.0141 mm and hand 'mini' reaches 54.1 mm: smaller by "
+                                           "more than 100 times; are its lengths in the units its document declares (units: {length: "
+                                           "mm | cm | m})?"}));
+  EXPECT_EQ(warning_lines(block("m", "10")),
+            (std::vector<std::string>{at + "5:9: warning: object 'block' spans 14142 mm and hand 'mini' reaches 54.1 mm: larger by "
+                                           "more than 100 times; are its lengths in the units its document declares (units: {length: "
+                                           "mm | cm | m})?"}));
+}
+
 TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
   // The inline hand's axis warns at its own position inside the task file.
   const auto loaded = load(R"(kind: task
