@@ -68,7 +68,7 @@ std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
 }
 
 std::vector<std::string> artefact_names() {
-  std::vector<std::string> names = {"manifest.json"};
+  std::vector<std::string> names = {"manifest.json", "timings.json"};
   std::vector<std::unique_ptr<Stage>> stages = available_stages();
 #ifdef TASKGRASP_HAS_PLANNER
   stages.push_back(make_plan_stage());

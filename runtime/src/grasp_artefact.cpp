@@ -150,9 +150,9 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
     }
   }
   json stats = json::object();
-  // Counts as integers; only times are fractional.
+  // Counts, as integers (the solver's time is in timings.json, not here: same inputs, same bytes).
   for (const auto& [k, v] : r.stats) {
-    if (k != "seconds" && std::floor(v) == v && std::abs(v) < 9e15) stats[k] = static_cast<long long>(v);
+    if (std::floor(v) == v && std::abs(v) < 9e15) stats[k] = static_cast<long long>(v);
     else stats[k] = v;
   }
   j["stats"] = stats;

@@ -1,6 +1,7 @@
 #include "taskgrasp/runtime/stage.h"
 
 #include "json_text.h"
+#include "taskgrasp/grammar/file_digest.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   manifest["dependencies"]["ompl"] = TASKGRASP_OMPL_VERSION;
   manifest["dependencies"]["fcl"] = TASKGRASP_FCL_VERSION;
 #endif
+  nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   nlohmann::ordered_json timings = nlohmann::ordered_json::array();
   PipelineResult result;
   StageContext ctx{task, out, seed, std::move(progress)};
@@ -55,17 +57,19 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     static const char* names[] = {"ok", "infeasible", "limit", "unreachable"};
     nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
     if (o.seed) entry["seed"] = *o.seed;
-    entry["seconds"] = seconds;
     entry["inputs"] = inputs;
     // What it wrote (a plan stage keeps a copy of the grasp it was given, say).
     entry["outputs"] = std::vector<std::string>(out.written().begin() + static_cast<std::ptrdiff_t>(written_before), out.written().end());
-    timings.push_back(entry);
+    entries.push_back(entry);
+    nlohmann::ordered_json time = {{"stage", stage->name()}, {"seconds", seconds}};
+    for (const auto& [name, s] : o.timings) time[name] = s;
+    timings.push_back(time);
     if (o.status != StageStatus::kOk) {
       result.status = o.status;
       result.message = o.message;
       // The stages after it do not run: said, so that a missing artefact is explained.
       for (std::size_t rest = k + 1; rest < stages.size(); ++rest)
-        timings.push_back({{"stage", stages[rest]->name()},
+        entries.push_back({{"stage", stages[rest]->name()},
                            {"status", "not run"},
                            {"reason", stage->name() + " gave no answer"},
                            {"inputs", nlohmann::ordered_json::array()},
@@ -74,8 +78,17 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
     }
     if (!o.message.empty()) result.summaries.push_back(stage->name() + ": " + o.message);
   }
-  manifest["stages"] = timings;
+  manifest["stages"] = entries;
+  // Each artefact's digest as written: the next run into this directory refuses to replace
+  // one that was edited since (run_directory.h). Deterministic, as the artefacts are.
+  nlohmann::ordered_json digests = nlohmann::ordered_json::object();
+  for (const auto& name : out.written()) digests[name] = grammar::sha256_hex(out.read(name));
+  manifest["sha256"] = digests;
   out.write("manifest.json", detail::json_text(manifest));
+  out.write("timings.json", detail::json_text({{"tool", "taskgrasp"},
+                                               {"about", "the times of this run on this machine, in seconds: the one file of a run "
+                                                         "that differs from run to run"},
+                                               {"stages", timings}}));
   return result;
 }
 

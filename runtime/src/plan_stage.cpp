@@ -152,9 +152,6 @@ class PlanStage final : public Stage {
     for (const auto& [k, v] : r.stats.pmds_used) used[std::to_string(k)] = v;
     st["pmds_used"] = used;  // PMDs besides the thumb base -> nodes sampled with that many
     st["collision_checks"] = r.stats.collision_checks;
-    st["seconds"] = r.stats.seconds;
-    st["solution_seconds"] = r.stats.solution_seconds;
-    st["smoothing_seconds"] = r.stats.smoothing_seconds;
     st["iterations"] = r.stats.iterations;
     st["hypercubes"] = r.stats.hypercubes;
     st["final_rho"] = r.stats.final_rho;
@@ -180,6 +177,9 @@ class PlanStage final : public Stage {
     ctx.out.write("path.json", detail::json_text(j));
 
     StageOutcome out;
+    out.timings = {{"planner_seconds", r.stats.seconds},
+                   {"solution_seconds", r.stats.solution_seconds},
+                   {"smoothing_seconds", r.stats.smoothing_seconds}};
     char line[256];
     if (r.solved) {
       std::snprintf(line, sizeof line,

@@ -1,6 +1,7 @@
 #include "taskgrasp/runtime/run_directory.h"
 
 #include "taskgrasp/compiler/artefact_path.h"
+#include "taskgrasp/grammar/file_digest.h"
 #include "taskgrasp/runtime/stage.h"
 
 #include <nlohmann/json.hpp>
@@ -110,6 +111,8 @@ std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
   if (!m.is_object() || m.value("tool", nlohmann::json()) != "taskgrasp" || !m.contains("stages") || !m["stages"].is_array())
     return std::nullopt;
   std::vector<std::string> files{"manifest.json"};
+  // A manifest with digests came with a timings.json, which is in no stage's outputs.
+  if (m.contains("sha256")) files.push_back("timings.json");
   const std::vector<std::string> ours = artefact_names();
   for (const auto& stage : m["stages"]) {
     if (!stage.is_object() || !stage.contains("outputs") || !stage["outputs"].is_array()) continue;
@@ -117,6 +120,30 @@ std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
       if (o.is_string() && std::find(ours.begin(), ours.end(), o.get<std::string>()) != ours.end()) files.push_back(o.get<std::string>());
   }
   return files;
+}
+
+// The files of an earlier run in `dir` that differ from what it wrote: their SHA-256 is not
+// the one its manifest.json records (a run since 2026-12-23; an older manifest records none,
+// and nothing is found). A file the run wrote but that is gone is not changed.
+std::vector<std::string> edited_files(const fs::path& dir, const std::vector<std::string>& recorded) {
+  std::ifstream in(dir / "manifest.json", std::ios::binary);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::vector<std::string> edited;
+  if (!m.is_object() || !m.contains("sha256") || !m["sha256"].is_object()) return edited;
+  for (const auto& [name, digest] : m["sha256"].items()) {
+    if (!digest.is_string() || std::find(recorded.begin(), recorded.end(), name) == recorded.end()) continue;
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / name, ec)) continue;
+    std::string now;
+    try {
+      now = grammar::file_sha256(dir / name);
+    } catch (const std::runtime_error&) {
+      now.clear();  // unreadable: not what the run wrote either
+    }
+    if (now != digest.get<std::string>()) edited.push_back(name);
+  }
+  std::sort(edited.begin(), edited.end());
+  return edited;
 }
 
 // The entries of an existing target that its earlier run did not write, sorted.
@@ -231,6 +258,12 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
         throw UsageError(target_.string() + " holds files taskgrasp did not write (" + joined(foreign) +
                          "); move them away or choose another output directory");
       if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
+      // --force replaces the run as it was written, never a change made to it since.
+      if (const auto edited = edited_files(target_abs_, recorded_); !edited.empty())
+        throw UsageError(target_.string() + " holds " + joined(edited) + " changed since taskgrasp wrote " +
+                         (edited.size() == 1 ? "it" : "them") + " (not the SHA-256 its manifest.json records); --force would lose " +
+                         (edited.size() == 1 ? "that change" : "those changes") + ": move " + (edited.size() == 1 ? "it" : "them") +
+                         " away first, or choose another output directory");
     }
     const fs::path parent = target_abs_.parent_path();
     // The parents this run creates go again if it fails (-o out/a/b/c with out absent).

@@ -66,8 +66,7 @@ class SolveStage final : public Stage {
     if (ctx.progress) ctx.progress("");
 
     GraspReport report;
-    report.stats = {{"seconds", res.stats.seconds},
-                    {"threads", double(o.search.threads)},
+    report.stats = {{"threads", double(o.search.threads)},
                     {"root_attempt", double(res.root_attempt)},
                     {"posture_searches", double(res.posture_runs)},
                     {"boxes", double(res.stats.boxes)},
@@ -82,6 +81,7 @@ class SolveStage final : public Stage {
     for (const auto& [name, n] : res.stats.contractions) report.stats["contractions." + name] = double(n);
     for (const auto& [name, n] : res.stats.emptied) report.stats["emptied." + name] = double(n);
     StageOutcome out;
+    out.timings = {{"solver_seconds", res.stats.seconds}};
     switch (res.status) {
       case solver::SearchStatus::kFound: {
         // Independent re-verification; a failure here is a solver bug, never a grasp.

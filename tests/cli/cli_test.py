@@ -33,12 +33,24 @@ with tempfile.TemporaryDirectory() as tmp:
     check(all(c["gap"] < 1e-8 for c in g["contacts"]), "contact gaps below 1e-8 mm")
     check(g["certificate"]["kind"] != "none", "a certificate is named")
     check(set(g["joints"]) >= {"index.mcp.flexion", "thumb.base"}, "joints by name")
-    # Deterministic: the same run twice gives the same grasp.json but for the timing.
+    # Deterministic: the same run twice writes the same bytes; only timings.json differs.
     solve("examples/default.yaml", tmp / "b")
-    h = json.loads((tmp / "b/grasp.json").read_text())
-    for d in (g, h):
-        d["stats"].pop("seconds")
-    check(g == h, "two runs with the same seed give the same grasp.json")
+    for n in ("grasp.json", "manifest.json"):
+        check((tmp / "a" / n).read_bytes() == (tmp / "b" / n).read_bytes(), f"two runs with the same seed write the same {n}")
+    check("seconds" not in g["stats"], "no time in grasp.json")
+    t = json.loads((tmp / "a/timings.json").read_text())
+    check([s["stage"] for s in t["stages"]] == ["solve"] and t["stages"][0]["solver_seconds"] >= 0,
+          f"timings.json has the solve stage's times ({t})")
+    # --force replaces the run as written, never a change made to it since.
+    grasp = tmp / "a/grasp.json"
+    grasp.write_text(grasp.read_text().replace('"feasible"', '"edited"', 1))
+    r = solve("examples/default.yaml", tmp / "a")
+    check(r.returncode == 2 and "holds grasp.json changed since taskgrasp wrote it" in r.stderr,
+          f"--force refuses to replace an edited artefact (got {r.returncode}: {r.stderr.strip()})")
+    check('"edited"' in grasp.read_text(), "and the edit is still there")
+    grasp.unlink()
+    r = solve("examples/default.yaml", tmp / "a")
+    check(r.returncode == 0, f"with the edited file moved away, --force replaces the run (got {r.returncode}: {r.stderr.strip()})")
     # One and two threads: the same grasp.
     solve("examples/default.yaml", tmp / "c", "--threads", "1")
     k = json.loads((tmp / "c/grasp.json").read_text())

@@ -1,8 +1,8 @@
 """Shared by the CLI end-to-end tests (cli_test.py, plan_test.py): the binary and source
 directory from argv, a non-fatal check that collects failures, a runner for one verb, and the
 exit that reports them."""
+import json
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
@@ -38,12 +38,15 @@ def two_checkouts(tmp, spec, verb, *extra):
 
 
 def same_run(a, b, what):
-    """Every file of run directory a equals b's, but for the values of keys ending in seconds."""
-    strip = lambda t: re.sub(r'("[a-z_]*seconds": )[0-9.e+-]+', r"\1T", t)
+    """Every file of run directory a has b's bytes, but timings.json, which has the same keys."""
     names = sorted(p.name for p in a.iterdir())
     check(names == sorted(p.name for p in b.iterdir()), f"{what}: the same files ({names})")
     for n in names:
-        check(strip((a / n).read_text()) == strip((b / n).read_text()), f"{what}: {n} is the same on both checkouts")
+        if n == "timings.json":
+            keys = lambda p: [sorted(s) for s in json.loads(p.read_text())["stages"]]
+            check(keys(a / n) == keys(b / n), f"{what}: timings.json times the same stages")
+        else:
+            check((a / n).read_bytes() == (b / n).read_bytes(), f"{what}: {n} is the same on both checkouts")
 
 
 def finish(name):

@@ -19,13 +19,6 @@ def plan(spec, out, *extra):
     return run_verb("plan", spec, out, *extra)
 
 
-def without_times(j):
-    j = json.loads(json.dumps(j))
-    for k in ("seconds", "solution_seconds", "smoothing_seconds"):
-        j["statistics"].pop(k, None)
-    return j
-
-
 with tempfile.TemporaryDirectory() as tmp:
     tmp = pathlib.Path(tmp)
     # The pre-grasp form of can_in_box: its start is written out below, and the grasp.json test
@@ -52,8 +45,12 @@ with tempfile.TemporaryDirectory() as tmp:
     for p in pts:
         check(abs(p["positions"][names.index("index.dip")] - p["positions"][names.index("index.pip")]) < 1e-12, "dip = pip")
     st = j["statistics"]
-    for k in ("samples", "prm_nodes", "pmds_used", "collision_checks", "seconds"):
+    for k in ("samples", "prm_nodes", "pmds_used", "collision_checks"):
         check(k in st, f"statistics has {k}")
+    check(not any(k.endswith("seconds") for k in st), f"no time in path.json (timings.json has them): {sorted(st)}")
+    plan_times = json.loads((tmp / "a/timings.json").read_text())["stages"][-1]
+    check(plan_times["stage"] == "plan" and all(plan_times[k] >= 0 for k in ("seconds", "planner_seconds", "solution_seconds", "smoothing_seconds")),
+          f"timings.json has the plan stage's times ({plan_times})")
     check(st["prm_nodes"] > 2, "a roadmap was built (the straight motion collides)")
     check(st["instances"] == 2 and st["winner"] in (0, 1), "a portfolio of two instances by default")
     check(j["check"]["ok"], "re-check recorded")
@@ -67,7 +64,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # Deterministic for a seed.
     r2 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "b")
     j2 = json.loads((tmp / "b/path.json").read_text())
-    check(r2.returncode == 0 and without_times(j) == without_times(j2), "same seed, same path.json (timings aside)")
+    check(r2.returncode == 0 and (tmp / "a/path.json").read_bytes() == (tmp / "b/path.json").read_bytes(), "same seed, same path.json bytes")
     r3 = plan("specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c", "--seed", "7")
     j3 = json.loads((tmp / "c/path.json").read_text())
     check(r3.returncode == 0 and j3["seed"] == 7, "--seed 7 is used")
@@ -78,7 +75,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # run --seed reaches the plan stage (over the block's seed: 1) and gives plan --seed's path.
     r4 = run_verb("run", "specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c2", "--seed", "7")
     j4 = json.loads((tmp / "c2/path.json").read_text())
-    check(r4.returncode == 0 and j4["seed"] == 7 and without_times(j4) == without_times(j3), "run --seed 7 plans plan --seed 7's path")
+    check(r4.returncode == 0 and j4["seed"] == 7 and j4 == j3, "run --seed 7 plans plan --seed 7's path")
     # planner.yaml says what ran: the command line's seed and time limit, not the block's.
     r5 = run_verb("run", "specs/tasks/approach/can_in_box_pregrasp.yaml", tmp / "c3", "--seed", "7", "--max-time", "3")
     plan_lines = (tmp / "c3/planner.yaml").read_text().split("\nplan:\n", 1)[-1].splitlines()

@@ -1,6 +1,7 @@
 // The pipeline's manifest: each stage's inputs (the declared artefacts an earlier stage wrote)
 // and outputs (what it wrote), so that a run says what came from what.
 #include "taskgrasp/runtime/compiled_task.h"
+#include "taskgrasp/grammar/file_digest.h"
 #include "taskgrasp/runtime/run_directory.h"
 #include "taskgrasp/runtime/stage.h"
 #include "test_support.h"
@@ -54,6 +55,25 @@ TEST(Pipeline, TheManifestSaysWhatEachStageReadAndWrote) {
   EXPECT_EQ(m["stages"][0]["outputs"], nlohmann::json::array({"grasp.json"}));
   EXPECT_EQ(m["stages"][1]["inputs"], nlohmann::json::array({"grasp.json"}));  // summary.json: no stage wrote it
   EXPECT_EQ(m["stages"][1]["outputs"], nlohmann::json::array({"path.json"}));
+  // Each artefact's digest as written, and no time in the manifest: those are in timings.json.
+  for (const char* name : {"grasp.json", "path.json"}) EXPECT_EQ(m["sha256"][name], grammar::file_sha256(dir / name)) << name;
+  EXPECT_FALSE(m["sha256"].contains("manifest.json"));
+  for (const auto& s : m["stages"]) EXPECT_FALSE(s.contains("seconds"));
+  std::ifstream tin(dir / "timings.json");
+  const auto t = nlohmann::json::parse(tin);
+  ASSERT_EQ(t["stages"].size(), 2u);
+  EXPECT_EQ(t["stages"][1]["stage"], "plan");
+  EXPECT_GE(t["stages"][1]["seconds"].get<double>(), 0.0);
+  // The next run into it replaces that run, but not once one of its artefacts is edited.
+  EXPECT_NO_THROW(runtime::RunDirectory(dir, true));
+  std::ofstream(dir / "path.json", std::ios::app) << " ";
+  try {
+    runtime::RunDirectory again(dir, true);
+    ADD_FAILURE() << "an edited artefact was about to be replaced";
+  } catch (const runtime::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + " holds path.json changed since taskgrasp wrote it (not the SHA-256 its manifest.json records); "
+                                                      "--force would lose that change: move it away first, or choose another output directory");
+  }
   fs::remove_all(dir);
 }
 

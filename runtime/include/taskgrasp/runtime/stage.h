@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace taskgrasp::runtime {
@@ -28,6 +29,10 @@ struct StageOutcome {
   StageStatus status = StageStatus::kOk;
   std::string message;          ///< one line for the user: the result, or why there is none
   std::optional<unsigned> seed;  ///< the seed the stage used, for stages that draw numbers
+  /// Times the stage measured (name, seconds): for timings.json, the one file of a run that
+  /// differs from run to run. No artefact holds a time, so that the same inputs write the
+  /// same bytes and a CI diff of two runs shows only what changed.
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 /// Where a long stage reports how it is getting on: one line at a time, each replacing the
@@ -90,8 +95,8 @@ std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
 /// Exists only when taskgrasp is built with the planner (TASKGRASP_PLANNER).
 std::unique_ptr<Stage> make_plan_stage(PlanLimits limits = {});
 
-/// Every file a run directory may hold: manifest.json and each stage's outputs. --force
-/// replaces a run directory only when it holds nothing else.
+/// Every file a run directory may hold: manifest.json, timings.json and each stage's outputs.
+/// --force replaces a run directory only when it holds nothing else.
 std::vector<std::string> artefact_names();
 
 /// The checks of the spec that the stages make before they run (each collision mesh read; for
