@@ -91,7 +91,8 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     s->problem.start.hand_rad = compiler::hand_angles_in_effect(s->hand, {});
   }
   if (const auto pairs = s->model->colliding_pairs(s->problem.start); !pairs.empty())
-    throw SpecError(start_where, "plan.start is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
+    throw SpecError(block.start && block.start->arm_where.line ? block.start->arm_where : start_where,
+                    "plan.start is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
 
   // Goal.
   const grammar::PlanGoalSpec* goal = block.goal ? &*block.goal : nullptr;
@@ -103,6 +104,11 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");
     s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);
     s->goal_source = "joints";
+    // As the start: a goal the block gives that collides is a mistake in the spec, not a
+    // limit of the search (the planner would stop at once, having searched nothing).
+    if (const auto pairs = s->model->colliding_pairs(s->problem.goal); !pairs.empty())
+      throw SpecError(goal->configuration.arm_where.line ? goal->configuration.arm_where : goal_where,
+                      "plan.goal is in collision (" + pairs.front().first + " / " + pairs.front().second + ")");
   } else if (goal && goal->palm_in_object) {
     palm_in_object = to_isometry(*goal->palm_in_object);
     s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);

@@ -295,6 +295,11 @@ TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
             at(35, 18, "plan.start.arm is outside the arm's joint limits: joint_5 is 200 deg, its limits [-115, 140] deg"));
   EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {}, palm: {position: [5000, 0, 0]}}"}}),
             at(33, 28, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)"));
+  // Arm angles in collision: the goal's as the start's, never a limit of a search that has not begun.
+  EXPECT_EQ(error_of("can_on_table", {{"goal", "{arm: [-40, 0, 140, 0, 0, 0]}"}}),
+            at(33, 17, "plan.goal is in collision (arm:link_2 / arm:link_4)"));
+  EXPECT_EQ(error_of("can_on_table", {{"start", "{arm: [-40, 0, 140, 0, 0, 0]}"}}),
+            at(35, 18, "plan.start is in collision (arm:link_2 / arm:link_4)"));
   EXPECT_NE(error_of("can_on_table", {{"goal", "{hand: {}, palm: {position: [0, 0, 0]}}"}})
                 .find(":33:28: error: plan.goal: every IK solution of the palm pose is in collision"),
             std::string::npos);
