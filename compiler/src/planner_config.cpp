@@ -190,10 +190,12 @@ std::string planner_yaml(const grammar::TaskSpec& task, const std::string& spec_
   quality_block(o, task.quality);
   o << "hand:\n  name: " << quote(task.hand.name) << "\n  root: " << quote(task.hand.root) << "\n  joints:\n";
   for (const auto& n : angle_names(task.hand)) o << "    - " << quote(n) << "\n";
-  // The collision geometry the plan stage checks, one line a shape (link frames; the object's frame).
-  if (settings.plan_runs) collision_lines(o, task.hand.collision, artefact_dir);
+  // The collision geometry, one line a shape (link frames; the object's frame): what the plan
+  // stage checks, and what the solve stage checks a grasp on (grasp.json's interference, and
+  // `interference: refuse`), so that a changed shape or mesh is a diff of every task.
+  collision_lines(o, task.hand.collision, artefact_dir);
   o << "object:\n  name: " << quote(task.object.name) << "\n";
-  if (settings.plan_runs) collision_lines(o, task.object.collision, artefact_dir);
+  collision_lines(o, task.object.collision, artefact_dir);
   if (task.arm) {
     o << "arm:\n  name: " << quote(task.arm->name) << "\n  urdf: " << quote(artefact_path(task.arm->urdf_path, artefact_dir)) << "\n";
     o << "  urdf_sha256: " << grammar::file_sha256(task.arm->urdf_path) << "\n";

@@ -170,8 +170,20 @@ with tempfile.TemporaryDirectory() as tmp:
     (tmp / "d_yaml.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/"))
     r = subprocess.run([exe, "diff", str(tmp / "d_yaml.yaml"), str(tmp / "d_urdf.yaml")], capture_output=True, text=True)
     r_tol = subprocess.run([exe, "diff", "--tolerance", "1e-12", str(tmp / "d_yaml.yaml"), str(tmp / "d_urdf.yaml")], capture_output=True, text=True)
-    check(r.returncode == 1 and r_tol.returncode == 0 and r_tol.stdout == "",
-          f"a URDF hand is the YAML hand within 1e-12 ({r.returncode}, {r_tol.returncode}: {r_tol.stdout[:300]})")
+    # Its collision geometry differs in form (each capsule a cylinder and two spheres), which
+    # diff reports: the same solids, written otherwise, in planner.yaml's hand block only.
+    tol_lines = r_tol.stdout.splitlines()
+    check(r.returncode == 1 and r_tol.returncode == 1 and
+          all(l[2:].startswith("planner.yaml (hand):") for l in tol_lines[:-1]) and "cylinder_mm" in r_tol.stdout,
+          f"a URDF hand is the YAML hand within 1e-12 but for the form of its collision solids ({r.returncode}, {r_tol.returncode}: {r_tol.stdout[:300]})")
+    # The object's collision geometry decides grasp.json's interference (and what refuse
+    # accepts): a changed shape is a difference.
+    (tmp / "d_fat.yaml").write_text((tmp / "d_yaml.yaml").read_text().replace(
+        "object: " + str(root / "specs") + "/objects/scalpel.yaml",
+        "object: {use: " + str(root / "specs") + "/objects/scalpel.yaml, override: {collision: [{box: ['10 mm', '10 mm', '10 mm']}]}}"))
+    r = subprocess.run([exe, "diff", str(tmp / "d_yaml.yaml"), str(tmp / "d_fat.yaml")], capture_output=True, text=True)
+    check(r.returncode == 1 and "planner.yaml (object)" in r.stdout and "box" in r.stdout,
+          f"diff sees the object's collision geometry ({r.returncode}: {r.stdout[:300]})")
     # An arm alone: the meshes its URDF names are read too.
     arm = tmp / "arm"
     shutil.copytree(root / "specs/arms", arm)
