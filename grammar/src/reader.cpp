@@ -3,6 +3,7 @@
 #include "taskgrasp/grammar/expression.h"
 
 #include <algorithm>
+#include <map>
 #include <cctype>
 #include <cmath>
 
@@ -238,6 +239,28 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table()
       {"plan.goal", {"arm", "hand", "palm", "retreat", "interest_point"}},
   };
   return table;
+}
+
+const KeyAdvice* stage_key_advice(const std::string& element) {
+  static const std::map<std::string, KeyAdvice> advice = [] {
+    std::map<std::string, KeyAdvice> out;
+    const char* stages[] = {"solve", "optimize", "comply", "plan"};
+    for (const std::string here : {"task", "stage.solve", "stage.optimize", "stage.comply", "stage.plan"}) {
+      const std::vector<std::string> allowed = keys_of(here);
+      KeyAdvice& a = out[here];
+      for (const char* stage : stages) {
+        if ("stage." + std::string(stage) == here) continue;
+        for (const auto& key : keys_of(std::string("stage.") + stage)) {
+          if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+          if (std::any_of(a.begin(), a.end(), [&](const auto& x) { return x.first == key; })) continue;
+          a.emplace_back(key, "it is a key of the " + std::string(stage) + " stage: stages: {" + stage + ": {" + key + ": ...}}");
+        }
+      }
+    }
+    return out;
+  }();
+  const auto it = advice.find(element);
+  return it == advice.end() ? nullptr : &it->second;
 }
 
 std::vector<std::string> keys_of(const std::string& element) {

@@ -102,5 +102,8 @@ void check_unique(const std::vector<T>& items, const std::string& what) {
 /// Allowed keys per element, shared with the schema test.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table();
 std::vector<std::string> keys_of(const std::string& element);
+/// For a task ("task") or a stage block ("stage.plan"): the keys of the other stage blocks that
+/// it does not take, each with where it goes ("it is a key of the solve stage: ...").
+const KeyAdvice* stage_key_advice(const std::string& element);
 
 }  // namespace taskgrasp::grammar::detail

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -66,8 +67,10 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
     read_seed(v, key);
   } else if (key == "order") {
     const std::string o = read_string(v, key);
-    if (o != "depth_first" && o != "breadth_first")
-      throw SpecError(v.where, "unknown search order '" + o + "'" + hint(o, {"depth_first", "breadth_first"}));
+    if (o != "depth_first" && o != "breadth_first") {
+      const std::string h = hint(o, {"depth_first", "breadth_first"});
+      throw SpecError(v.where, "unknown search order '" + o + "'" + (h.empty() ? " (it is depth_first or breadth_first)" : h));
+    }
   } else if (key == "interference") {
     const std::string rule = read_string(v, key);
     if (rule != "report" && rule != "refuse") {
@@ -76,7 +79,10 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
     }
   } else if (key == "strategy") {
     const std::string s = read_string(v, key);
-    if (s != "linear" && s != "sphere") throw SpecError(v.where, "unknown sampling strategy '" + s + "'" + hint(s, {"linear", "sphere"}));
+    if (s != "linear" && s != "sphere") {
+      const std::string h = hint(s, {"linear", "sphere"});
+      throw SpecError(v.where, "unknown sampling strategy '" + s + "'" + (h.empty() ? " (it is linear or sphere)" : h));
+    }
   } else if (key == "eliminate_positions" || key == "lp") {
     read_bool(v, key);
   }
@@ -243,7 +249,7 @@ void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_run
 }  // namespace
 
 TaskSpec read_task(const Value& v, ReadContext& ctx) {
-  MapReader r(v, "a task", keys_of("task"), ctx);
+  MapReader r(v, "a task", keys_of("task"), ctx, stage_key_advice("task"));
   TaskSpec t;
   t.where = v.where;
   t.source_file = v.where.file;
@@ -278,9 +284,13 @@ TaskSpec read_task(const Value& v, ReadContext& ctx) {
         s.where = sv->where;
         bool values_ok = true;
         if (!sv->is_null()) {
-          MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx);
+          MapReader pr(*sv, std::string("the ") + name + " stage", keys_of(std::string("stage.") + name), ctx,
+                       stage_key_advice(std::string("stage.") + name));
+          const std::vector<std::string> allowed = keys_of(std::string("stage.") + name);
           for (const auto& e : sv->entries) {
             if (e.value.is_null()) continue;  // as if not given (it may delete a base's value): the default
+            // A key the block does not take was reported by its reader: its value means nothing here.
+            if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) continue;
             const bool value_ok = recover(ctx, [&] { check_stage_value(name, e.key, e.value, ctx); });
             values_ok &= value_ok;
             // A seed in full decimal: the stages read it back with stoul, and the canonical
@@ -393,10 +403,20 @@ void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_run
       const StageSpec* solve = t.stage("solve");
       const Value* rule = e.value.is_map() ? e.value.find("interference") : nullptr;
       if (!rule || !solve || !solve->solve || !solve->solve->refuse_interference) continue;
-      if (hand_known && t.hand.collision.empty())
+      if (hand_known && t.hand.collision.empty()) {
         ctx.sink.warn(rule->where, "interference: refuse checks nothing: " + none("hand", t.hand.name));
-      else if (object_known && t.object.collision.empty())
+        continue;
+      }
+      if (object_known && t.object.collision.empty())
         ctx.sink.warn(rule->where, "interference: refuse checks the hand against itself only: " + none("object", t.object.name));
+      if (!hand_known) continue;
+      std::set<std::string> with_geometry, warned;
+      for (const auto& g : t.hand.collision) with_geometry.insert(g.link);
+      for (const auto& c : t.contacts)
+        for (const auto& p : t.hand.patches)
+          if (p.name == c.hand_patch && !with_geometry.count(p.link) && warned.insert(p.link).second)
+            ctx.sink.warn(rule->where, "interference: refuse cannot see link '" + p.link + "' pass into the object: it bears contact '" +
+                                           c.name() + "' and has no collision geometry");
     }
   }
 }

@@ -142,8 +142,11 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
       json pairs = json::array();
       for (const auto& [a, b] : r.interference->pairs) pairs.push_back(json::array({a, b}));
       j["interference"] = {{"checked", true},
+                           {"rule", r.interference->refused_overlaps ? "refuse" : "report"},
                            {"pairs", pairs},
                            {"contact_links", r.interference->contact_links},
+                           {"contact_margin_mm", kContactMarginMm},
+                           {"contact_links_unchecked", r.interference->contact_links_unchecked},
                            {"without_geometry", r.interference->without_geometry}};
     } else {
       j["interference"] = {{"checked", false}, {"reason", "this build has no collision checker (the planner library, with FCL)"}};

@@ -2,26 +2,74 @@
 
 #include "taskgrasp/planner/collision_model.h"
 
+#include <optional>
 #include <set>
 
 namespace taskgrasp::runtime {
 
+namespace {
+
+std::set<std::string> touching_links(const grammar::TaskSpec& task) {
+  std::set<std::string> out;
+  for (const auto& c : task.contacts)
+    for (const auto& p : task.hand.patches)
+      if (p.name == c.hand_patch) out.insert(p.link);
+  return out;
+}
+
+// `g` shrunk by `margin_mm` on every side; nothing when it is not a primitive (a mesh cannot be
+// offset inwards here) or when it would vanish.
+std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& g, double margin_mm) {
+  using Shape = grammar::GeometrySpec::Shape;
+  grammar::GeometrySpec s = g;
+  switch (g.shape) {
+    case Shape::kBox: s.size_mm -= Eigen::Vector3d::Constant(2 * margin_mm); break;
+    case Shape::kCylinder: s.size_mm -= Eigen::Vector3d(margin_mm, 2 * margin_mm, 0); break;
+    case Shape::kCapsule:  // its ends are hemispheres of its radius: the radius alone shrinks it all round
+    case Shape::kSphere: s.size_mm[0] -= margin_mm; break;
+    case Shape::kMesh:
+    case Shape::kPatches: return std::nullopt;
+  }
+  const int dims = g.shape == Shape::kBox ? 3 : g.shape == Shape::kCylinder ? 2 : 1;
+  for (int k = 0; k < dims; ++k)
+    if (!(s.size_mm[k] > 0)) return std::nullopt;
+  return s;
+}
+
+// The hand with only its contact links' solids, each shrunk by `margin_mm`; the links none of
+// whose solids could be shrunk are added to `unchecked`.
+grammar::HandSpec contact_links_shrunk(const grammar::HandSpec& hand, const std::set<std::string>& touching, double margin_mm,
+                                       std::vector<std::string>& unchecked) {
+  grammar::HandSpec out = hand;
+  out.collision.clear();
+  for (const auto& l : hand.links) {
+    if (!touching.count(l.name)) continue;
+    bool all = true, any_geometry = false;
+    for (const auto& g : hand.collision) {
+      if (g.link != l.name) continue;
+      any_geometry = true;
+      if (const auto s = shrunk(g, margin_mm)) out.collision.push_back(*s);
+      else all = false;
+    }
+    if (any_geometry && !all) unchecked.push_back(l.name);
+  }
+  return out;
+}
+
+}  // namespace
+
 struct GraspInterferenceCheck::Impl {
   std::set<std::string> touching;  // links bearing a contact
-  std::vector<std::string> contact_links;
+  std::vector<std::string> contact_links, contact_links_unchecked;
   std::vector<std::string> without_geometry;
-  planner::CollisionModel model;
-
-  static std::set<std::string> touching_links(const grammar::TaskSpec& task) {
-    std::set<std::string> out;
-    for (const auto& c : task.contacts)
-      for (const auto& p : task.hand.patches)
-        if (p.name == c.hand_patch) out.insert(p.link);
-    return out;
-  }
+  planner::CollisionModel model;     // every body as it is
+  planner::CollisionModel contacts;  // the contact links shrunk, and the object
 
   explicit Impl(const grammar::TaskSpec& task)
-      : touching(touching_links(task)), model(task.hand, task.object, Eigen::Isometry3d::Identity()) {
+      : touching(touching_links(task)),
+        model(task.hand, task.object, Eigen::Isometry3d::Identity()),
+        contacts(contact_links_shrunk(task.hand, touching, kContactMarginMm, contact_links_unchecked), task.object,
+                 Eigen::Isometry3d::Identity()) {
     std::set<std::string> with_geometry;
     for (const auto& g : task.hand.collision) with_geometry.insert(g.link);
     for (const auto& l : task.hand.links) {
@@ -40,18 +88,22 @@ bool GraspInterferenceCheck::available() { return true; }
 std::optional<GraspInterference> GraspInterferenceCheck::operator()(const compiler::Configuration& config) const {
   GraspInterference out;
   out.contact_links = impl_->contact_links;
+  out.contact_links_unchecked = impl_->contact_links_unchecked;
   out.without_geometry = impl_->without_geometry;
   Eigen::Isometry3d object_in_palm = Eigen::Isometry3d::Identity();
   object_in_palm.linear() = config.object_rotation;
   object_in_palm.translation() = config.object_position_mm;
   impl_->model.set_object_pose(object_in_palm);
+  impl_->contacts.set_object_pose(object_in_palm);
   planner::Configuration x;
   x.hand_rad = config.angles;
-  for (const auto& pair : impl_->model.colliding_pairs(x)) {
-    const bool with_object = pair.second == "object";
-    if (with_object && impl_->touching.count(pair.first.substr(pair.first.find(':') + 1))) continue;
-    out.pairs.emplace_back(pair.first, pair.second);
-  }
+  const auto in_contact = [&](const std::string& body) { return impl_->touching.count(body.substr(body.find(':') + 1)) > 0; };
+  for (const auto& pair : impl_->model.colliding_pairs(x))
+    if (pair.second != "object" || !in_contact(pair.first)) out.pairs.emplace_back(pair.first, pair.second);
+  // The contact links against the object, their solids shrunk: only a deeper overlap, a
+  // fingertip through the object beyond its pad, is one (their own pairs are the first model's).
+  for (const auto& pair : impl_->contacts.colliding_pairs(x))
+    if (pair.second == "object" && in_contact(pair.first)) out.pairs.emplace_back(pair.first, pair.second);
   return out;
 }
 

@@ -97,6 +97,7 @@ class SolveStage final : public Stage {
         report.status = "feasible";
         report.config = &*res.config;
         report.interference = check_interference(*res.config);
+        if (report.interference) report.interference->refused_overlaps = block.refuse_interference;
         // kind: krawczyk (every equation in the proof), krawczyk-reduced (a square subsystem
         // proven, the dropped equations only shown tight on the box), residual (not proven).
         const auto& cert = res.certificate;
@@ -144,9 +145,13 @@ class SolveStage final : public Stage {
       case solver::SearchStatus::kLimit:
         report.status = "limit";
         report.certificate = "none";
-        report.certificate_detail = res.reason;
+        // With refusals, the small boxes' points were verified, then refused: said so.
+        const std::string reason = res.refused > 0 && res.reason == solver::kSmallBoxesRemain
+                                       ? "small boxes remain in which no accepted solution was found"
+                                       : res.reason;
+        report.certificate_detail = reason;
         out.status = StageStatus::kLimit;
-        out.message = "no grasp found before the limit (" + res.reason + ")";
+        out.message = "no grasp found before the limit (" + reason + ")";
         if (res.refused > 0) {
           const std::string refusals = std::to_string(res.refused) + " grasp" + (res.refused == 1 ? "" : "s") +
                                        " satisfied the equations but were refused: the hand's collision geometry overlapped (first: " +

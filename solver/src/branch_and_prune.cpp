@@ -221,7 +221,7 @@ SearchResult branch_and_prune(const Box& initial, const std::vector<std::vector<
     res.reason = "every box discarded";
   } else {
     res.status = SearchStatus::kLimit;
-    if (res.reason.empty()) res.reason = "small boxes remain in which no solution could be verified";
+    if (res.reason.empty()) res.reason = kSmallBoxesRemain;
   }
   return res;
 }

@@ -77,10 +77,12 @@ with tempfile.TemporaryDirectory() as tmp:
     jsonschema.validate(d, schema)
     check(d["interference"]["checked"] and d["interference"]["pairs"] == [], "a refusing solve's grasp has no overlaps")
     check(d["stats"]["refused"] > 0, f"overlapping grasps were refused first ({d['stats'].get('refused')})")
+    check(d["interference"]["rule"] == "refuse", "grasp.json says the rule it ran with")
     check("overlapping grasp" in r.stderr + r.stdout, "the solve line says grasps were refused")
     solve("specs/tasks/guitar/playing.yaml", tmp / "kept")
     d = json.loads((tmp / "kept/grasp.json").read_text())
-    check(d["interference"]["pairs"] != [] and "refused" not in d["stats"], "the reporting task keeps an overlapping grasp")
+    check(d["interference"]["pairs"] != [] and "refused" not in d["stats"] and d["interference"]["rule"] == "report",
+          "the reporting task keeps an overlapping grasp")
     r = solve("tests/cli/refuse_scalpel.yaml", tmp / "refused", "--max-time", "1")
     check(r.returncode == 4, f"a search whose every grasp is refused exits 4 (got {r.returncode}: {r.stderr.strip()})")
     d = json.loads((tmp / "refused/grasp.json").read_text())

@@ -593,9 +593,26 @@ TEST_F(Loader, GoingOnAfterErrorsReportsEachOnceInTheOrderOfTheFile) {
                               task + ":6:26: error: object 'block' has no patch 'tpo' (did you mean 'top'?)\n" +
                               task + ":7:18: error: unknown key 'objcet' in a contact (did you mean 'object'?)\n" +
                               task + ":9:18: error: solve.sigma must be positive\n" +  //
-                              task + ":9:28: error: unknown search order 'sideways'");
+                              task + ":9:28: error: unknown search order 'sideways' (it is depth_first or breadth_first)");
     EXPECT_EQ(e->more().size(), 5u);
     EXPECT_FALSE(e->stopped());
+  }
+  // A stage's key written elsewhere names its stage; its value, meaningless there, is not
+  // checked as well.
+  write("tasks/k.yaml", "kind: task\nname: t\nhand: ../hands/h.yaml\nobject: ../objects/block.yaml\ncontacts:\n"
+                        "  - {hand: nail, object: top}\ninterference: refuse\nstages:\n  plan: {interference: refuse, order: depth}\n");
+  {
+    const auto e = error_of("tasks/k.yaml", going_on());
+    ASSERT_TRUE(e);
+    const std::string task = (dir_ / "tasks/k.yaml").string();
+    const std::string report = e->report();
+    for (const std::string& line :
+         {task + ":7:1: error: unknown key 'interference' in a task (it is a key of the solve stage: stages: {solve: {interference: ...}})",
+          task + ":9:10: error: unknown key 'interference' in the plan stage (it is a key of the solve stage: stages: {solve: "
+                 "{interference: ...}})",
+          task + ":9:32: error: unknown key 'order' in the plan stage (it is a key of the solve stage: stages: {solve: {order: ...}})"})
+      EXPECT_NE(report.find(line), std::string::npos) << line << "\nin\n" << report;
+    EXPECT_EQ(report.find("unknown search order"), std::string::npos) << report;
   }
   // Stopping at the first error reports the same first error, alone.
   const auto first = error_of("tasks/t.yaml");

@@ -211,6 +211,14 @@ TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
   EXPECT_EQ(warning_lines(bare_hand),
             (std::vector<std::string>{at + "10:32: warning: interference: refuse checks nothing: hand 'mini' has no collision "
                                            "geometry (no `collision:`)"}));
+  // A hand whose palm has geometry but whose contact-bearing finger has none.
+  const auto bare_finger = load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand:\n  use: ../bad_input/support/hand.yaml\n"
+                                "  override: {collision: [{link: palm, box: [20, 40, 50], pose: {position: [20, 0, 25]}}]}\n"
+                                "object: ../bad_input/support/object.yaml\ncontacts:\n  - {hand: finger.tip, object: block.top}\n"
+                                "stages: {solve: {interference: refuse}}\n");
+  EXPECT_EQ(warning_lines(bare_finger),
+            (std::vector<std::string>{at + "10:32: warning: interference: refuse cannot see link 'finger' pass into the object: it bears "
+                                           "contact 'finger.tip~block.top' and has no collision geometry"}));
 }
 
 TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {

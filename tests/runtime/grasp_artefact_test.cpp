@@ -79,8 +79,17 @@ TEST(GraspInterference, ReportsTheLinksInsideTheObjectButNotTheOnesInContact) {
   ASSERT_FALSE(inside.pairs.empty());
   EXPECT_NE(std::find(inside.pairs.begin(), inside.pairs.end(), std::pair<std::string, std::string>{"hand:index.middle", "object"}),
             inside.pairs.end());
-  const Eigen::Vector3d distal = links.at("index.distal").position_mm + links.at("index.distal").rotation * Eigen::Vector3d(40, 0, 0);
-  for (const auto& [a, b] : at(distal).pairs) EXPECT_NE(a, "hand:index.distal") << b;
+  // On the index's pad (the link in contact): touching it is no overlap, 2 mm into the pad's
+  // phalanx neither (within kContactMarginMm), 5 mm is one.
+  const auto& d = links.at("index.distal");
+  const auto on_pad = [&](double depth_mm) -> Eigen::Vector3d { return d.position_mm + d.rotation * Eigen::Vector3d(18, 0, -10 - 15 + depth_mm); };
+  const std::pair<std::string, std::string> index_in_object{"hand:index.distal", "object"};
+  const auto has = [](const auto& pairs, const auto& p) { return std::find(pairs.begin(), pairs.end(), p) != pairs.end(); };
+  EXPECT_FALSE(has(at(on_pad(0)).pairs, index_in_object));
+  EXPECT_FALSE(has(at(on_pad(2)).pairs, index_in_object));
+  EXPECT_TRUE(has(at(on_pad(5)).pairs, index_in_object));
+  EXPECT_EQ(at(on_pad(5)).contact_links_unchecked, std::vector<std::string>{});
+  const Eigen::Vector3d distal = d.position_mm + d.rotation * Eigen::Vector3d(40, 0, 0);
   task.contacts.front().hand_patch = "thumb.tip";  // the same ball, the index no longer in contact
   const auto uncontacted = at(distal).pairs;
   EXPECT_NE(std::find(uncontacted.begin(), uncontacted.end(), std::pair<std::string, std::string>{"hand:index.distal", "object"}),

@@ -5,9 +5,11 @@
 // rest of the hand out of the object, or one finger out of another. A feasible grasp is
 // therefore checked afterwards, on the collision geometry the plan stage uses (the hand's
 // `collision:` and the object's, with FCL), and what overlaps is reported beside the
-// certificate rather than hidden by it. The links that bear a contact are not checked against
-// the object: they touch it there by construction, and their collision solids (capsules
-// around the phalanges) need not follow the contact patch's surface.
+// certificate rather than hidden by it. The links that bear a contact touch the object there by
+// construction, and their collision solids (capsules around the phalanges) need not follow the
+// contact patch's surface: they are checked against the object with their solids shrunk by
+// kContactMarginMm, so that a fingertip through the object is an overlap and a pad on its
+// surface is not.
 #pragma once
 
 #include "taskgrasp/compiler/compile_task.h"
@@ -21,14 +23,26 @@
 
 namespace taskgrasp::runtime {
 
+/// How deep a link that bears a contact may lie in the object before it is an overlap: its
+/// solids are shrunk by this much for that pair. A contact pad lies on or just inside its
+/// link's solid (the SA hand's pads up to 1 mm inside their capsules), so at a true contact
+/// the unshrunk solid dips into the object by about that; a fingertip through the object goes
+/// far deeper (a probe's thumb, 19 mm into a teapot lid, was reported clear before).
+inline constexpr double kContactMarginMm = 3.0;
+
 struct GraspInterference {
   /// Bodies in collision ("hand:<link>", "object"): the hand's self pairs (links at least two
-  /// moving joints apart), then each hand link against the object.
+  /// moving joints apart), then each hand link against the object, then each link bearing a
+  /// contact against the object, its solids shrunk by kContactMarginMm.
   std::vector<std::pair<std::string, std::string>> pairs;
-  std::vector<std::string> contact_links;  ///< not checked against the object, in hand order
+  std::vector<std::string> contact_links;  ///< checked against the object shrunk, in hand order
+  /// Contact links with a solid that cannot be shrunk (a mesh), so not checked against the
+  /// object at all. Empty for every bundled hand.
+  std::vector<std::string> contact_links_unchecked;
   /// Bodies without collision geometry, so in no checked pair: "hand:<link>" in hand order,
   /// then "object". Empty for every bundled task.
   std::vector<std::string> without_geometry;
+  bool refused_overlaps = false;  ///< the solve ran with interference: refuse (its grasp has no pairs)
 };
 
 /// The check of one task's grasps: the hand's and the object's collision bodies built once,

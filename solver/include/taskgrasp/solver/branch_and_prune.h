@@ -52,6 +52,10 @@ struct SearchStats {
   std::map<std::string, long> emptied;       ///< boxes each contractor proved empty
 };
 
+/// SearchResult::reason of a search that ended with boxes narrower than sigma left, in which
+/// the local solver verified no (accepted) point.
+inline constexpr const char* kSmallBoxesRemain = "small boxes remain in which no solution could be verified";
+
 struct SearchResult {
   SearchStatus status = SearchStatus::kLimit;
   std::optional<std::vector<double>> point;  ///< verified, inside the box it was found in

@@ -53,7 +53,7 @@ struct GraspSolveOptions {
   /// Further acceptance of a verified point: empty to accept, else why it is refused. Called
   /// from the worker threads, one call at a time (the solver serialises the calls).
   std::function<std::optional<std::string>(const compiler::Configuration&)> accept;
-  /// Root attempts made when every one so far was refused (accept) rather than unconverged:
+  /// Root attempts made, if more than root_attempts, once one was refused (accept):
   /// a task whose equations are easy but whose first points overlap gets more draws before
   /// the tree search.
   int refused_root_attempts = 256;
