@@ -220,7 +220,7 @@ struct PlanBlockSpec {
   Strategy strategy = Strategy::kLinear;
   unsigned seed = 1;
   double max_time_s = 10.0;
-  long samples = 1000;      ///< N
+  long samples = 100000;    ///< N of Algorithm 7.4, in draws (the statistic `draws`): large, so that max_time binds first
   double rho_a = 0.04;      ///< initial hypercube half-size, normalised joint ranges
   int neighbours = 10;      ///< K
   int n_a = 10;

@@ -104,7 +104,7 @@ struct PlannerParameters {
   double growth = 1.4;           ///< ADJUSTSIZE factor per iteration
   int max_cubes_log2 = 4;        ///< at most 2^this + 1 hypercubes per iteration
   int neighbours = 10;           ///< K
-  long samples = 1000;           ///< N
+  long samples = 100000;         ///< N, in draws (grammar::PlanBlockSpec::samples)
   int n_a = 10;
   int n_h = 10;
   int pmds = 2;                  ///< PMDs in the first hand box (besides the thumb base)
