@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 namespace taskgrasp::planner {
 namespace {
@@ -49,6 +51,89 @@ ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& ar
   return q;
 }
 
+// How deep an obstacle may pass into the object or the arm's base before the scene is a mistake:
+// resting on a table is touching (the can's bottom on the table top), and numbers rounded in a
+// scene file may overlap by a fraction of a millimetre.
+constexpr double kSceneOverlapMm = 1.0;
+
+// `g` shrunk by `by_mm` on every side, or nothing (a mesh, or a solid thinner than that).
+std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& g, double by_mm) {
+  using Shape = grammar::GeometrySpec::Shape;
+  grammar::GeometrySpec out = g;
+  int dims = 1;
+  switch (g.shape) {
+    case Shape::kBox: out.size_mm -= Eigen::Vector3d::Constant(2 * by_mm), dims = 3; break;
+    case Shape::kCylinder: out.size_mm -= Eigen::Vector3d(by_mm, 2 * by_mm, 0), dims = 2; break;
+    case Shape::kCapsule:
+    case Shape::kSphere: out.size_mm[0] -= by_mm; break;
+    case Shape::kMesh:
+    case Shape::kPatches: return std::nullopt;
+  }
+  for (int k = 0; k < dims; ++k)
+    if (!(out.size_mm[k] > 0)) return std::nullopt;
+  return out;
+}
+
+// A scene whose obstacles pass into the object (an object sunk into the table, a box inside the
+// can) or into the arm's base (a box through it) is legal for the collision checks, which never
+// test static bodies against each other, and the planner then answers for a world that cannot
+// be. Each primitive obstacle, shrunk by kSceneOverlapMm, is tested against the object and
+// against the arm links fixed to its base, as the links of a hand rigid with its palm (the
+// grasp-frame collision model, whose palm is the world frame). Throws at the obstacle.
+void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, const grammar::ObjectSpec& object) {
+  grammar::HandSpec obstacles;
+  obstacles.name = "scene";
+  obstacles.root = "world";
+  obstacles.links.push_back({"world", {}});
+  std::vector<const grammar::GeometrySpec*> spec;
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    auto g = shrunk(scene.obstacles[i], kSceneOverlapMm);
+    if (!g) continue;
+    const std::string link = std::to_string(i);
+    obstacles.links.push_back({link, {}});
+    grammar::JointSpec j;
+    j.name = "fixed." + link;
+    j.type = grammar::JointType::kFixed;
+    j.parent = "world";
+    j.child = link;
+    obstacles.joints.push_back(j);
+    g->link = link;
+    obstacles.collision.push_back(*g);
+    spec.push_back(&scene.obstacles[i]);
+  }
+  if (obstacles.collision.empty()) return;
+  const auto first_overlap = [&](const grammar::ObjectSpec& body, const Eigen::Isometry3d& body_in_world) -> std::optional<std::size_t> {
+    if (body.collision.empty()) return std::nullopt;
+    const CollisionModel model(obstacles, body, body_in_world);
+    for (const auto& pair : model.colliding_pairs(Configuration{}))
+      if (pair.second == "object") return std::stoul(pair.first.substr(pair.first.find(':') + 1));
+    return std::nullopt;
+  };
+  const auto fail = [&](std::size_t obstacle, const std::string& what) {
+    throw SpecError(scene.obstacles[obstacle].where, "obstacle " + std::to_string(obstacle) + " passes into " + what + " (deeper than " +
+                                                         grammar::format_number(kSceneOverlapMm) +
+                                                         " mm): an obstacle may touch it, not overlap it");
+  };
+  if (const auto i = first_overlap(object, to_isometry(scene.object_pose))) fail(*i, "the object '" + object.name + "'");
+  // The arm's links fixed to its base, in the base frame; the base at scene.arm_base.
+  grammar::ObjectSpec base;
+  base.name = "arm base";
+  const auto poses = arm.link_poses(ArmAngles{});
+  for (std::size_t k = 0; k < arm.links().size(); ++k) {
+    if (arm.links()[k].segment != 0) continue;
+    for (const auto& g : arm.collision()) {
+      if (g.link != arm.links()[k].name) continue;
+      grammar::GeometrySpec placed = g;
+      const Eigen::Isometry3d at = poses[k] * to_isometry(g.pose);
+      placed.pose.rotation = at.linear();
+      placed.pose.position_mm = at.translation();
+      placed.link.clear();
+      base.collision.push_back(placed);
+    }
+  }
+  if (const auto i = first_overlap(base, to_isometry(scene.arm_base))) fail(*i, "the arm's base");
+}
+
 }  // namespace
 
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp, bool grasp_to_come) {
@@ -58,6 +143,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   if (!task.scene) throw SpecError(where, "the plan stage needs a `scene:`");
   auto s = std::make_unique<ApproachSetup>(ApproachSetup{ArmModel::from_spec(*task.arm), task.hand, *task.scene, task.object,
                                                           nullptr, nullptr, std::nullopt, "", {}, {}, "", std::nullopt, ""});
+  check_scene_overlaps(s->arm, s->scene, s->object);
   s->model = std::make_unique<CollisionModel>(s->arm, s->hand, s->scene, &s->object);
   s->space = std::make_unique<HandArmSpace>(s->arm, s->hand, *s->model);
   s->problem.world_base = to_isometry(s->scene.arm_base);

@@ -266,6 +266,40 @@ TEST(ApproachTask, GoalFromAGraspArtefact) {
   EXPECT_LT((got.linear() - palm_world.linear()).norm(), 1e-9);
 }
 
+TEST(ApproachTask, AnObstacleThroughTheObjectOrTheArmBaseIsASceneMistake) {
+  // The can stands on the table top (z = 500) 1 mm above it; resting on it, or 0.5 mm into it
+  // (a rounded number), is a scene; 2 mm into it is a sunk can, and a box through the arm's
+  // base a box that cannot be there. Both were planned around before, as if they were not.
+  const auto with = [](double can_z, std::optional<taskgrasp::grammar::GeometrySpec> extra = std::nullopt) {
+    TaskSpec t = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+    t.scene->object_pose.position_mm.z() = can_z;
+    if (extra) t.scene->obstacles.push_back(*extra);
+    return t;
+  };
+  EXPECT_NO_THROW(make_approach(with(500)));
+  EXPECT_NO_THROW(make_approach(with(499.5)));
+  const auto message = [](const TaskSpec& t) {
+    try {
+      make_approach(t);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(with(498)).find("error: obstacle 1 passes into the object 'can' (deeper than 1 mm): an obstacle may touch it, "
+                                    "not overlap it"),
+            std::string::npos)
+      << message(with(498));
+  taskgrasp::grammar::GeometrySpec box;
+  box.shape = taskgrasp::grammar::GeometrySpec::Shape::kBox;
+  box.size_mm = {150, 150, 100};
+  box.pose.position_mm = {0, 0, 50};
+  const TaskSpec through_base = with(501, box);
+  EXPECT_NE(message(through_base).find("obstacle " + std::to_string(through_base.scene->obstacles.size() - 1) + " passes into the arm's base"),
+            std::string::npos)
+      << message(through_base);
+}
+
 TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
   const std::string file = source_path("specs/tasks/approach/can_on_table.yaml");
   const std::string arm6 = "[0, 0, 0, 0, 0, 0]";
