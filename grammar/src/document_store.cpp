@@ -357,6 +357,9 @@ std::string read_text_file(const fs::path& path, const SourceLocation& use_site)
 
 void deep_merge(Value& base, const Value& over, std::vector<AppendedNearMiss>* near_misses) {
   if (base.is_map() && over.is_map()) {
+    // The merged map is where it was last written: a mistake in what the override gives (a
+    // plan goal's palm out of reach) is reported there, not at the base's untouched map.
+    base.where = over.where;
     for (const auto& e : over.entries) {
       if (Value* b = base.find(e.key)) deep_merge(*b, e.value, near_misses);
       else base.entries.push_back(e);

@@ -244,6 +244,17 @@ TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {
                                            "mm | cm | m})?"}));
 }
 
+TEST(Warnings, AWarningAboutWhatAnOverrideWroteIsAtTheOverride) {
+  // The corpus's block with its top's rows reversed by a derived document: the merged patch is
+  // where it was last written, so the warning names this file, not the block's, whose patch is
+  // right.
+  const auto loaded = load("kind: object\nuse: ../bad_input/support/object.yaml\nname: reversed\npatches:\n"
+                           "  - name: block.top\n    control_points: [[[10, 0, 10], [10, 10, 10]], [[0, 0, 10], [0, 10, 10]]]\n");
+  EXPECT_EQ(warning_lines(loaded),
+            (std::vector<std::string>{kVirtual.string() + ":5:5: warning: the normal of patch 'block.top' points into the object's "
+                                                          "collision geometry (normals point out of the body: swap its rows, or its columns)"}));
+}
+
 TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
   // The inline hand's axis warns at its own position inside the task file.
   const auto loaded = load(R"(kind: task
