@@ -243,6 +243,11 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
       const std::string why = goal_collision_reason(*s->model, s->problem.goal, sols, what);
       if (!from_grasp) throw SpecError(goal_where, "plan.goal: " + why);
       s->unreachable = why;
+      // A wrap's fingers are behind the object: carried back closed, they pass through it.
+      if (retreat > 0 && why.find(" / object") != std::string::npos)
+        s->unreachable += "; a grasp whose fingers reach round the object cannot be carried back closed: give the plan block a "
+                          "pre-grasp goal (goal: {palm: ..., hand: ...}, the hand open) or a retreat other than " +
+                          grammar::format_number(retreat) + " mm";
     }
   }
   return s;
