@@ -21,14 +21,16 @@
 // --thesis prints Tables 7.2-7.4 in the thesis's own rows and statistics (means), beside its
 // numbers (thesis_tables.h).
 //
-// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [--markdown] [--thesis] [--no-lift]
+// Usage: taskgrasp_plan_bench [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners pmd,prm,rrtc] [--tasks a,b] [-I DIR] [--markdown] [--thesis] [--no-lift]
 // --no-lift: every Algorithm 7.4 planner without its lift nodes (PlannerParameters::lift_mm 0),
 // so that the PMDs' share (Table 7.2's comparison) is measured where the lift would solve first.
 // --rrtc-range: RRTConnect's range in the unit cube (BaselineOptions::range; 0: OMPL's default);
 // an RRTConnect planner named NAME@R (rrtc@0.05) takes range R instead, so that one run can
 // hold several ranges side by side.
 // --tasks takes shipped approach tasks by name (specs/tasks/approach/NAME.yaml) or the spec
-// files of any others (a path, or a name ending in .yaml): the user's own scenes.
+// files of any others (a path, or a name ending in .yaml, relative to the working directory):
+// the user's own scenes; -I DIR is searched for the specs they name, as by taskgrasp -I. Every
+// task is loaded before the first run, so a mistake in one is reported before any table.
 // PLAN_BENCH_SET="n_h=5,max_pmds=4" overrides the pmd planner's parameters (sweeps; smoothing_points the baselines' too); PLAN_BENCH_VERBOSE=1 prints each run.
 // Not part of ctest (a smoke test runs two seeds): 100 seeds x 6 tasks x 3 planners takes minutes.
 #include "thesis_tables.h"
@@ -291,6 +293,7 @@ int main(int argc, char** argv) {
   double rrtc_range = kRrtcRange;
   std::vector<std::string> planners{"pmd", "prm", "rrtc"};
   std::vector<std::string> tasks{"can_on_table", "cans_on_desk", "can_in_box", "cans_on_shelf", "t_shape", "sphere"};
+  std::vector<std::filesystem::path> include_dirs;  // -I DIR: searched for the specs a task names, as taskgrasp -I
   bool markdown = false;
   bool thesis = false;
   bool no_lift = false;
@@ -313,8 +316,9 @@ int main(int argc, char** argv) {
     else if (a == "--markdown") markdown = true;
     else if (a == "--thesis") thesis = true;
     else if (a == "--no-lift") no_lift = true;
+    else if (a == "-I" || a == "--include") include_dirs.emplace_back(next());
     else {
-      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners P,...] [--tasks a,b] [--markdown] [--thesis] [--no-lift]\n"
+      std::cerr << "usage: " << argv[0] << " [--seeds N] [--first-seed K] [--max-time S] [--rrtc-range R] [--planners P,...] [--tasks a,b] [-I DIR] [--markdown] [--thesis] [--no-lift]\n"
                 << "planners: " << known_planners() << "\n";
       return 2;
     }
@@ -344,6 +348,37 @@ int main(int argc, char** argv) {
   }
   grammar::LoadOptions options;
   options.urdf_importer = compiler::import_urdf_hand;
+  options.include_dirs = include_dirs;
+  // Every task set up before the first run (and the header): a bad one is an error, exit 2.
+  std::vector<std::unique_ptr<ApproachSetup>> setups;
+  const std::filesystem::path shipped = std::filesystem::path(TASKGRASP_SOURCE_DIR) / "specs/tasks/approach";
+  for (const auto& task_arg : tasks) {
+    const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
+    const std::string path = is_file ? task_arg : (shipped / (task_arg + ".yaml")).string();
+    if (!is_file && !std::filesystem::exists(path)) {
+      std::string names;
+      std::vector<std::string> known;
+      for (const auto& e : std::filesystem::directory_iterator(shipped))
+        if (e.path().extension() == ".yaml") known.push_back(e.path().stem().string());
+      std::sort(known.begin(), known.end());
+      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+      std::fprintf(stderr, "error: no shipped approach task '%s' (%s has %s); a task of your own is a path or a name ending in .yaml\n",
+                   task_arg.c_str(), shipped.string().c_str(), names.c_str());
+      return 2;
+    }
+    try {
+      const auto loaded = grammar::load_spec_file(path, options);
+      const auto* task = std::get_if<grammar::TaskSpec>(&loaded.spec);
+      if (!task) throw std::runtime_error(path + ": not a task spec");
+      setups.push_back(make_approach(*task));
+    } catch (const grammar::SpecError& e) {
+      std::fprintf(stderr, "%s\n", e.report().c_str());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 2;
+    }
+  }
   // t_sol: time to find a solution (Table 7.2's first row), before smoothing and re-check;
   // the time limit for failures. t_med/p25/p75/p90/max: the whole plan, smoothing and re-check
   // included.
@@ -370,24 +405,12 @@ int main(int argc, char** argv) {
     else report += " " + label + ": success, t, t_sol |", rule += "---|";
   }
   report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines; re-checking the cheapest returned path of each seed (median), x it leaves |\n" + rule + "---|\n";
-  for (const auto& task_arg : tasks) {
+  for (std::size_t ti = 0; ti < tasks.size(); ++ti) {
     // A shipped task by name, or any approach task's spec file (a path, or a name ending in .yaml).
+    const std::string& task_arg = tasks[ti];
     const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
-    const std::string path = is_file ? task_arg : std::string(TASKGRASP_SOURCE_DIR) + "/specs/tasks/approach/" + task_arg + ".yaml";
     const std::string task_name = is_file ? std::filesystem::path(task_arg).stem().string() : task_arg;
-    std::unique_ptr<ApproachSetup> setup;
-    try {
-      const auto loaded = grammar::load_spec_file(path, options);
-      const auto* task = std::get_if<grammar::TaskSpec>(&loaded.spec);
-      if (!task) throw std::runtime_error(path + ": not a task spec");
-      setup = make_approach(*task);
-    } catch (const grammar::SpecError& e) {
-      std::fprintf(stderr, "%s\n", e.report().c_str());
-      return 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return 2;
-    }
+    std::unique_ptr<ApproachSetup>& setup = setups[ti];
     if (std::getenv("PLAN_BENCH_VERBOSE")) {
       const auto chk = check_path(setup->arm, setup->hand, *setup->model, {setup->problem.start, setup->problem.goal},
                                   setup->problem.start, setup->problem.goal);
