@@ -177,6 +177,11 @@ PlanBlockSpec read_plan_block(const Value& block, const HandSpec& hand, bool han
   PlanBlockSpec b;
   if (scalars_ok) read_plan_scalars(block, b);
   recover(ctx, [&] { read_plan_ends(block, hand, hand_known, ctx, b); });
+  // SPHERE's P (thesis sec. 6.2): the linear strategy does not read it.
+  if (scalars_ok && b.goal && b.goal->interest_point_world_mm && b.strategy != PlanBlockSpec::Strategy::kSphere)
+    if (const Value* gv = given(block, "goal"))
+      if (const Value* x = gv->find("interest_point"))
+        ctx.sink.warn(x->where, "plan.goal.interest_point is read by the sphere strategy only (strategy: sphere); the linear strategy ignores it");
   recover(ctx, [&] {
     if (const Value* pv = given(block, "postures")) {
       b.postures_file = read_posture_file(*pv, "plan.postures");
@@ -223,7 +228,8 @@ void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, R
     g.where = gv->where;
     g.configuration = read_plan_configuration(*gv, r, hand, hand_known, ctx, "plan.goal");
     if (const Value* pv = r.get("palm")) {
-      if (r.get("arm")) throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one");
+      if (r.get("arm"))
+        throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one (over a base's goal, write the other as null: `palm: null`)");
       g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
       g.palm_where = pv->where;
     }

@@ -211,7 +211,8 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   } else if (grasp_to_come) {
     return s;
   } else {
-    throw SpecError(where, "the plan stage needs a `goal:` (hand angles and a palm pose or arm angles) or a grasp.json");
+    throw SpecError(where, "the plan stage needs a `goal:` (hand angles and a palm pose or arm angles) or a grasp: `taskgrasp run` "
+                           "solves one first, `taskgrasp plan --grasp FILE` takes a grasp.json");
   }
   if (goal && goal->retreat_mm) retreat = *goal->retreat_mm;
   if (palm_in_object) {

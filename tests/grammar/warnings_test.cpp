@@ -255,6 +255,14 @@ TEST(Warnings, AWarningAboutWhatAnOverrideWroteIsAtTheOverride) {
                                                           "collision geometry (normals point out of the body: swap its rows, or its columns)"}));
 }
 
+TEST(Warnings, AnInterestPointWithoutTheSphereStrategyIsIgnoredAndSaysSo) {
+  const std::string at = kVirtual.string() + ":";
+  EXPECT_EQ(warning_lines(task(kArm + kScene + "stages:\n  plan: {goal: {interest_point: [700, 0, 600]}}\n")),
+            (std::vector<std::string>{at + "11:33: warning: plan.goal.interest_point is read by the sphere strategy only (strategy: "
+                                           "sphere); the linear strategy ignores it"}));
+  EXPECT_TRUE(task(kArm + kScene + "stages:\n  plan: {strategy: sphere, goal: {interest_point: [700, 0, 600]}}\n").warnings.empty());
+}
+
 TEST(Warnings, WarningsInReferencedFilesNameThatFile) {
   // The inline hand's axis warns at its own position inside the task file.
   const auto loaded = load(R"(kind: task

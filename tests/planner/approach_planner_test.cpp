@@ -321,7 +321,7 @@ TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
   EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {index.pip: 20}}"}}),
             at(33, 18, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)"));
   EXPECT_EQ(error_of("can_on_table", {{"goal", "{arm: " + arm6 + ", palm: {}}"}}),
-            at(33, 43, "plan.goal gives both `arm` and `palm`; give one"));
+            at(33, 43, "plan.goal gives both `arm` and `palm`; give one (over a base's goal, write the other as null: `palm: null`)"));
   EXPECT_EQ(error_of("can_on_table", {{"postures", "missing.csv"}}),
             at(36, 15, "no posture file 'missing.csv' beside this file (a relative path is relative to it)"));
   // Found by the plan stage (the arm's URDF limits, its reach, collisions), at the value too.
