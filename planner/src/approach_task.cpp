@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -222,8 +223,21 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     const auto sols = ik.solve_palm(s->problem.world_base.inverse() * palm_world, IkOptions{true, true});
     const bool from_grasp = s->goal_source == "grasp.json";
     if (sols.empty()) {
-      if (!from_grasp) throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)");
-      s->unreachable = "the grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x, is out of the arm's reach (no IK solution within limits)";
+      // How far, when it is beyond any reach (a scene in metres under length: mm is near the
+      // base, one in millimetres under length: m thousands of metres away): the chain's links
+      // end to end bound the palm's distance from the base.
+      const auto seg = s->arm.segment_poses(ArmAngles{});
+      double reach = (s->arm.palm_pose(seg).translation() - seg[kArmJoints].translation()).norm();
+      for (std::size_t k = 0; k < kArmJoints; ++k) reach += (seg[k + 1].translation() - seg[k].translation()).norm();
+      const double distance = (s->problem.world_base.inverse() * palm_world).translation().norm();
+      char far[160] = "";
+      if (distance > reach)
+        std::snprintf(far, sizeof far, "; it is %.0f mm from the arm's base, which reaches at most %.0f mm%s", distance, reach,
+                      distance > 10 * reach ? ": is the scene in the units it declares?" : "");
+      if (!from_grasp)
+        throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)" + std::string(far));
+      s->unreachable = "the grasp's palm pose, " + grammar::format_number(retreat) +
+                       " mm back along its -x, is out of the arm's reach (no IK solution within limits)" + far;
       return s;
     }
     const Eigen::VectorXd xi = s->space->to_unit(s->problem.start);
@@ -241,7 +255,14 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     }
     if (!std::isfinite(best)) {
       const std::string what = from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x," : std::string("palm pose");
-      const std::string why = goal_collision_reason(*s->model, s->problem.goal, sols, what);
+      std::string why = goal_collision_reason(*s->model, s->problem.goal, sols, what);
+      // An object at the arm's base: a scene written in metres under length: mm.
+      const Eigen::Vector3d object_in_base = s->problem.world_base.inverse() * to_isometry(s->scene.object_pose).translation();
+      if (const double d = object_in_base.norm(); d < 50) {
+        char near[128];
+        std::snprintf(near, sizeof near, "; the object is %.3g mm from the arm's base: is the scene in the units it declares?", d);
+        why += near;
+      }
       if (!from_grasp) throw SpecError(goal_where, "plan.goal: " + why);
       s->unreachable = why;
       // A wrap's fingers are behind the object: carried back closed, they pass through it.

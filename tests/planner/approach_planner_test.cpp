@@ -300,6 +300,26 @@ TEST(ApproachTask, AnObstacleThroughTheObjectOrTheArmBaseIsASceneMistake) {
       << message(through_base);
 }
 
+TEST(ApproachTask, AGoalThatAUnitsSlipPutsOutOfPlaceAsksAboutTheUnits) {
+  // can_on_table's can at (700, 0, 501) mm, written in metres under length: mm, and in
+  // millimetres under length: m: at the arm's base, and 1000 times too far.
+  const auto error_at = [](double scale) {
+    TaskSpec t = load<TaskSpec>("specs/tasks/approach/can_on_table.yaml");
+    t.scene->object_pose.position_mm *= scale;
+    try {
+      make_approach(t);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string near = error_at(1e-3), far = error_at(1e3);
+  EXPECT_NE(near.find("; the object is 0.861 mm from the arm's base: is the scene in the units it declares?"), std::string::npos) << near;
+  EXPECT_NE(far.find("out of the arm's reach (no IK solution within limits); it is "), std::string::npos) << far;
+  EXPECT_NE(far.find("mm from the arm's base, which reaches at most 1511 mm: is the scene in the units it declares?"), std::string::npos)
+      << far;
+}
+
 TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
   const std::string file = source_path("specs/tasks/approach/can_on_table.yaml");
   const std::string arm6 = "[0, 0, 0, 0, 0, 0]";
@@ -328,7 +348,8 @@ TEST(ApproachTask, BadBlocksAreSpecErrorsAtTheirValues) {
   EXPECT_EQ(error_of("can_on_table", {{"start", "{arm: [0, 0, 0, 0, 200, 0]}"}}),
             at(35, 18, "plan.start.arm is outside the arm's joint limits: joint_5 is 200 deg, its limits [-115, 140] deg"));
   EXPECT_EQ(error_of("can_on_table", {{"goal", "{hand: {}, palm: {position: [5000, 0, 0]}}"}}),
-            at(33, 28, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)"));
+            at(33, 28, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits); it is 5722 mm from the "
+                       "arm's base, which reaches at most 1511 mm"));
   // Arm angles in collision: the goal's as the start's, never a limit of a search that has not begun.
   EXPECT_EQ(error_of("can_on_table", {{"goal", "{arm: [-40, 0, 140, 0, 0, 0]}"}}),
             at(33, 17, "plan.goal is in collision (arm:link_2 / arm:link_4)"));
