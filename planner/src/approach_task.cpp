@@ -3,6 +3,7 @@
 #include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/planner/arm_ik.h"
+#include "taskgrasp/planner/collision_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,24 +57,6 @@ ArmAngles arm_angles(const grammar::PlanConfigurationSpec& c, const ArmModel& ar
 // resting on a table is touching (the can's bottom on the table top), and numbers rounded in a
 // scene file may overlap by a fraction of a millimetre.
 constexpr double kSceneOverlapMm = 1.0;
-
-// `g` shrunk by `by_mm` on every side, or nothing (a mesh, or a solid thinner than that).
-std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& g, double by_mm) {
-  using Shape = grammar::GeometrySpec::Shape;
-  grammar::GeometrySpec out = g;
-  int dims = 1;
-  switch (g.shape) {
-    case Shape::kBox: out.size_mm -= Eigen::Vector3d::Constant(2 * by_mm), dims = 3; break;
-    case Shape::kCylinder: out.size_mm -= Eigen::Vector3d(by_mm, 2 * by_mm, 0), dims = 2; break;
-    case Shape::kCapsule:
-    case Shape::kSphere: out.size_mm[0] -= by_mm; break;
-    case Shape::kMesh:
-    case Shape::kPatches: return std::nullopt;
-  }
-  for (int k = 0; k < dims; ++k)
-    if (!(out.size_mm[k] > 0)) return std::nullopt;
-  return out;
-}
 
 // A scene whose obstacles pass into the object (an object sunk into the table, a box inside the
 // can) or into the arm's base (a box through it) is legal for the collision checks, which never

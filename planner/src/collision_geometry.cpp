@@ -110,6 +110,23 @@ TriangleMesh patches(const grammar::ObjectSpec& object, int grid) {
 
 }  // namespace
 
+std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& g, double by_mm) {
+  using Shape = grammar::GeometrySpec::Shape;
+  grammar::GeometrySpec out = g;
+  int dims = 1;  // how many of size_mm's entries are sizes
+  switch (g.shape) {
+    case Shape::kBox: out.size_mm -= Eigen::Vector3d::Constant(2 * by_mm), dims = 3; break;
+    case Shape::kCylinder: out.size_mm -= Eigen::Vector3d(by_mm, 2 * by_mm, 0), dims = 2; break;
+    case Shape::kCapsule:
+    case Shape::kSphere: out.size_mm[0] -= by_mm; break;
+    case Shape::kMesh:
+    case Shape::kPatches: return std::nullopt;
+  }
+  for (int k = 0; k < dims; ++k)
+    if (!(out.size_mm[k] > 0)) return std::nullopt;
+  return out;
+}
+
 std::vector<TriangleMesh> components(const TriangleMesh& mesh) {
   const std::size_t n = mesh.vertices_mm.size();
   std::vector<std::size_t> parent(n);

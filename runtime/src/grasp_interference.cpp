@@ -1,5 +1,6 @@
 #include "taskgrasp/runtime/grasp_interference.h"
 
+#include "taskgrasp/planner/collision_geometry.h"
 #include "taskgrasp/planner/collision_model.h"
 
 #include <optional>
@@ -17,25 +18,6 @@ std::set<std::string> touching_links(const grammar::TaskSpec& task) {
   return out;
 }
 
-// `g` shrunk by `margin_mm` on every side; nothing when it is not a primitive (a mesh cannot be
-// offset inwards here) or when it would vanish.
-std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& g, double margin_mm) {
-  using Shape = grammar::GeometrySpec::Shape;
-  grammar::GeometrySpec s = g;
-  switch (g.shape) {
-    case Shape::kBox: s.size_mm -= Eigen::Vector3d::Constant(2 * margin_mm); break;
-    case Shape::kCylinder: s.size_mm -= Eigen::Vector3d(margin_mm, 2 * margin_mm, 0); break;
-    case Shape::kCapsule:  // its ends are hemispheres of its radius: the radius alone shrinks it all round
-    case Shape::kSphere: s.size_mm[0] -= margin_mm; break;
-    case Shape::kMesh:
-    case Shape::kPatches: return std::nullopt;
-  }
-  const int dims = g.shape == Shape::kBox ? 3 : g.shape == Shape::kCylinder ? 2 : 1;
-  for (int k = 0; k < dims; ++k)
-    if (!(s.size_mm[k] > 0)) return std::nullopt;
-  return s;
-}
-
 // The hand with only its contact links' solids, each shrunk by `margin_mm`; the links none of
 // whose solids could be shrunk are added to `unchecked`.
 grammar::HandSpec contact_links_shrunk(const grammar::HandSpec& hand, const std::set<std::string>& touching, double margin_mm,
@@ -48,7 +30,7 @@ grammar::HandSpec contact_links_shrunk(const grammar::HandSpec& hand, const std:
     for (const auto& g : hand.collision) {
       if (g.link != l.name) continue;
       any_geometry = true;
-      if (const auto s = shrunk(g, margin_mm)) out.collision.push_back(*s);
+      if (const auto s = planner::shrunk(g, margin_mm)) out.collision.push_back(*s);
       else all = false;
     }
     if (any_geometry && !all) unchecked.push_back(l.name);

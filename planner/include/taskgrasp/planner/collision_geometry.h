@@ -51,6 +51,12 @@ struct ConvexSolid {
 /// size). Mesh files are read as tessellate() reads them.
 std::optional<std::vector<ConvexSolid>> convex_solids(const grammar::GeometrySpec& geometry);
 
+/// `geometry` shrunk by `by_mm` on every side: a box's edges by 2 by_mm, a cylinder's radius by
+/// by_mm and its length by 2 by_mm, a capsule's or a sphere's radius by by_mm (a capsule's ends
+/// are hemispheres of its radius). Nothing for a mesh or patches, which are not offset inwards
+/// here, or for a solid that would vanish. For tests that allow a touch and a little more: a
+/// contact pad on the object, an object resting on a table.
+std::optional<grammar::GeometrySpec> shrunk(const grammar::GeometrySpec& geometry, double by_mm);
 /// The connected components of a mesh (triangles sharing a vertex), each with its own vertices.
 std::vector<compiler::TriangleMesh> components(const compiler::TriangleMesh& mesh);
 /// Is the mesh a closed (every edge in exactly two triangles) convex polyhedron, within
