@@ -227,21 +227,28 @@ void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, R
     PlanGoalSpec g;
     g.where = gv->where;
     g.configuration = read_plan_configuration(*gv, r, hand, hand_known, ctx, "plan.goal");
-    if (const Value* pv = r.get("palm")) {
-      if (r.get("arm"))
-        throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one (over a base's goal, write the other as null: `palm: null`)");
-      g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
-      g.palm_where = pv->where;
-    }
-    if (r.get("hand") && !r.get("arm") && !r.get("palm"))
-      throw SpecError(r.get("hand")->where, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)");
-    if (const Value* x = r.get("retreat")) {
-      g.retreat_mm = read_length(*x, ctx, "plan.goal.retreat");
-      // The palm is carried back, away from the object: a negative distance would push it in.
-      if (*g.retreat_mm < 0) throw SpecError(x->where, "plan.goal.retreat must not be negative (the palm is carried back along its -x)");
-    }
-    if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
-    b.goal = g;
+    // Independent fields, each its own mistake.
+    bool ok = recover(ctx, [&] {
+      if (const Value* pv = r.get("palm")) {
+        if (r.get("arm"))
+          throw SpecError(pv->where, "plan.goal gives both `arm` and `palm`; give one (over a base's goal, write the other as null: `palm: null`)");
+        g.palm_in_object = read_pose(*pv, ctx, "plan.goal.palm");
+        g.palm_where = pv->where;
+      }
+      if (r.get("hand") && !r.get("arm") && !r.get("palm"))
+        throw SpecError(r.get("hand")->where, "plan.goal.hand needs `palm` (the palm's pose in the object frame) or `arm` (joint angles)");
+    });
+    ok &= recover(ctx, [&] {
+      if (const Value* x = r.get("retreat")) {
+        g.retreat_mm = read_length(*x, ctx, "plan.goal.retreat");
+        // The palm is carried back, away from the object: a negative distance would push it in.
+        if (*g.retreat_mm < 0) throw SpecError(x->where, "plan.goal.retreat must not be negative (the palm is carried back along its -x)");
+      }
+    });
+    ok &= recover(ctx, [&] {
+      if (const Value* x = r.get("interest_point")) g.interest_point_world_mm = read_point(*x, ctx, "plan.goal.interest_point");
+    });
+    if (ok) b.goal = g;
   }
 }
 

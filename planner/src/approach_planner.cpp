@@ -31,6 +31,8 @@ std::string progress(double d_i, double d_f, bool overlap, std::size_t nodes) {
   char b[160];
   if (overlap)
     std::snprintf(b, sizeof b, "; the roadmap's parts joined to the start and to the goal reach past each other along the way (%zu nodes) but do not meet", nodes);
+  else if (d_i <= 0.005 && d_f >= 0.995)
+    std::snprintf(b, sizeof b, "; the roadmap grew from neither the start nor the goal along the way (%zu nodes)", nodes);
   else
     std::snprintf(b, sizeof b, "; the roadmap joins the start up to %.0f%% of the way and the goal from %.0f%%", 100 * d_i, 100 * d_f);
   return b;

@@ -760,6 +760,16 @@ TEST_F(Loader, TheIndependentFieldsOfAnItemAreEachTheirOwnMistake) {
                              ":6:42: error: region s must satisfy 0 <= first < last <= 1\n" + t +
                              ":9:39: error: weight must not be negative\n" + t + ":9:54: error: threshold must be a number, not 'x'\n" + t +
                              ":9:70: error: manipulability has no parameter 'foo' (it takes none)");
+  // A plan goal's retreat and interest point.
+  write("g.yaml", "kind: task\nname: g\nunits: {length: mm, angle: deg}\nhand: h.yaml\nobject: block.yaml\ncontacts:\n"
+                  "  - {hand: tip, object: top}\nstages:\n  plan: {goal: {retreat: -5, interest_point: [1, 2]}}\n");
+  const auto g = error_of("g.yaml", going_on());
+  ASSERT_TRUE(g);
+  const std::string gt = (dir_ / "g.yaml").string();
+  EXPECT_NE(g->report().find(gt + ":9:26: error: plan.goal.retreat must not be negative (the palm is carried back along its -x)\n" + gt +
+                             ":9:46: error: plan.goal.interest_point must be a list of three lengths [x, y, z]"),
+            std::string::npos)
+      << g->report();
 }
 
 TEST_F(Loader, AMisspeltSectionLeavesOutThatSectionOnly) {

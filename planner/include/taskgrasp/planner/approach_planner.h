@@ -222,7 +222,7 @@ struct PlanStats {
   /// smoothing and the re-check.
   double solution_seconds = 0.0;
   double smoothing_seconds = 0.0;
-  int path_nodes = 0;        ///< roadmap nodes on the A* path
+  int path_nodes = 0;        ///< roadmap nodes on the last A* path (without a solution: a candidate whose edges failed their check)
   std::map<int, long> pmds_used;  ///< number of PMDs (besides the thumb base) -> nodes sampled with it
   int instances = 1;              ///< PlannerParameters::instances; the fields above are the winner's
   int winner = 0;                 ///< the instance whose path this is
