@@ -116,6 +116,11 @@ class SolveStage final : public Stage {
           out.message = line;
         }
 
+        if (report.interference && !report.interference->without_geometry.empty()) {
+          const auto& bare = report.interference->without_geometry;
+          out.message += "; " + std::to_string(bare.size()) + " bod" + (bare.size() == 1 ? "y" : "ies") +
+                         " without collision geometry, not checked (" + bare.front() + (bare.size() > 1 ? ", ..." : "") + ")";
+        }
         if (report.interference && !report.interference->pairs.empty()) {
           const auto& pairs = report.interference->pairs;
           out.message += "; but the hand's collision geometry overlaps at " + std::to_string(pairs.size()) + " pair" +
