@@ -88,7 +88,11 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
   try {
     store.within({}, file, [&] { spec = read_document(doc, ctx); });
   } catch (const SpecError& e) {
-    if (!store.collecting()) throw;
+    if (!store.collecting()) {
+      SpecError with_warnings = e;
+      with_warnings.set_warnings(sink.diagnostics());
+      throw with_warnings;
+    }
     try {
       store.collect(e);  // the error that ended the load comes last
     } catch (const ErrorLimitReached&) {
@@ -106,6 +110,7 @@ LoadedSpec finish(DocumentStore& store, DiagnosticSink& sink, const Value& doc, 
     }
     SpecError first = errors.front();
     first.set_more({errors.begin() + 1, errors.end()}, stopped);
+    first.set_warnings(sink.diagnostics());
     throw first;
   }
   LoadedSpec out{std::move(*spec), store.content_hash(), store.files(), sink.diagnostics()};

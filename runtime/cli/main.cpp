@@ -315,6 +315,7 @@ int main(int argc, char** argv) {
           runtime::check_runnable(loaded);
           std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";
         } catch (const grammar::SpecError& e) {
+          for (const auto& w : e.warnings()) std::cerr << w.str() << "\n";
           std::cerr << e.report() << "\n";
           status = kBadInput;
         }
@@ -384,6 +385,7 @@ int main(int argc, char** argv) {
       return d.equal() ? kOk : kDifferent;
     }
   } catch (const grammar::SpecError& e) {
+    for (const auto& w : e.warnings()) std::cerr << w.str() << "\n";
     std::cerr << e.report() << "\n";
     return kBadInput;
   } catch (const runtime::UsageError& e) {

@@ -90,6 +90,20 @@ with tempfile.TemporaryDirectory() as tmp:
     check(d["status"] == "limit" and "were refused: the hand's collision geometry overlapped (first: hand:" in d["certificate"]["detail"],
           f"the limit says why: {d['certificate']['detail']}")
     check("grasps satisfied the equations but were refused" in r.stderr, f"and so does the message: {r.stderr.strip()}")
+    # Warnings raised before an error are printed with it, as a compiler prints both.
+    both = tmp / "warn_and_error.yaml"
+    both.write_text("kind: task\nname: t\nunits: {length: mm, angle: deg}\n"
+                    f"hand: {root}/specs/hands/sah.yaml\nobject: {root}/specs/objects/can.yaml\n"
+                    "contacts:\n  - {hand: index.tip, object: side.q1}\n"
+                    f"arm: {root}/specs/arms/tx90.yaml\nscene: {root}/specs/scenes/can_on_table.yaml\n"
+                    "stages:\n  plan: {start: {hand: {index.dip: 10}}, goal: {retreat: -5}}\n")
+    for verb in ("validate", "run"):
+        args = [exe, verb, str(both)] + (["-o", str(tmp / "both")] if verb == "run" else [])
+        r = subprocess.run(args, capture_output=True, text=True)
+        lines = r.stderr.splitlines()
+        check(r.returncode == 2 and len(lines) == 2 and lines[0].endswith("warning: index.dip follows index.pip (a coupling of hand 'sah'); the value written here is ignored")
+              and "error: plan.goal.retreat must not be negative" in lines[1] and not (tmp / "both").exists(),
+              f"{verb} prints the warning before the error ({r.returncode}: {r.stderr.strip()})")
     # Bad input: exit 2, file:line:col, no output directory.
     bad = tmp / "bad.yaml"
     bad.write_text("kind: task\nname: x\nhand: nowhere.yaml\n")

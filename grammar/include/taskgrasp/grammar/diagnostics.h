@@ -28,6 +28,15 @@ struct SourceLocation {
 /// One link of an include chain: `location` is where `use:` names the next file.
 using IncludeChain = std::vector<SourceLocation>;
 
+enum class Severity { kWarning, kNote };
+
+struct Diagnostic {
+  Severity severity = Severity::kWarning;
+  SourceLocation where;
+  std::string message;
+  std::string str() const;  ///< "file:line:col: warning: message"
+};
+
 /// Bad input: a message anchored at a source location. Caught once, at the CLI.
 class SpecError : public std::runtime_error {
  public:
@@ -46,6 +55,10 @@ class SpecError : public std::runtime_error {
   const std::vector<SpecError>& more() const { return more_; }
   bool stopped() const { return stopped_; }
   void set_more(std::vector<SpecError> more, bool stopped);
+  /// The warnings the load raised before it failed, in order: printed with the errors, as a
+  /// compiler prints both (a follower's ignored value is news beside a typo elsewhere).
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  void set_warnings(std::vector<Diagnostic> warnings) { warnings_ = std::move(warnings); }
 
  private:
   SourceLocation where_;
@@ -53,15 +66,7 @@ class SpecError : public std::runtime_error {
   IncludeChain chain_;
   std::vector<SpecError> more_;
   bool stopped_ = false;
-};
-
-enum class Severity { kWarning, kNote };
-
-struct Diagnostic {
-  Severity severity = Severity::kWarning;
-  SourceLocation where;
-  std::string message;
-  std::string str() const;  ///< "file:line:col: warning: message"
+  std::vector<Diagnostic> warnings_;
 };
 
 /// Collects warnings in the order they were raised.
