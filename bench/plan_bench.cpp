@@ -351,6 +351,7 @@ int main(int argc, char** argv) {
   options.include_dirs = include_dirs;
   // Every task set up before the first run (and the header): a bad one is an error, exit 2.
   std::vector<std::unique_ptr<ApproachSetup>> setups;
+  std::vector<std::string> task_names;  // a shipped task's name, or a spec file's stem
   const std::filesystem::path shipped = std::filesystem::path(TASKGRASP_SOURCE_DIR) / "specs/tasks/approach";
   for (const auto& task_arg : tasks) {
     const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
@@ -371,6 +372,7 @@ int main(int argc, char** argv) {
       const auto* task = std::get_if<grammar::TaskSpec>(&loaded.spec);
       if (!task) throw std::runtime_error(path + ": not a task spec");
       setups.push_back(make_approach(*task));
+      task_names.push_back(is_file ? std::filesystem::path(task_arg).stem().string() : task_arg);
     } catch (const grammar::SpecError& e) {
       std::fprintf(stderr, "%s\n", e.report().c_str());
       return 2;
@@ -406,10 +408,7 @@ int main(int argc, char** argv) {
   }
   report += " floor: re-checking the straight motion, x it leaves over the fastest baseline; the same for its Manhattan form and the Manhattan baselines; re-checking the cheapest returned path of each seed (median), x it leaves |\n" + rule + "---|\n";
   for (std::size_t ti = 0; ti < tasks.size(); ++ti) {
-    // A shipped task by name, or any approach task's spec file (a path, or a name ending in .yaml).
-    const std::string& task_arg = tasks[ti];
-    const bool is_file = task_arg.find('/') != std::string::npos || task_arg.ends_with(".yaml");
-    const std::string task_name = is_file ? std::filesystem::path(task_arg).stem().string() : task_arg;
+    const std::string& task_name = task_names[ti];
     std::unique_ptr<ApproachSetup>& setup = setups[ti];
     if (std::getenv("PLAN_BENCH_VERBOSE")) {
       const auto chk = check_path(setup->arm, setup->hand, *setup->model, {setup->problem.start, setup->problem.goal},

@@ -426,10 +426,9 @@ void warn_missing_geometry(const Value& stages, const TaskSpec& t, bool plan_run
       std::set<std::string> with_geometry, warned;
       for (const auto& g : t.hand.collision) with_geometry.insert(g.link);
       for (const auto& c : t.contacts)
-        for (const auto& p : t.hand.patches)
-          if (p.name == c.hand_patch && !with_geometry.count(p.link) && warned.insert(p.link).second)
-            ctx.sink.warn(rule->where, "interference: refuse cannot see link '" + p.link + "' pass into the object: it bears contact '" +
-                                           c.name() + "' and has no collision geometry");
+        if (const PatchSpec* p = find_patch(t.hand.patches, c.hand_patch); p && !with_geometry.count(p->link) && warned.insert(p->link).second)
+          ctx.sink.warn(rule->where, "interference: refuse cannot see link '" + p->link + "' pass into the object: it bears contact '" +
+                                         c.name() + "' and has no collision geometry");
     }
   }
 }

@@ -13,8 +13,7 @@ namespace {
 std::set<std::string> touching_links(const grammar::TaskSpec& task) {
   std::set<std::string> out;
   for (const auto& c : task.contacts)
-    for (const auto& p : task.hand.patches)
-      if (p.name == c.hand_patch) out.insert(p.link);
+    if (const grammar::PatchSpec* p = grammar::find_patch(task.hand.patches, c.hand_patch)) out.insert(p->link);
   return out;
 }
 

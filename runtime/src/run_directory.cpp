@@ -19,6 +19,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -99,10 +100,17 @@ void remove_stale_staging(const fs::path& target_abs) {
   }
 }
 
-// The files an earlier run wrote into `dir`, as its manifest.json records them (its stages'
-// outputs, and itself); nothing when `dir` holds no manifest.json of taskgrasp's. Only these
-// may be replaced: a file of the same name that the manifest does not list is the user's.
-std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
+// What an earlier run in `dir` wrote, as its manifest.json records it; nothing when `dir` holds
+// no manifest.json of taskgrasp's.
+struct EarlierRun {
+  /// Its stages' outputs, and the manifest itself (and timings.json). Only these may be
+  /// replaced: a file of the same name that the manifest does not list is the user's.
+  std::vector<std::string> files;
+  /// Each artefact's SHA-256 as written (a run since 2026-12-23; an older manifest records none).
+  std::map<std::string, std::string> sha256;
+};
+
+std::optional<EarlierRun> earlier_run(const fs::path& dir) {
   std::error_code ec;
   if (fs::is_symlink(dir / "manifest.json", ec)) return std::nullopt;  // a run writes files, never links
   std::ifstream in(dir / "manifest.json", std::ios::binary);
@@ -110,28 +118,28 @@ std::optional<std::vector<std::string>> recorded_files(const fs::path& dir) {
   const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (!m.is_object() || m.value("tool", nlohmann::json()) != "taskgrasp" || !m.contains("stages") || !m["stages"].is_array())
     return std::nullopt;
-  std::vector<std::string> files{"manifest.json"};
+  EarlierRun run;
+  run.files = {"manifest.json"};
   // A manifest with digests came with a timings.json, which is in no stage's outputs.
-  if (m.contains("sha256")) files.push_back("timings.json");
+  if (m.contains("sha256")) run.files.push_back("timings.json");
   const std::vector<std::string> ours = artefact_names();
   for (const auto& stage : m["stages"]) {
     if (!stage.is_object() || !stage.contains("outputs") || !stage["outputs"].is_array()) continue;
     for (const auto& o : stage["outputs"])
-      if (o.is_string() && std::find(ours.begin(), ours.end(), o.get<std::string>()) != ours.end()) files.push_back(o.get<std::string>());
+      if (o.is_string() && std::find(ours.begin(), ours.end(), o.get<std::string>()) != ours.end()) run.files.push_back(o.get<std::string>());
   }
-  return files;
+  if (m.contains("sha256") && m["sha256"].is_object())
+    for (const auto& [name, digest] : m["sha256"].items())
+      if (digest.is_string() && std::find(run.files.begin(), run.files.end(), name) != run.files.end())
+        run.sha256[name] = digest.get<std::string>();
+  return run;
 }
 
-// The files of an earlier run in `dir` that differ from what it wrote: their SHA-256 is not
-// the one its manifest.json records (a run since 2026-12-23; an older manifest records none,
-// and nothing is found). A file the run wrote but that is gone is not changed.
-std::vector<std::string> edited_files(const fs::path& dir, const std::vector<std::string>& recorded) {
-  std::ifstream in(dir / "manifest.json", std::ios::binary);
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+// The files of an earlier run in `dir` that differ from what it wrote (their SHA-256 is not the
+// one its manifest records), sorted. A file the run wrote but that is gone is not changed.
+std::vector<std::string> edited_files(const fs::path& dir, const EarlierRun& run) {
   std::vector<std::string> edited;
-  if (!m.is_object() || !m.contains("sha256") || !m["sha256"].is_object()) return edited;
-  for (const auto& [name, digest] : m["sha256"].items()) {
-    if (!digest.is_string() || std::find(recorded.begin(), recorded.end(), name) == recorded.end()) continue;
+  for (const auto& [name, digest] : run.sha256) {  // std::map: sorted by name
     std::error_code ec;
     if (!fs::is_regular_file(dir / name, ec)) continue;
     std::string now;
@@ -140,9 +148,8 @@ std::vector<std::string> edited_files(const fs::path& dir, const std::vector<std
     } catch (const std::runtime_error&) {
       now.clear();  // unreadable: not what the run wrote either
     }
-    if (now != digest.get<std::string>()) edited.push_back(name);
+    if (now != digest) edited.push_back(name);
   }
-  std::sort(edited.begin(), edited.end());
   return edited;
 }
 
@@ -247,19 +254,19 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
           throw UsageError(target_.string() + " is being written by another taskgrasp run; wait for it or choose another output directory");
         throw fs::filesystem_error("cannot lock", target_abs_, std::error_code(errno, std::generic_category()));
       }
-      const auto recorded = recorded_files(target_abs_);
+      const auto earlier = earlier_run(target_abs_);
       const bool empty = fs::is_empty(target_abs_);
-      if (!empty && !recorded)
+      if (!empty && !earlier)
         throw UsageError(target_.string() + " is not empty and is not a taskgrasp run directory (it has no manifest.json of taskgrasp's); " +
                          "refusing to write into it");
-      if (recorded) recorded_ = *recorded;
+      if (earlier) recorded_ = earlier->files;
       // --force replaces what the earlier run wrote, never a file the user added to the run.
       if (const auto foreign = foreign_entries(target_abs_, recorded_); !foreign.empty())
         throw UsageError(target_.string() + " holds files taskgrasp did not write (" + joined(foreign) +
                          "); move them away or choose another output directory");
       if (!empty && !force) throw UsageError(target_.string() + " holds an earlier run; pass --force to replace it");
       // --force replaces the run as it was written, never a change made to it since.
-      if (const auto edited = edited_files(target_abs_, recorded_); !edited.empty())
+      if (const auto edited = earlier ? edited_files(target_abs_, *earlier) : std::vector<std::string>{}; !edited.empty())
         throw UsageError(target_.string() + " holds " + joined(edited) + " changed since taskgrasp wrote " +
                          (edited.size() == 1 ? "it" : "them") + " (not the SHA-256 its manifest.json records); --force would lose " +
                          (edited.size() == 1 ? "that change" : "those changes") + ": move " + (edited.size() == 1 ? "it" : "them") +

@@ -150,13 +150,9 @@ class SolveStage final : public Stage {
       case solver::SearchStatus::kLimit:
         report.status = "limit";
         report.certificate = "none";
-        // With refusals, the small boxes' points were verified, then refused: said so.
-        const std::string reason = res.refused > 0 && res.reason == solver::kSmallBoxesRemain
-                                       ? "small boxes remain in which no accepted solution was found"
-                                       : res.reason;
-        report.certificate_detail = reason;
+        report.certificate_detail = res.reason;
         out.status = StageStatus::kLimit;
-        out.message = "no grasp found before the limit (" + reason + ")";
+        out.message = "no grasp found before the limit (" + res.reason + ")";
         if (res.refused > 0) {
           const std::string refusals = std::to_string(res.refused) + " grasp" + (res.refused == 1 ? "" : "s") +
                                        " satisfied the equations but were refused: the hand's collision geometry overlapped (first: " +

@@ -201,6 +201,8 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
   out.posture_runs = posture_runs.load();
   out.refused = refused.load();
   out.first_refusal = std::move(first_refusal);
+  // With refusals, the small boxes' points may have been verified, then refused: said so.
+  if (out.refused > 0 && out.reason == kSmallBoxesRemain) out.reason = "small boxes remain in which no accepted solution was found";
   out.stats.seconds = deadline.elapsed();
   if (out.point) out.certificate = certify(original, *out.point);  // bounded: not cut by the deadline (deadline.h)
   return out;
