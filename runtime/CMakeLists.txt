@@ -16,11 +16,11 @@ target_link_libraries(taskgrasp_runtime
 target_compile_definitions(taskgrasp_runtime PRIVATE
   TASKGRASP_YAMLCPP_VERSION="${yaml-cpp_VERSION}" TASKGRASP_URDFDOM_VERSION="${urdfdom_VERSION}")
 if(TARGET taskgrasp::planner)  # the plan stage (thesis ch.7), with OMPL and FCL
-  target_sources(taskgrasp_runtime PRIVATE src/plan_stage.cpp src/grasp_interference.cpp)
+  target_sources(taskgrasp_runtime PRIVATE src/plan_stage.cpp src/grasp_interference.cpp src/grasp_reach.cpp)
   target_link_libraries(taskgrasp_runtime PRIVATE taskgrasp::planner)
   target_compile_definitions(taskgrasp_runtime PUBLIC TASKGRASP_HAS_PLANNER=1)
 else()
-  target_sources(taskgrasp_runtime PRIVATE src/grasp_interference_unavailable.cpp)
+  target_sources(taskgrasp_runtime PRIVATE src/without_planner.cpp)
 endif()
 
 add_executable(taskgrasp cli/main.cpp)

@@ -149,6 +149,8 @@ void solve_block(std::ostringstream& o, const StageSettings& s) {
   o << "  lp: " << (b.lp ? "true" : "false") << "\n";
   o << "  eliminate_positions: " << (b.eliminate_positions ? "true" : "false") << "\n";
   o << "  interference: " << (b.refuse_interference ? "refuse" : "report") << "\n";
+  // Only where there is an arm to reach the grasp with: the plan stage takes its goal from it.
+  if (s.plan_runs && s.solve_runs) o << "  reach: " << (b.refuse_unreachable ? "refuse" : "report") << "\n";
 }
 
 // One line per criterion, so that changing one is a one-line diff.

@@ -32,6 +32,11 @@ const StageSpec* TaskSpec::stage(const std::string& stage_name) const {
   return nullptr;
 }
 
+bool TaskSpec::plans_from_grasp() const {
+  const StageSpec* plan = stage("plan");
+  return arm && scene && plan && (!plan->plan || plan->plan->goal_from_grasp());
+}
+
 Eigen::Matrix3d rotation_from_rpy(double roll_rad, double pitch_rad, double yaw_rad) {
   return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))

@@ -229,7 +229,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& key_table()
       {"quality", {"combination", "criteria"}},
       {"criterion", {"index", "parameters", "threshold", "weight"}},
       {"stages", {"solve", "optimize", "comply", "plan"}},
-      {"stage.solve", {"sigma", "order", "max_time", "max_boxes", "threads", "seed", "eliminate_positions", "root_attempts", "lp", "interference"}},
+      {"stage.solve", {"sigma", "order", "max_time", "max_boxes", "threads", "seed", "eliminate_positions", "root_attempts", "lp", "interference", "reach"}},
       {"stage.optimize", {"synergies", "atlas_radius", "epsilon", "max_charts", "threads", "seed", "max_time"}},
       {"stage.comply", {"stiffness_joint", "stiffness_contact", "friction", "torque_min", "torque_max",
                         "configuration", "max_time"}},

@@ -77,6 +77,12 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
       const std::string h = hint(rule, {"report", "refuse"});
       throw SpecError(v.where, "unknown interference rule '" + rule + "'" + (h.empty() ? " (it is report or refuse)" : h));
     }
+  } else if (key == "reach") {
+    const std::string rule = read_string(v, key);
+    if (rule != "report" && rule != "refuse") {
+      const std::string h = hint(rule, {"report", "refuse"});
+      throw SpecError(v.where, "unknown reach rule '" + rule + "'" + (h.empty() ? " (it is refuse or report)" : h));
+    }
   } else if (key == "strategy") {
     const std::string s = read_string(v, key);
     if (s != "linear" && s != "sphere") {
@@ -164,6 +170,7 @@ SolveBlockSpec read_solve_block(const Value& block) {
   if (const Value* x = get("eliminate_positions")) b.eliminate_positions = read_bool(*x, "eliminate_positions");
   if (const Value* x = get("seed")) b.seed = read_seed(*x, "seed");
   if (const Value* x = get("interference")) b.refuse_interference = read_string(*x, "interference") == "refuse";
+  if (const Value* x = get("reach")) b.refuse_unreachable = read_string(*x, "reach") == "refuse";
   return b;
 }
 
@@ -348,6 +355,10 @@ void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t,
       ctx.sink.warn(e.key_where, stage + " is not implemented yet; its block is ignored");
     } else if (e.key == "solve" && plan_runs && plan && plan->plan && !plan->plan->goal_from_grasp()) {
       ctx.sink.warn(e.key_where, stage + " will not run: the plan block gives its goal (only `taskgrasp solve` reads this block)");
+    } else if (const Value* reach = e.key == "solve" && e.value.is_map() ? given(e.value, "reach") : nullptr;
+               reach && !plan_runs && reach->is_scalar() && (reach->text == "refuse" || reach->text == "report")) {  // else an error
+      ctx.sink.warn(reach->where, "reach: checks nothing: only a task that plans an approach from its grasp (an arm, a scene and a "
+                                  "plan stage without a goal) has an arm to reach it with");
     }
   }
   warn_missing_geometry(stages, t, plan_runs, ctx);

@@ -120,6 +120,74 @@ void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, 
 
 }  // namespace
 
+std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, const GraspGoal& grasp) {
+  std::map<std::string, double> q = compiler::hand_angles_in_effect(hand, {});
+  for (auto& [k, v] : q)
+    if (const auto it = grasp.hand_rad.find(k); it != grasp.hand_rad.end()) v = it->second;
+  return q;
+}
+
+PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const std::map<std::string, double>& hand_rad,
+                           double retreat_mm, bool from_grasp) {
+  PalmGoal out;
+  Eigen::Isometry3d palm_world = to_isometry(s.scene.object_pose) * palm_in_object;
+  palm_world.translation() -= retreat_mm * palm_world.linear().col(0);
+  const ArmIk ik(s.arm);
+  const auto sols = ik.solve_palm(s.problem.world_base.inverse() * palm_world, IkOptions{true, true});
+  out.solutions = static_cast<int>(sols.size());
+  const std::string what =
+      from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat_mm) + " mm back along its -x," : std::string("palm pose");
+  if (sols.empty()) {
+    // How far, when it is beyond any reach (a scene in metres under length: mm is near the
+    // base, one in millimetres under length: m thousands of metres away): the chain's links
+    // end to end bound the palm's distance from the base.
+    const auto seg = s.arm.segment_poses(ArmAngles{});
+    double reach = (s.arm.palm_pose(seg).translation() - seg[kArmJoints].translation()).norm();
+    for (std::size_t k = 0; k < kArmJoints; ++k) reach += (seg[k + 1].translation() - seg[k].translation()).norm();
+    const double distance = (s.problem.world_base.inverse() * palm_world).translation().norm();
+    char far[160] = "";
+    if (distance > reach)
+      std::snprintf(far, sizeof far, "; it is %.0f mm from the arm's base, which reaches at most %.0f mm%s", distance, reach,
+                    distance > 10 * reach ? ": is the scene in the units it declares?" : "");
+    out.unreachable = "the " + what + " is out of the arm's reach (no IK solution within limits)" + far;
+    return out;
+  }
+  Configuration x = s.problem.goal;
+  x.hand_rad = hand_rad;
+  const Eigen::VectorXd xi = s.space->to_unit(s.problem.start);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& sol : sols) {
+    x.arm_rad = sol.q_rad;
+    if (s.model->in_collision(x)) continue;
+    ++out.free_solutions;
+    const double d = (s.space->to_unit(x) - xi).norm();
+    if (d < best) {
+      best = d;
+      out.arm_rad = sol.q_rad;
+      out.branch = sol.branch;
+    }
+  }
+  if (out.arm_rad) return out;
+  out.unreachable = goal_collision_reason(*s.model, x, sols, what);
+  // An object at the arm's base: a scene written in metres under length: mm.
+  const Eigen::Vector3d object_in_base = s.problem.world_base.inverse() * to_isometry(s.scene.object_pose).translation();
+  if (const double d = object_in_base.norm(); d < 50) {
+    char near[128];
+    std::snprintf(near, sizeof near, "; the object is %.3g mm from the arm's base: is the scene in the units it declares?", d);
+    out.unreachable += near;
+  }
+  // A wrap's fingers are behind the object: carried back closed, they pass through it.
+  if (from_grasp && retreat_mm > 0 && out.unreachable.find(" / object") != std::string::npos)
+    out.unreachable += "; a grasp whose fingers reach round the object cannot be carried back closed: give the plan block a "
+                       "pre-grasp goal (goal: {palm: ..., hand: ...}, the hand open) or a retreat other than " +
+                       grammar::format_number(retreat_mm) + " mm";
+  return out;
+}
+
+PalmGoal reach_grasp(const ApproachSetup& s, const GraspGoal& grasp) {
+  return resolve_palm_goal(s, grasp.object_in_palm.inverse(), grasp_hand_rad(s.hand, grasp), s.grasp_retreat_mm, true);
+}
+
 std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, const std::optional<GraspGoal>& grasp, bool grasp_to_come) {
   const grammar::StageSpec* plan = task.stage("plan");
   const grammar::SourceLocation where = plan ? plan->where : task.where;
@@ -169,7 +237,8 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   const grammar::SourceLocation goal_where = goal ? (goal->palm_in_object ? goal->palm_where : goal->where) : where;
   if (goal && goal->interest_point_world_mm) s->problem.interest_point_world = *goal->interest_point_world_mm;
   std::optional<Eigen::Isometry3d> palm_in_object;
-  double retreat = 0.0;
+  const double retreat = grammar::retreat_mm_of(goal);  // a grasp's: so that the fingers clear the object
+  s->grasp_retreat_mm = retreat;
   if (goal && !goal->configuration.arm_rad.empty()) {
     s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");
     s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);
@@ -185,75 +254,23 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
     s->goal_source = "palm pose";
   } else if (grasp) {
     palm_in_object = grasp->object_in_palm.inverse();
-    s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, {});
-    for (auto& [k, v] : s->problem.goal.hand_rad) {
-      const auto it = grasp->hand_rad.find(k);
-      if (it != grasp->hand_rad.end()) v = it->second;
-    }
+    s->problem.goal.hand_rad = grasp_hand_rad(s->hand, *grasp);
     s->goal_source = "grasp.json";
-    retreat = grammar::kGraspRetreatMm;  // so that the fingers clear the object
   } else if (grasp_to_come) {
     return s;
   } else {
     throw SpecError(where, "the plan stage needs a `goal:` (hand angles and a palm pose or arm angles) or a grasp: `taskgrasp run` "
                            "solves one first, `taskgrasp plan --grasp FILE` takes a grasp.json");
   }
-  if (goal && goal->retreat_mm) retreat = *goal->retreat_mm;
-  if (palm_in_object) {
-    Eigen::Isometry3d palm_world = to_isometry(s->scene.object_pose) * *palm_in_object;
-    palm_world.translation() -= retreat * palm_world.linear().col(0);
-    const ArmIk ik(s->arm);
-    const auto sols = ik.solve_palm(s->problem.world_base.inverse() * palm_world, IkOptions{true, true});
-    const bool from_grasp = s->goal_source == "grasp.json";
-    if (sols.empty()) {
-      // How far, when it is beyond any reach (a scene in metres under length: mm is near the
-      // base, one in millimetres under length: m thousands of metres away): the chain's links
-      // end to end bound the palm's distance from the base.
-      const auto seg = s->arm.segment_poses(ArmAngles{});
-      double reach = (s->arm.palm_pose(seg).translation() - seg[kArmJoints].translation()).norm();
-      for (std::size_t k = 0; k < kArmJoints; ++k) reach += (seg[k + 1].translation() - seg[k].translation()).norm();
-      const double distance = (s->problem.world_base.inverse() * palm_world).translation().norm();
-      char far[160] = "";
-      if (distance > reach)
-        std::snprintf(far, sizeof far, "; it is %.0f mm from the arm's base, which reaches at most %.0f mm%s", distance, reach,
-                      distance > 10 * reach ? ": is the scene in the units it declares?" : "");
-      if (!from_grasp)
-        throw SpecError(goal_where, "plan.goal: the palm pose is out of the arm's reach (no IK solution within limits)" + std::string(far));
-      s->unreachable = "the grasp's palm pose, " + grammar::format_number(retreat) +
-                       " mm back along its -x, is out of the arm's reach (no IK solution within limits)" + far;
-      return s;
-    }
-    const Eigen::VectorXd xi = s->space->to_unit(s->problem.start);
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& sol : sols) {
-      Configuration x = s->problem.goal;
-      x.arm_rad = sol.q_rad;
-      if (s->model->in_collision(x)) continue;
-      const double d = (s->space->to_unit(x) - xi).norm();
-      if (d < best) {
-        best = d;
-        s->problem.goal.arm_rad = sol.q_rad;
-        s->goal_ik_branch = sol.branch;
-      }
-    }
-    if (!std::isfinite(best)) {
-      const std::string what = from_grasp ? "grasp's palm pose, " + grammar::format_number(retreat) + " mm back along its -x," : std::string("palm pose");
-      std::string why = goal_collision_reason(*s->model, s->problem.goal, sols, what);
-      // An object at the arm's base: a scene written in metres under length: mm.
-      const Eigen::Vector3d object_in_base = s->problem.world_base.inverse() * to_isometry(s->scene.object_pose).translation();
-      if (const double d = object_in_base.norm(); d < 50) {
-        char near[128];
-        std::snprintf(near, sizeof near, "; the object is %.3g mm from the arm's base: is the scene in the units it declares?", d);
-        why += near;
-      }
-      if (!from_grasp) throw SpecError(goal_where, "plan.goal: " + why);
-      s->unreachable = why;
-      // A wrap's fingers are behind the object: carried back closed, they pass through it.
-      if (retreat > 0 && why.find(" / object") != std::string::npos)
-        s->unreachable += "; a grasp whose fingers reach round the object cannot be carried back closed: give the plan block a "
-                          "pre-grasp goal (goal: {palm: ..., hand: ...}, the hand open) or a retreat other than " +
-                          grammar::format_number(retreat) + " mm";
-    }
+  if (!palm_in_object) return s;
+  const PalmGoal g = resolve_palm_goal(*s, *palm_in_object, s->problem.goal.hand_rad, retreat, s->goal_source == "grasp.json");
+  if (g.arm_rad) {
+    s->problem.goal.arm_rad = *g.arm_rad;
+    s->goal_ik_branch = g.branch;
+  } else if (s->goal_source == "grasp.json") {
+    s->unreachable = g.unreachable;
+  } else {
+    throw SpecError(goal_where, "plan.goal: " + g.unreachable);
   }
   return s;
 }

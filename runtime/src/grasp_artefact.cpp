@@ -151,6 +151,21 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
     } else {
       j["interference"] = {{"checked", false}, {"reason", "this build has no collision checker (the planner library, with FCL)"}};
     }
+    if (r.reach) {
+      json reach = {{"rule", r.reach->refused_unreachable ? "refuse" : "report"},
+                    {"reachable", r.reach->reachable},
+                    {"retreat_mm", r.reach->retreat_mm},
+                    {"ik_solutions", r.reach->ik_solutions},
+                    {"free_solutions", r.reach->free_solutions}};
+      if (r.reach->reachable) {
+        json arm = json::object();
+        for (const auto& [name, q] : r.reach->goal_arm_rad) arm[name] = q;
+        reach["goal_arm_rad"] = arm;
+      } else {
+        reach["reason"] = r.reach->reason;
+      }
+      j["reach"] = reach;
+    }
   }
   json stats = json::object();
   // Counts, as integers (the solver's time is in timings.json, not here: same inputs, same bytes).

@@ -86,7 +86,7 @@ class PlanStage final : public Stage {
       j["goal_source"] = setup->goal_source;
       j["reason"] = "the goal from grasp.json cannot be reached: " + setup->unreachable;  // --grasp's is copied there
       ctx.out.write("path.json", detail::json_text(j));
-      return {StageStatus::kUnreachable, "plan: " + j["reason"].get<std::string>(), p.seed};
+      return {StageStatus::kUnreachable, "plan: " + j["reason"].get<std::string>(), p.seed, {}};
     }
     const planner::PlanResult r = plan_approach(*setup->space, setup->pmds ? &*setup->pmds : nullptr, setup->problem, p);
 

@@ -3,10 +3,12 @@
 // joint limits) before anything is called feasible; then the overlaps of the hand's collision
 // geometry at that grasp, which the equations do not exclude (grasp_interference.h): reported,
 // or with `interference: refuse` made an acceptance test inside the search, which then goes on
-// past overlapping grasps. Writes grasp.json.
+// past overlapping grasps; and for a task that plans from its grasp, whether the arm reaches it
+// (grasp_reach.h), refused by default (`reach: refuse`). Writes grasp.json.
 #include "taskgrasp/grammar/expression.h"
 #include "taskgrasp/runtime/grasp_artefact.h"
 #include "taskgrasp/runtime/grasp_interference.h"
+#include "taskgrasp/runtime/grasp_reach.h"
 #include "taskgrasp/runtime/stage.h"
 #include "taskgrasp/solver/grasp_solver.h"
 
@@ -17,6 +19,40 @@
 
 namespace taskgrasp::runtime {
 namespace {
+
+// A refusal's reason begins with its kind, so that the first of a search that refused both
+// kinds says which it was.
+constexpr const char* kOverlapTag = "overlap: ";
+constexpr const char* kReachTag = "reach: ";
+// Root draws once a grasp out of the arm's reach was refused (reach: refuse), if more than
+// the block's root_attempts.
+constexpr int kReachRootAttempts = 4096;
+
+// The grasps the acceptance test refused, by kind, and how the stage's line words them.
+struct Refusals {
+  long overlapping = 0;  // interference: refuse
+  long unreachable = 0;  // reach: refuse
+
+  static std::string grasps(long n) { return std::to_string(n) + " grasp" + (n == 1 ? "" : "s"); }
+
+  // After a feasible grasp: "31 overlapping grasps refused first".
+  std::string refused_first(long total) const {
+    if (unreachable == 0) return std::to_string(total) + " overlapping grasp" + (total == 1 ? "" : "s") + " refused first";
+    if (overlapping == 0) return grasps(total) + " out of the arm's reach refused first";
+    return grasps(total) + " refused first: " + std::to_string(overlapping) + " overlapping, " + std::to_string(unreachable) +
+           " out of the arm's reach";
+  }
+
+  // After a limit, with the search's first refusal (tagged).
+  std::string were_refused(long total, const std::string& first) const {
+    const std::string head = grasps(total) + " satisfied the equations but were refused";
+    const auto untagged = [&](const char* tag) { return first.rfind(tag, 0) == 0 ? first.substr(std::string(tag).size()) : first; };
+    if (unreachable == 0) return head + ": the hand's collision geometry overlapped (first: " + untagged(kOverlapTag) + ")";
+    if (overlapping == 0) return head + ": the arm cannot reach them in the scene (first: " + untagged(kReachTag) + ")";
+    return head + ": " + std::to_string(overlapping) + " for overlapping collision geometry, " + std::to_string(unreachable) +
+           " out of the arm's reach (first: " + first + ")";
+  }
+};
 
 class SolveStage final : public Stage {
  public:
@@ -45,13 +81,40 @@ class SolveStage final : public Stage {
       if (!interference) interference.emplace(t.task());
       return (*interference)(c);
     };
-    if (block.refuse_interference) {
-      if (!GraspInterferenceCheck::available())
-        throw std::runtime_error("solve: interference: refuse needs the collision checker, and this build has none (it was configured without the planner library, FCL)");
+    // The arm's reach, for a task whose plan stage takes its goal from this grasp (reach:
+    // refuse by default): the plan stage's approach, set up when first needed.
+    const bool reach_applies = t.task().plans_from_grasp() && GraspReachCheck::available();
+    const bool refuse_unreachable = reach_applies && block.refuse_unreachable;
+    std::optional<GraspReachCheck> reach;
+    auto check_reach = [&](const compiler::Configuration& c) {
+      if (!reach) reach.emplace(t.task());
+      return (*reach)(c);
+    };
+    if (block.refuse_interference && !GraspInterferenceCheck::available())
+      throw std::runtime_error("solve: interference: refuse needs the collision checker, and this build has none (it was configured without the planner library, FCL)");
+    // A grasp the arm reaches is rarer than one free of overlaps (1 in 100-250 of the root
+    // draws on a can on a table, against 1 in 10-40 for overlaps), and the tree search finds
+    // further grasps some 25 times slower than the draws do (seeds 1-8 of a three-finger pick):
+    // so more draws, about 3 ms each, before the tree.
+    if (refuse_unreachable) o.refused_root_attempts = kReachRootAttempts;
+    Refusals refusals;  // counted by the acceptance test, which the solver calls one at a time
+    if (block.refuse_interference || refuse_unreachable) {
       o.accept = [&](const compiler::Configuration& c) -> std::optional<std::string> {
-        const std::optional<GraspInterference> i = check_interference(c);
-        if (i->pairs.empty()) return std::nullopt;
-        return i->pairs.front().first + " / " + i->pairs.front().second;
+        if (block.refuse_interference) {
+          const std::optional<GraspInterference> i = check_interference(c);
+          if (!i->pairs.empty()) {
+            ++refusals.overlapping;
+            return std::string(kOverlapTag) + i->pairs.front().first + " / " + i->pairs.front().second;
+          }
+        }
+        if (refuse_unreachable) {
+          const std::optional<GraspReach> r = check_reach(c);
+          if (!r->reachable) {
+            ++refusals.unreachable;
+            return std::string(kReachTag) + r->reason;
+          }
+        }
+        return std::nullopt;
       };
     }
 
@@ -77,7 +140,11 @@ class SolveStage final : public Stage {
                     {"lps", double(res.lps)},
                     {"nv", double(t.canonical.nv())},
                     {"ne", double(t.canonical.ne())}};
-    if (block.refuse_interference) report.stats["refused"] = double(res.refused);
+    if (block.refuse_interference || refuse_unreachable) report.stats["refused"] = double(res.refused);
+    if (block.refuse_interference && refuse_unreachable) {
+      report.stats["refused_overlapping"] = double(refusals.overlapping);
+      report.stats["refused_unreachable"] = double(refusals.unreachable);
+    }
     for (const auto& [name, n] : res.stats.contractions) report.stats["contractions." + name] = double(n);
     for (const auto& [name, n] : res.stats.emptied) report.stats["emptied." + name] = double(n);
     StageOutcome out;
@@ -105,10 +172,12 @@ class SolveStage final : public Stage {
         const std::string dropped = cert.proven && !cert.dropped.empty()
                                         ? " (" + std::to_string(cert.dropped.size()) + " redundant equations not in the proof)"
                                         : "";
+        if (reach_applies) {
+          report.reach = check_reach(*res.config);
+          report.reach->refused_unreachable = refuse_unreachable;
+        }
         {
-          const std::string refused = res.refused == 0 ? std::string()
-                                                       : "; " + std::to_string(res.refused) + " overlapping grasp" +
-                                                             (res.refused == 1 ? "" : "s") + " refused first";
+          const std::string refused = res.refused == 0 ? std::string() : "; " + refusals.refused_first(res.refused);
           char line[300];
           std::snprintf(line, sizeof line, "feasible grasp in %.3f s (%s%s), certificate: %s%s", res.stats.seconds,
                         res.root_attempt >= 0 ? "root sampling" : "branch and prune", refused.c_str(), report.certificate.c_str(),
@@ -121,6 +190,8 @@ class SolveStage final : public Stage {
           out.message += "; " + std::to_string(bare.size()) + " bod" + (bare.size() == 1 ? "y" : "ies") +
                          " without collision geometry, not checked (" + bare.front() + (bare.size() > 1 ? ", ..." : "") + ")";
         }
+        if (report.reach && !report.reach->reachable)
+          out.message += "; but the arm cannot reach it in the scene (" + report.reach->reason + "): see grasp.json's reach";
         if (report.interference && !report.interference->pairs.empty()) {
           const auto& pairs = report.interference->pairs;
           out.message += "; but the hand's collision geometry overlaps at " + std::to_string(pairs.size()) + " pair" +
@@ -154,11 +225,9 @@ class SolveStage final : public Stage {
         out.status = StageStatus::kLimit;
         out.message = "no grasp found before the limit (" + res.reason + ")";
         if (res.refused > 0) {
-          const std::string refusals = std::to_string(res.refused) + " grasp" + (res.refused == 1 ? "" : "s") +
-                                       " satisfied the equations but were refused: the hand's collision geometry overlapped (first: " +
-                                       res.first_refusal + ")";
-          report.certificate_detail += "; " + refusals;
-          out.message += "; " + refusals;
+          const std::string why = refusals.were_refused(res.refused, res.first_refusal);
+          report.certificate_detail += "; " + why;
+          out.message += "; " + why;
         }
         out.message += "; nothing was proven";
         break;

@@ -6,6 +6,7 @@ exit statuses 0 / 2 / 4, determinism for a seed, and no artefacts on bad input.
 Usage: plan_test.py TASKGRASP_BINARY SOURCE_DIR
 """
 import json
+import jsonschema
 import math
 import pathlib
 import shutil
@@ -202,6 +203,45 @@ with tempfile.TemporaryDirectory() as tmp:
         r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "j"), "--grasp", str(tmp / "bad_grasp.json")], capture_output=True, text=True)
         check(r.returncode == 2 and "bad_grasp.json:" in r.stderr and not (tmp / "j").exists(),
               f"--grasp {bad_grasp}: exit 2 naming the file ({r.returncode}: {r.stderr.strip()})")
+
+    # The whole pipeline from a solved grasp (examples/pick_can.yaml): the solve stage keeps a
+    # grasp the arm reaches (reach: refuse, the default for a task that plans from its grasp),
+    # and the path ends at the arm angles grasp.json gives for it.
+    grasp_schema = json.loads((root / "grammar/schema/grasp.schema.json").read_text())
+    r = run_verb("run", "examples/pick_can.yaml", tmp / "pick")
+    check(r.returncode == 0, f"run pick_can: exit 0 ({r.returncode}: {r.stderr.strip()})")
+    if r.returncode == 0:
+        g = json.loads((tmp / "pick/grasp.json").read_text())
+        jsonschema.validate(g, grasp_schema)
+        reach = g["reach"]
+        check(reach["rule"] == "refuse" and reach["reachable"] and reach["free_solutions"] >= 1 and g["stats"]["refused"] > 0,
+              f"grasps out of reach were refused first ({reach}, {g['stats'].get('refused')})")
+        check("grasps out of the arm's reach refused first" in r.stdout + r.stderr, f"the solve line says so ({r.stdout})")
+        p = json.loads((tmp / "pick/path.json").read_text())
+        check(p["goal_source"] == "grasp.json" and p["points"][-1]["positions"][:6] == list(reach["goal_arm_rad"].values()),
+              "the path ends at grasp.json's goal arm angles")
+    # reach: report keeps the first grasp (this seed's is out of reach), says why, and the plan
+    # stage then has no goal: exit 4, as before the rule existed.
+    report = tmp / "pick_report.yaml"
+    report.write_text((root / "examples/pick_can.yaml").read_text().replace("../specs/", f"{root}/specs/")
+                      .replace("solve: {max_time: 30}", "solve: {max_time: 30, reach: report}"))
+    r = subprocess.run([exe, "run", str(report), "-o", str(tmp / "pick_r")], capture_output=True, text=True)
+    g = json.loads((tmp / "pick_r/grasp.json").read_text()) if (tmp / "pick_r/grasp.json").exists() else {}
+    check(r.returncode == 4 and g.get("reach", {}).get("rule") == "report" and not g["reach"]["reachable"]
+          and g["reach"]["reason"] and "refused" not in g["stats"], f"reach: report keeps an unreachable grasp ({r.returncode}: {g.get('reach')})")
+    check("but the arm cannot reach it in the scene" in r.stdout + r.stderr, f"and the solve line says so ({r.stdout})")
+    # A can beyond the arm's reach: every grasp is refused, and the limit says why.
+    far_scene = tmp / "far_scene.yaml"
+    far_scene.write_text((root / "specs/scenes/can_on_table.yaml").read_text().replace("object_pose: {position: [700, 0, 501]}",
+                                                                                      "object_pose: {position: [2700, 0, 501]}"))
+    far_task = tmp / "pick_far.yaml"
+    far_task.write_text(report.read_text().replace(", reach: report", "").replace(f"{root}/specs/scenes/can_on_table.yaml", str(far_scene)))
+    r = subprocess.run([exe, "run", str(far_task), "-o", str(tmp / "pick_far"), "--max-time", "1"], capture_output=True, text=True)
+    g = json.loads((tmp / "pick_far/grasp.json").read_text()) if (tmp / "pick_far/grasp.json").exists() else {}
+    check(r.returncode == 4 and g.get("status") == "limit" and
+          "were refused: the arm cannot reach them in the scene (first: the grasp's palm pose, 50 mm back along its -x, is out of the arm's reach"
+          in g["certificate"]["detail"], f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
+    check(not (tmp / "pick_far/path.json").exists(), "no plan without a grasp")
 
     # diff sees the plan block and the scene, not only the equations: a seed, a moved obstacle.
     co = tmp / "co_diff"

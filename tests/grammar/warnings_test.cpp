@@ -221,6 +221,19 @@ TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
                                            "contact 'finger.tip~block.top' and has no collision geometry"}));
 }
 
+TEST(Warnings, AReachRuleWithoutAnArmToReachWithChecksNothing) {
+  // reach: applies to a task that plans from its grasp; without an arm and a scene it checks
+  // nothing, and says so at its value. With them (and a plan stage without a goal) it is quiet.
+  const std::string at = kVirtual.string() + ":";
+  const std::string head = "kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
+                           "object: ../bad_input/support/object.yaml\ncontacts:\n  - {hand: finger.tip, object: block.top}\n";
+  EXPECT_EQ(warning_lines(load(head + "stages: {solve: {reach: report}}\n")),
+            (std::vector<std::string>{at + "8:25: warning: reach: checks nothing: only a task that plans an approach from its grasp "
+                                           "(an arm, a scene and a plan stage without a goal) has an arm to reach it with"}));
+  EXPECT_TRUE(load(head + "stages: {solve: ~}\n").warnings.empty()) << "the default says nothing";
+  EXPECT_TRUE(load(head + kArm + kScene + "stages:\n  solve: {reach: report}\n  plan: ~\n").warnings.empty());
+}
+
 TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {
   // The corpus's hand reaches 54.1 mm (its fingertip patch's far corner); a flat 10 mm block
   // (diagonal 14.1 mm) written in metres under `units: {length: mm}` is 0.01 mm, and in

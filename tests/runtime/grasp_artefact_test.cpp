@@ -35,7 +35,7 @@ TEST(GraspArtefact, HasTheDocumentedKeysAndIsDeterministic) {
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
   const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 3), cfg);
-  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}};
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}, {}};
   const std::string text = runtime::grasp_json(task, r);
   EXPECT_EQ(text, runtime::grasp_json(task, r));
   const auto j = nlohmann::json::parse(text);
@@ -104,7 +104,7 @@ TEST(GraspInterference, ReportsTheLinksInsideTheObjectButNotTheOnesInContact) {
     EXPECT_EQ(check(c)->pairs, at(p).pairs) << p.transpose();
   }
   // The artefact says what was checked.
-  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {}, inside};
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {}, inside, {}};
   const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));
   EXPECT_EQ(j["interference"]["checked"], true);
   EXPECT_EQ(j["interference"]["pairs"][0].size(), 2u);
@@ -127,7 +127,7 @@ TEST(GraspArtefact, ReadsBackTheConfigurationItWrote) {
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
   const auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
-  const std::string text = runtime::grasp_json(task, {"feasible", &cfg, "residual", "test", {}, {}});
+  const std::string text = runtime::grasp_json(task, {"feasible", &cfg, "residual", "test", {}, {}, {}});
   const compiler::Configuration back = runtime::read_grasp_json(text, "grasp.json");
   for (const auto& [name, q] : back.angles) EXPECT_EQ(q, cfg.angles.count(name) ? cfg.angles.at(name) : 0.0) << name;
   EXPECT_EQ(back.angles.size(), 17u);
@@ -142,7 +142,7 @@ TEST(GraspArtefact, ReadsBackTheConfigurationItWrote) {
     return std::string("no error");
   };
   EXPECT_EQ(error_of("[1, 2]"), "g.json: not a grasp artefact (a JSON array, not an object)");
-  EXPECT_EQ(error_of(runtime::grasp_json(task, {"limit", nullptr, "none", "", {}, {}})), "g.json: the grasp is not feasible (status 'limit')");
+  EXPECT_EQ(error_of(runtime::grasp_json(task, {"limit", nullptr, "none", "", {}, {}, {}})), "g.json: the grasp is not feasible (status 'limit')");
   EXPECT_EQ(error_of("{\"status\": \"feasible\"}").rfind("g.json: its joints or object_pose are missing or malformed", 0), 0u);
   EXPECT_EQ(error_of("{").rfind("g.json: not JSON: ", 0), 0u);
 }
@@ -186,7 +186,7 @@ TEST(GraspArtefact, EveryContactPointIsRebuiltFromTheArtefactAlone) {
   cfg.contact_params = params;
   ASSERT_TRUE(runtime::check_grasp(task, cfg).ok());
 
-  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}};
+  runtime::GraspReport r{"feasible", &cfg, "residual", "test", {{"boxes", 1}}, {}, {}};
   const auto j = nlohmann::json::parse(runtime::grasp_json(task, r));
   ASSERT_EQ(j["hand_patches"].size(), 2u);
   ASSERT_EQ(j["object_patches"].size(), 2u);

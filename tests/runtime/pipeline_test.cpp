@@ -27,7 +27,7 @@ class FakeStage final : public runtime::Stage {
   std::vector<std::string> outputs() const override { return {writes_}; }
   runtime::StageOutcome run(runtime::StageContext& ctx) const override {
     ctx.out.write(writes_, "{}");
-    return {status_, "", std::nullopt};
+    return {status_, "", std::nullopt, {}};
   }
 
  private:

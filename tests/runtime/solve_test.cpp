@@ -83,7 +83,7 @@ TEST(SolveBlock, TheLanguagesDefaultsAreTheSolversAndABlockSetsThem) {
                            "\nobject: " + testing::source_path("specs/objects/scalpel.yaml") +
                            "\ncontacts:\n  - {hand: index.tip, object: handle.left}\nstages:\n  solve: {sigma: 0.5, order: breadth_first, "
                            "max_time: 3, max_boxes: 70, threads: 1, root_attempts: 4, lp: off, eliminate_positions: yes, "
-                           "interference: refuse}\n";
+                           "interference: refuse, reach: report}\n";
   const auto loaded = grammar::load_spec_text(task, testing::source_path("tests/t.yaml"));
   const grammar::SolveBlockSpec& b = *std::get<grammar::TaskSpec>(loaded.spec).stage("solve")->solve;
   EXPECT_EQ(b.sigma, 0.5);
@@ -96,6 +96,8 @@ TEST(SolveBlock, TheLanguagesDefaultsAreTheSolversAndABlockSetsThem) {
   EXPECT_TRUE(b.eliminate_positions);
   EXPECT_TRUE(b.refuse_interference);
   EXPECT_FALSE(block.refuse_interference) << "report by default";
+  EXPECT_FALSE(b.refuse_unreachable);
+  EXPECT_TRUE(block.refuse_unreachable) << "refuse by default (where it applies)";
   EXPECT_FALSE(solver.accept) << "no acceptance test by default";
 }
 

@@ -253,6 +253,11 @@ struct SolveBlockSpec {
   /// interference: refuse. A grasp whose hand's collision geometry overlaps the object or
   /// itself is refused and the search goes on; report (false) keeps it and lists the overlaps.
   bool refuse_interference = false;
+  /// reach: refuse (the default). For a task that plans from its grasp (TaskSpec::
+  /// plans_from_grasp), a grasp that the arm cannot reach in the scene (no IK solution of its
+  /// retreated palm pose free of collisions: the plan stage's goal) is refused and the search
+  /// goes on; report (false) keeps it and says why it is unreachable. Other tasks: not checked.
+  bool refuse_unreachable = true;
   unsigned seed = 1;
 };
 
@@ -280,6 +285,9 @@ struct TaskSpec {
   SourceLocation where;
 
   const StageSpec* stage(const std::string& name) const;
+  /// True when `taskgrasp run` plans an approach whose goal comes from the solve stage's grasp:
+  /// an arm, a scene and a plan stage whose block gives no goal configuration.
+  bool plans_from_grasp() const;
 };
 
 /// The patch of that name, or nullptr.

@@ -52,7 +52,35 @@ struct ApproachSetup {
   /// collision); empty otherwise. The grasp is an answer, not the spec's mistake: the plan
   /// stage reports it as its outcome.
   std::string unreachable;
+  /// How far a goal from a grasp is carried back along the palm's -x (the block's `retreat`,
+  /// else grammar::kGraspRetreatMm).
+  double grasp_retreat_mm = grammar::kGraspRetreatMm;
 };
+
+/// The arm's goal configuration for a palm pose: the IK solutions (every branch and turn) of
+/// the palm carried `retreat_mm` back along its -x, and of those free of collisions with the
+/// hand at `hand_rad`, the one nearest the start (normalised joint distance).
+struct PalmGoal {
+  std::optional<ArmAngles> arm_rad;  ///< none when unreachable
+  std::optional<IkBranch> branch;
+  int solutions = 0;       ///< IK solutions within the joint limits
+  int free_solutions = 0;  ///< of those, free of collisions
+  /// Why there is no goal: out of reach (with the distance, and a units hint far off), or every
+  /// solution in collision (the first pair of each, the hand against itself named as such).
+  std::string unreachable;
+};
+
+/// The goal of a palm pose in the object frame (`from_grasp` words the reasons for a grasp's).
+PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const std::map<std::string, double>& hand_rad,
+                           double retreat_mm, bool from_grasp);
+
+/// The hand's angles at a grasp: the grasp's, and the hand's defaults for any it does not name.
+std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, const GraspGoal& grasp);
+
+/// The goal the plan stage takes from `grasp` (make_approach with it): the palm pose it gives,
+/// carried back by s.grasp_retreat_mm. For a setup made with grasp_to_come, so that the solve
+/// stage can ask it of each grasp it finds before the plan stage runs.
+PalmGoal reach_grasp(const ApproachSetup& s, const GraspGoal& grasp);
 
 /// Builds the approach problem. Throws grammar::SpecError, at the value concerned, for a task
 /// without arm or scene, arm angles outside the URDF's limits, an unreachable or colliding

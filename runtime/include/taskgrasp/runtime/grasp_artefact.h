@@ -9,6 +9,7 @@
 #include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/grammar/spec.h"
 #include "taskgrasp/runtime/grasp_interference.h"
+#include "taskgrasp/runtime/grasp_reach.h"
 
 #include <map>
 #include <string>
@@ -38,6 +39,8 @@ struct GraspReport {
   /// Feasible only: the overlaps of the hand's collision geometry (none: not checked, this
   /// build has no collision checker).
   std::optional<GraspInterference> interference;
+  /// Feasible only, for a task that plans from its grasp: whether the arm reaches it.
+  std::optional<GraspReach> reach;
 };
 
 /// The artefact text (stable key order, shortest round-trip numbers).
