@@ -1,12 +1,27 @@
 #include "taskgrasp/grammar/diagnostics.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 namespace taskgrasp::grammar {
 
+std::string display_path(const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  if (!p.is_absolute()) return file;
+  std::error_code ec;
+  const fs::path cwd = fs::current_path(ec);
+  if (ec) return file;
+  const fs::path rel = p.lexically_relative(cwd);
+  if (rel.empty() || *rel.begin() == "..") return file;
+  return rel.string();
+}
+
 std::string SourceLocation::str() const {
-  if (line <= 0) return file;
-  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+  const std::string shown = display_path(file);
+  if (line <= 0) return shown;
+  return shown + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
 SpecError::SpecError(SourceLocation where, std::string message, IncludeChain chain)
@@ -21,7 +36,7 @@ std::string SpecError::report() const {
     out += "\n  included from " + it->str();
   }
   for (const auto& e : more_) out += "\n" + e.report();
-  if (stopped_) out += "\n" + where_.file + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size());
+  if (stopped_) out += "\n" + display_path(where_.file) + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size());
   return out;
 }
 

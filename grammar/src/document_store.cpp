@@ -455,10 +455,11 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   // Only a directory of that name: the reference names it, not a misspelt file.
   for (const auto& candidate : tried)
     if (is_dir(candidate))
-      throw SpecError(where, "'" + name + "' is a directory (" + canonical_or_self(candidate).string() + "), not a file" +
+      throw SpecError(where, "'" + name + "' is a directory (" + display_path(canonical_or_self(candidate).string()) + "), not a file" +
                                  file_hint(ref, tried));
   std::string msg = "cannot find '" + name + "'";
-  msg += explicit_relative ? " relative to " + start.string() : " in " + start.string() + " or its ancestors";
+  const std::string shown = display_path(start.string());
+  msg += explicit_relative ? " relative to " + shown : " in " + shown + " or its ancestors";
   if (!options_.include_dirs.empty()) msg += " or the -I directories";
   std::string hint = file_hint(ref, tried);
   if (hint.empty() && options_.include_dirs.empty()) hint = " (-I DIR searches another directory too)";

@@ -187,7 +187,7 @@ std::string read_posture_file(const Value& v, const std::string& what) {
   f = f.lexically_normal();
   std::error_code ec;
   if (std::filesystem::is_directory(f, ec))
-    throw SpecError(v.where, what + " '" + text + "' is a directory" + (f.string() == text ? "" : " (" + f.string() + ")") + ", not a file");
+    throw SpecError(v.where, what + " '" + text + "' is a directory" + (f.string() == text ? "" : " (" + display_path(f.string()) + ")") + ", not a file");
   if (!std::filesystem::is_regular_file(f, ec))
     throw SpecError(v.where, "no posture file '" + text + "'" +
                                  (std::filesystem::path(text).is_relative() ? " beside this file (a relative path is relative to it)" : ""));

@@ -90,6 +90,13 @@ with tempfile.TemporaryDirectory() as tmp:
     check(d["status"] == "limit" and "were refused: the hand's collision geometry overlapped (first: hand:" in d["certificate"]["detail"],
           f"the limit says why: {d['certificate']['detail']}")
     check("grasps satisfied the equations but were refused" in r.stderr, f"and so does the message: {r.stderr.strip()}")
+    # Errors name the file as the user would: relative to the working directory when it lies
+    # under it (the loader resolves every path to an absolute one), else absolute.
+    bad = "tests/bad_input/unknown_reach_rule.yaml"
+    r = subprocess.run([exe, "validate", bad], capture_output=True, text=True, cwd=root)
+    check(r.returncode == 2 and r.stderr.startswith(bad + ":8:18: error: unknown reach rule"), f"a relative location under the cwd ({r.stderr.strip()})")
+    r = subprocess.run([exe, "validate", str(root / bad)], capture_output=True, text=True, cwd=tmp)
+    check(r.returncode == 2 and r.stderr.startswith(str(root.resolve() / bad) + ":8:18: error:"), f"an absolute one outside it ({r.stderr.strip()})")
     # Warnings raised before an error are printed with it, as a compiler prints both.
     both = tmp / "warn_and_error.yaml"
     both.write_text("kind: task\nname: t\nunits: {length: mm, angle: deg}\n"

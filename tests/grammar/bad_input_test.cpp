@@ -55,7 +55,7 @@ std::vector<Case> read_cases() {
     Case c;
     c.file = line.substr(0, bar1);
     std::string loc = line.substr(bar1 + 1, bar2 - bar1 - 1);
-    c.message = replace_all(line.substr(bar2 + 1), "{dir}", corpus_dir().string());
+    c.message = replace_all(line.substr(bar2 + 1), "{dir}", taskgrasp::grammar::display_path(corpus_dir().string()));  // as messages show it
     const auto colon2 = loc.rfind(':');
     const auto colon1 = colon2 == std::string::npos ? std::string::npos : loc.rfind(':', colon2 - 1);
     if (colon2 == std::string::npos) {

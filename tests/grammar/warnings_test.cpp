@@ -59,7 +59,7 @@ TEST(Warnings, NonUnitAxisIsNormalisedWithAWarning) {
   EXPECT_EQ(w.where.line, 10);
   EXPECT_EQ(w.where.column, 11);
   EXPECT_EQ(w.message, "joint axis is not a unit vector (length 2); normalised");
-  EXPECT_EQ(w.str(), kVirtual.string() + ":10:11: warning: joint axis is not a unit vector (length 2); normalised");
+  EXPECT_EQ(w.str(), display_path(kVirtual.string()) + ":10:11: warning: joint axis is not a unit vector (length 2); normalised");
   const auto& hand = std::get<HandSpec>(loaded.spec);
   ASSERT_EQ(hand.joints.size(), 1u);
   EXPECT_EQ(hand.joints[0].axis_parent, Eigen::Vector3d(0, 1, 0));
@@ -159,7 +159,7 @@ const std::string kScene = "scene: {name: table, object_pose: {position: [700, 0
 TEST(Warnings, StageBlocksThatWillNotRunAreReportedAtTheirKeys) {
   // Accepted silently, they looked like settings in effect: optimize and comply are not stages
   // yet, and `run` plans only a task with an arm and a scene.
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   EXPECT_EQ(warning_lines(task("stages:\n  solve: {sigma: 0.5}\n  optimize: {synergies: 2}\n  comply: ~\n  plan: {seed: 3}\n")),
             (std::vector<std::string>{
                 at + "10:3: warning: stage 'optimize' is not implemented yet; its block is ignored",
@@ -173,7 +173,7 @@ TEST(Warnings, StageBlocksThatWillNotRunAreReportedAtTheirKeys) {
 }
 
 TEST(Warnings, ASolveBlockIsIdleWhenThePlanBlockGivesItsGoal) {
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   // The goal's arm angles (or a palm pose) need no grasp: `run` skips solve.
   EXPECT_EQ(warning_lines(task(kArm + kScene + "stages:\n  solve: {sigma: 0.5}\n  plan: {goal: {arm: [0, 0, 0, 0, 0, 0]}}\n")),
             (std::vector<std::string>{at + "11:3: warning: stage 'solve' will not run: the plan block gives its goal "
@@ -189,7 +189,7 @@ TEST(Warnings, ASolveBlockIsIdleWhenThePlanBlockGivesItsGoal) {
 TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
   // The corpus's hand (with collision geometry) and an inline object without: the approach
   // would pass through the object, and interference: refuse could not see it.
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   const auto bare = [](const std::string& more) {
     return load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
                 "object: {name: bare, patches: [{name: top, degree: [1, 1], control_points: [[[0, 0, 10], [0, 10, 10]], "
@@ -224,7 +224,7 @@ TEST(Warnings, ACheckThatNeedsCollisionGeometryTheTaskLacksIsReported) {
 TEST(Warnings, AReachRuleWithoutAnArmToReachWithChecksNothing) {
   // reach: applies to a task that plans from its grasp; without an arm and a scene it checks
   // nothing, and says so at its value. With them (and a plan stage without a goal) it is quiet.
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   const std::string head = "kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
                            "object: ../bad_input/support/object.yaml\ncontacts:\n  - {hand: finger.tip, object: block.top}\n";
   EXPECT_EQ(warning_lines(load(head + "stages: {solve: {reach: report}}\n")),
@@ -238,7 +238,7 @@ TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {
   // The corpus's hand reaches 54.1 mm (its fingertip patch's far corner); a flat 10 mm block
   // (diagonal 14.1 mm) written in metres under `units: {length: mm}` is 0.01 mm, and in
   // millimetres under `units: {length: m}` 10 m. Both are legal, and no contact could be reached.
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   const auto block = [](const std::string& units, const std::string& edge) {
     return load("kind: task\nname: touch\nunits: {length: mm, angle: deg}\nhand: ../bad_input/support/hand.yaml\n"
                 "object: {name: block, units: {length: " + units + "}, patches: [{name: top, degree: [1, 1], control_points: "
@@ -264,12 +264,12 @@ TEST(Warnings, AWarningAboutWhatAnOverrideWroteIsAtTheOverride) {
   const auto loaded = load("kind: object\nuse: ../bad_input/support/object.yaml\nname: reversed\npatches:\n"
                            "  - name: block.top\n    control_points: [[[10, 0, 10], [10, 10, 10]], [[0, 0, 10], [0, 10, 10]]]\n");
   EXPECT_EQ(warning_lines(loaded),
-            (std::vector<std::string>{kVirtual.string() + ":5:5: warning: the normal of patch 'block.top' points into the object's "
+            (std::vector<std::string>{display_path(kVirtual.string()) + ":5:5: warning: the normal of patch 'block.top' points into the object's "
                                                           "collision geometry (normals point out of the body: swap its rows, or its columns)"}));
 }
 
 TEST(Warnings, AnInterestPointWithoutTheSphereStrategyIsIgnoredAndSaysSo) {
-  const std::string at = kVirtual.string() + ":";
+  const std::string at = display_path(kVirtual.string()) + ":";  // as a message shows it
   EXPECT_EQ(warning_lines(task(kArm + kScene + "stages:\n  plan: {goal: {interest_point: [700, 0, 600]}}\n")),
             (std::vector<std::string>{at + "11:33: warning: plan.goal.interest_point is read by the sphere strategy only (strategy: "
                                            "sphere); the linear strategy ignores it"}));

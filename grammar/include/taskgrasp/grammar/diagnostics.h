@@ -14,13 +14,18 @@
 
 namespace taskgrasp::grammar {
 
+/// A file as the user would name it in a message: relative to the working directory when it
+/// lies under it (the loader resolves every path to an absolute one, and `validate
+/// specs/x.yaml` should answer `specs/x.yaml:3:1`, as a compiler does), else as it is.
+std::string display_path(const std::string& file);
+
 /// A position in a spec file. line and column are 1-based; 0 means "whole file".
 struct SourceLocation {
   std::string file;
   int line = 0;
   int column = 0;
 
-  /// "file:line:col" (or "file" when line is 0).
+  /// "file:line:col" (or "file" when line is 0), the file as display_path shows it.
   std::string str() const;
   friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
