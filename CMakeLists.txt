@@ -37,6 +37,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the XML of a URDF checked first, for the line of a syntax error
 if(NOT urdfdom_VERSION)  # Debian's urdfdom-config.cmake sets none; its pkg-config file does
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(URDFDOM_PC QUIET urdfdom)

@@ -22,7 +22,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/urdf_import.cpp)
   add_library(taskgrasp::urdf ALIAS taskgrasp_urdf)
   target_include_directories(taskgrasp_urdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_include_directories(taskgrasp_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-  target_link_libraries(taskgrasp_urdf PUBLIC taskgrasp::grammar PRIVATE ${urdfdom_LIBRARIES} taskgrasp_warnings)
+  target_link_libraries(taskgrasp_urdf PUBLIC taskgrasp::grammar PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 taskgrasp_warnings)
 endif()
 
 # Mesh IO: its own library, because it is the only user of CGAL (slow to compile, -frounding-math).

@@ -9,7 +9,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcgal-dev libgmp-dev libmpfr-dev
   libnlopt-cxx-dev coinor-libipopt-dev coinor-libclp-dev
   libfcl-dev libccd-dev libompl-dev libboost-filesystem-dev libboost-serialization-dev
-  liburdfdom-dev
+  liburdfdom-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libqhull-dev
   libssl-dev python3 python3-jsonschema python3-yaml

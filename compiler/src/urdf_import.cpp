@@ -10,6 +10,7 @@
 #include "taskgrasp/compiler/urdf_import.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
@@ -203,6 +204,30 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
 }
 
 // ---------------------------------------------------------------------------------------------
+// TinyXML-2's error, in words: its ErrorStr() is "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14
+// (0xe) Line number=18: XMLElement name=link", and its line is the element's start.
+std::string xml_error(const tinyxml2::XMLDocument& xml) {
+  const std::string str = xml.ErrorStr() ? xml.ErrorStr() : "";
+  std::string element;
+  if (const auto at = str.find("XMLElement name="); at != std::string::npos) {
+    element = str.substr(at + 16);
+    element = element.substr(0, element.find_first_of(" \n"));
+  }
+  switch (xml.ErrorID()) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "the <" + element + "> element that starts here is closed by another element's end tag";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "an attribute of " + (element.empty() ? std::string("an element") : "<" + element + ">") +
+             " cannot be read (a value needs quotes at both ends)";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "an element here cannot be read (a tag left open, or a '<' that begins no tag)";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the file holds no element";
+    default:
+      return std::string(xml.ErrorName()) + (element.empty() ? "" : " (<" + element + ">)");
+  }
+}
+
 // urdfdom reports its errors through console_bridge; collect them for the SpecError message.
 
 class CollectingOutputHandler : public console_bridge::OutputHandler {
@@ -358,6 +383,16 @@ class Importer {
            std::to_string(locations_.too_deep.line) + ", column " + std::to_string(locations_.too_deep.column) +
            "; a URDF needs about 5); it is not parsed");
 
+    // Malformed XML, read first with TinyXML-2 (the parser urdfdom itself uses), is reported at
+    // its line in the URDF: urdfdom would only say "Error reading end tag.".
+    {
+      tinyxml2::XMLDocument xml;
+      if (xml.Parse(text_.data(), text_.size()) != tinyxml2::XML_SUCCESS) {
+        grammar::IncludeChain chain = request_.chain;
+        chain.push_back(request_.where);
+        throw SpecError({path_.string(), xml.ErrorLineNum(), 0}, "URDF file '" + file_ + "' is not well-formed XML: " + xml_error(xml), chain);
+      }
+    }
     std::vector<std::string> errors;
     model_ = parse_urdf_text(text_, errors);
     if (!model_) {

@@ -21,6 +21,7 @@ std::string display_path(const std::string& file) {
 std::string SourceLocation::str() const {
   const std::string shown = display_path(file);
   if (line <= 0) return shown;
+  if (column <= 0) return shown + ":" + std::to_string(line);  // a line alone (TinyXML-2 gives no column)
   return shown + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 

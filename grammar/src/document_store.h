@@ -58,6 +58,9 @@ class DocumentStore {
   void hash_data_file(const std::filesystem::path& file, const SourceLocation& where);
   const std::vector<std::string>& files() const { return files_; }
   const LoadOptions& options() const { return options_; }
+  /// The use sites leading to the document being read, outermost first: the chain of an error
+  /// found in a data file that document names (a URDF), with that name's site after it.
+  const std::vector<SourceLocation>& chain() const { return chain_; }
 
   /// A load that goes on after errors (options().max_errors > 1) records them here; within()
   /// gives each its chain as an exception passing through would get it.

@@ -208,6 +208,7 @@ HandSpec read_hand(const Value& v, ReadContext& ctx) {
     UrdfRequest req;
     req.path = ctx.store.resolve(read_string(*u, "urdf path"), u->where.file, u->where);
     req.where = u->where;
+    req.chain = ctx.store.chain();
     if (const Value* root = r.get("root")) {
       req.root = read_string(*root, "root");
       req.root_where = root->where;

@@ -49,10 +49,30 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
     UrdfRequest req;
     req.path = a.urdf_path;
     req.where = u.where;
+    req.chain = ctx.store.chain();
     req.root = a.base_link;
     req.root_where = base.where;
     req.root_key = "base_link";
-    const HandSpec chain = import(req);
+    HandSpec chain;
+    try {
+      chain = import(req);
+    } catch (const SpecError& e) {
+      // A base_link that is not a link: the flange_link is still checked, against every link
+      // of the URDF (from its own root), so that two misspelt links are told at once.
+      if (!(e.where() == base.where)) throw;
+      std::vector<std::string> links;
+      try {
+        UrdfRequest whole = req;
+        whole.root.clear();
+        for (const auto& l : import(whole).links) links.push_back(l.name);
+      } catch (const SpecError&) {
+        throw e;  // the URDF's own mistake: the base's error stands alone
+      }
+      if (std::find(links.begin(), links.end(), a.flange_link) != links.end()) throw;
+      if (!ctx.store.collecting()) throw;  // a load that stops at the first error
+      ctx.store.collect(e);
+      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link of '" + u.text + "'" + hint(a.flange_link, links));
+    }
     std::vector<std::string> below;
     for (const auto& l : chain.links) below.push_back(l.name);
     // The meshes of the arm's collision geometry: the plan stage reads them, so the spec does.

@@ -359,6 +359,40 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
             arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + urdf + "' (did you mean 'base_link'?)");
   EXPECT_EQ(error_of("base_link", "flang"),
             arm + ":5:14: error: flange_link 'flang' is not a link below base_link 'base_link' in '" + urdf + "' (did you mean 'flange'?)");
+  // Both misspelt: a load that goes on after errors tells both, the flange checked against
+  // every link of the URDF (a bad base_link hid it before).
+  std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: " << urdf << "\nbase_link: base_lnk\nflange_link: flang\n";
+  taskgrasp::grammar::LoadOptions options;
+  options.urdf_importer = import_urdf_hand;
+  options.max_errors = 20;
+  try {
+    taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
+    ADD_FAILURE() << "loaded";
+  } catch (const taskgrasp::grammar::SpecError& e) {
+    EXPECT_EQ(e.report(), arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + urdf + "' (did you mean 'base_link'?)\n" +
+                              arm + ":5:14: error: flange_link 'flang' is not a link of '" + urdf + "' (did you mean 'flange'?)");
+  }
+  fs::remove_all(dir);
+}
+
+TEST(UrdfImport, MalformedXmlIsReportedAtItsUrdfLine) {
+  // urdfdom says only "Error reading end tag."; TinyXML-2, read first, gives the line, and the
+  // error is included from the `urdf:` that names the file.
+  const fs::path dir = fs::temp_directory_path() / ("tg_arm_xml_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "arm.urdf") << "<robot name=\"x\">\n  <link name=\"a\">\n  </lnk>\n</robot>\n";
+  std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: arm.urdf\nbase_link: a\nflange_link: a\n";
+  taskgrasp::grammar::LoadOptions options;
+  options.urdf_importer = import_urdf_hand;
+  try {
+    taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
+    ADD_FAILURE() << "loaded";
+  } catch (const taskgrasp::grammar::SpecError& e) {
+    const std::string urdf = taskgrasp::grammar::display_path(fs::canonical(dir / "arm.urdf").string());
+    EXPECT_EQ(e.report(), urdf + ":2: error: URDF file '" + fs::canonical(dir / "arm.urdf").string() + "' is not well-formed XML: the <link> element that starts here is "
+                                 "closed by another element's end tag\n  included from " +
+                              taskgrasp::grammar::display_path((dir / "arm.yaml").string()) + ":3:7");
+  }
   fs::remove_all(dir);
 }
 
@@ -508,7 +542,16 @@ TEST(UrdfImportErrors, MissingFile) {
 }
 
 TEST(UrdfImportErrors, UnparsableFile) {
-  expect_import_error(request_for(write_file("garbage.urdf", "<robot name=\"x\"><link name=\"a\">")), "cannot parse");
+  // Malformed XML: at its line in the URDF, included from the request's `urdf:`.
+  const fs::path garbage = write_file("garbage.urdf", "<robot name=\"x\">\n<link name=\"a\">");
+  try {
+    import_urdf_hand(request_for(garbage));
+    ADD_FAILURE() << "no error";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.where(), (taskgrasp::grammar::SourceLocation{garbage.string(), 2, 0}));
+    EXPECT_EQ(e.chain(), taskgrasp::grammar::IncludeChain{kWhere});
+    EXPECT_NE(e.message().find("is not well-formed XML"), std::string::npos) << e.message();
+  }
   expect_import_error(request_for(write_file("two_roots.urdf", robot("  <link name=\"a\"/>\n  <link name=\"b\"/>\n"))),
                       "cannot parse");
 }

@@ -19,13 +19,15 @@ namespace taskgrasp::grammar {
 /// specs/x.yaml` should answer `specs/x.yaml:3:1`, as a compiler does), else as it is.
 std::string display_path(const std::string& file);
 
-/// A position in a spec file. line and column are 1-based; 0 means "whole file".
+/// A position in a spec file. line and column are 1-based; line 0 means "whole file", column 0
+/// "the whole line".
 struct SourceLocation {
   std::string file;
   int line = 0;
   int column = 0;
 
-  /// "file:line:col" (or "file" when line is 0), the file as display_path shows it.
+  /// "file:line:col" ("file:line" when column is 0, "file" when line is 0), the file as
+  /// display_path shows it.
   std::string str() const;
   friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };

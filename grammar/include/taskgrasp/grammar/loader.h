@@ -26,6 +26,9 @@ struct UrdfRequest {
   SourceLocation where;                 ///< the `urdf:` key, for errors
   SourceLocation root_where;            ///< where `root` is written (empty: `where`), for its errors
   std::string root_key = "root";        ///< its name there, for messages (an arm's is "base_link")
+  /// The use sites leading to the document of `where`, outermost first: an error at a line of
+  /// the URDF itself is included from them and then from `where`.
+  IncludeChain chain;
 };
 
 /// Builds links, joints, couplings and collision geometry of a hand from URDF. The importer
