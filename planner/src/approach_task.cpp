@@ -20,15 +20,18 @@ using grammar::SpecError;
 // Why no IK solution of a goal is free: the goal's hand posture against itself, which no arm
 // configuration changes; else, for each solution, the first pair in collision (by count).
 std::string goal_collision_reason(const CollisionModel& model, const Configuration& goal, const std::vector<IkSolution>& sols,
-                                  const std::string& what) {
+                                  const std::string& what, PalmGoal::Why& why) {
+  why = PalmGoal::Why::kInCollision;
   std::map<std::string, int> firsts;
   for (const auto& sol : sols) {
     Configuration x = goal;
     x.arm_rad = sol.q_rad;
     const auto pairs = model.colliding_pairs(x);
     for (const auto& p : pairs)
-      if (p.first.rfind("hand:", 0) == 0 && p.second.rfind("hand:", 0) == 0)
+      if (p.first.rfind("hand:", 0) == 0 && p.second.rfind("hand:", 0) == 0) {
+        why = PalmGoal::Why::kHandSelf;
         return "the goal's hand posture collides with itself (" + p.first + " / " + p.second + "), whatever the arm does";
+      }
     if (!pairs.empty()) ++firsts[pairs.front().first + " / " + pairs.front().second];
   }
   std::string list;
@@ -149,6 +152,7 @@ PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm
     if (distance > reach)
       std::snprintf(far, sizeof far, "; it is %.0f mm from the arm's base, which reaches at most %.0f mm%s", distance, reach,
                     distance > 10 * reach ? ": is the scene in the units it declares?" : "");
+    out.why = PalmGoal::Why::kOutOfReach;
     out.unreachable = "the " + what + " is out of the arm's reach (no IK solution within limits)" + far;
     return out;
   }
@@ -168,7 +172,7 @@ PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm
     }
   }
   if (out.arm_rad) return out;
-  out.unreachable = goal_collision_reason(*s.model, x, sols, what);
+  out.unreachable = goal_collision_reason(*s.model, x, sols, what, out.why);
   // An object at the arm's base: a scene written in metres under length: mm.
   const Eigen::Vector3d object_in_base = s.problem.world_base.inverse() * to_isometry(s.scene.object_pose).translation();
   if (const double d = object_in_base.norm(); d < 50) {

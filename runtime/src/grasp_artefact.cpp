@@ -162,6 +162,7 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& r) {
         for (const auto& [name, q] : r.reach->goal_arm_rad) arm[name] = q;
         reach["goal_arm_rad"] = arm;
       } else {
+        reach["kind"] = r.reach->kind;
         reach["reason"] = r.reach->reason;
       }
       j["reach"] = reach;

@@ -27,6 +27,11 @@ std::optional<GraspReach> GraspReachCheck::operator()(const compiler::Configurat
   out.ik_solutions = goal.solutions;
   out.free_solutions = goal.free_solutions;
   out.reason = goal.unreachable;
+  using Why = planner::PalmGoal::Why;
+  out.kind = goal.why == Why::kOutOfReach    ? "out_of_reach"
+             : goal.why == Why::kInCollision ? "in_collision"
+             : goal.why == Why::kHandSelf    ? "hand_self_collision"
+                                             : "";
   if (goal.arm_rad)
     for (std::size_t k = 0; k < planner::kArmJoints; ++k) out.goal_arm_rad.emplace_back(s.arm.joints()[k].name, (*goal.arm_rad)[k]);
   return out;

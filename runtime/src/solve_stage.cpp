@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -32,6 +33,19 @@ constexpr int kReachRootAttempts = 4096;
 struct Refusals {
   long overlapping = 0;  // interference: refuse
   long unreachable = 0;  // reach: refuse
+  std::map<std::string, long> unreachable_by_kind;  // GraspReach::kind
+
+  // "300 out of its reach, 250 with every IK solution in collision, 194 with the hand against itself"
+  std::string unreachable_kinds() const {
+    static const std::pair<const char*, const char*> kWords[] = {{"out_of_reach", "out of its reach"},
+                                                                 {"in_collision", "with every IK solution in collision"},
+                                                                 {"hand_self_collision", "with the hand against itself"}};
+    std::string out;
+    for (const auto& [kind, words] : kWords)
+      if (const auto it = unreachable_by_kind.find(kind); it != unreachable_by_kind.end())
+        out += (out.empty() ? "" : ", ") + std::to_string(it->second) + " " + words;
+    return out;
+  }
 
   static std::string grasps(long n) { return std::to_string(n) + " grasp" + (n == 1 ? "" : "s"); }
 
@@ -48,9 +62,10 @@ struct Refusals {
     const std::string head = grasps(total) + " satisfied the equations but were refused";
     const auto untagged = [&](const char* tag) { return first.rfind(tag, 0) == 0 ? first.substr(std::string(tag).size()) : first; };
     if (unreachable == 0) return head + ": the hand's collision geometry overlapped (first: " + untagged(kOverlapTag) + ")";
-    if (overlapping == 0) return head + ": the arm cannot reach them in the scene (first: " + untagged(kReachTag) + ")";
+    if (overlapping == 0)
+      return head + ": the arm cannot reach them in the scene (" + unreachable_kinds() + "; first: " + untagged(kReachTag) + ")";
     return head + ": " + std::to_string(overlapping) + " for overlapping collision geometry, " + std::to_string(unreachable) +
-           " out of the arm's reach (first: " + first + ")";
+           " that the arm cannot reach (" + unreachable_kinds() + "; first: " + first + ")";
   }
 };
 
@@ -111,6 +126,7 @@ class SolveStage final : public Stage {
           const std::optional<GraspReach> r = check_reach(c);
           if (!r->reachable) {
             ++refusals.unreachable;
+            ++refusals.unreachable_by_kind[r->kind];
             return std::string(kReachTag) + r->reason;
           }
         }

@@ -228,6 +228,7 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "run", str(report), "-o", str(tmp / "pick_r")], capture_output=True, text=True)
     g = json.loads((tmp / "pick_r/grasp.json").read_text()) if (tmp / "pick_r/grasp.json").exists() else {}
     check(r.returncode == 4 and g.get("reach", {}).get("rule") == "report" and not g["reach"]["reachable"]
+          and g["reach"]["kind"] in ("out_of_reach", "in_collision", "hand_self_collision")
           and g["reach"]["reason"] and "refused" not in g["stats"], f"reach: report keeps an unreachable grasp ({r.returncode}: {g.get('reach')})")
     check("but the arm cannot reach it in the scene" in r.stdout + r.stderr, f"and the solve line says so ({r.stdout})")
     # A can beyond the arm's reach: every grasp is refused, and the limit says why.
@@ -239,8 +240,9 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "run", str(far_task), "-o", str(tmp / "pick_far"), "--max-time", "1"], capture_output=True, text=True)
     g = json.loads((tmp / "pick_far/grasp.json").read_text()) if (tmp / "pick_far/grasp.json").exists() else {}
     check(r.returncode == 4 and g.get("status") == "limit" and
-          "were refused: the arm cannot reach them in the scene (first: the grasp's palm pose, 50 mm back along its -x, is out of the arm's reach"
-          in g["certificate"]["detail"], f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
+          "out of its reach; first: the grasp's palm pose, 50 mm back along its -x, is out of the arm's reach"
+          in g["certificate"]["detail"] and "were refused: the arm cannot reach them in the scene (" in g["certificate"]["detail"],
+          f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
     check(not (tmp / "pick_far/path.json").exists(), "no plan without a grasp")
 
     # diff sees the plan block and the scene, not only the equations: a seed, a moved obstacle.

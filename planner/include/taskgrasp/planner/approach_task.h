@@ -68,6 +68,9 @@ struct PalmGoal {
   /// Why there is no goal: out of reach (with the distance, and a units hint far off), or every
   /// solution in collision (the first pair of each, the hand against itself named as such).
   std::string unreachable;
+  /// Its kind: no IK solution; every one in collision; the hand's posture against itself
+  /// (which no arm configuration changes).
+  enum class Why { kReachable, kOutOfReach, kInCollision, kHandSelf } why = Why::kReachable;
 };
 
 /// The goal of a palm pose in the object frame (`from_grasp` words the reasons for a grasp's).

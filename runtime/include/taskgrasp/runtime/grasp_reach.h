@@ -31,6 +31,10 @@ struct GraspReach {
   /// by joint name in the arm's order; empty when unreachable.
   std::vector<std::pair<std::string, double>> goal_arm_rad;
   std::string reason;  ///< why not, when unreachable (the plan stage's words)
+  /// Its kind, when unreachable: "out_of_reach" (no IK solution within the arm's limits),
+  /// "in_collision" (every solution collides), "hand_self_collision" (the hand's posture
+  /// against itself, whatever the arm does).
+  std::string kind;
 };
 
 /// The check of one task's grasps, its approach (arm, scene, collision model, start) set up
