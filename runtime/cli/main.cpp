@@ -346,6 +346,9 @@ int main(int argc, char** argv) {
       runtime::RunDirectory out(out_dir, force);
       const runtime::CompiledTask task = runtime::compile_task_file(spec, opts);
       print_warnings(task.loaded);
+      // What validate refuses in the plan block (a scene that cannot be, a colliding start) is
+      // refused here too, before any stage runs: the solve stage may need it (reach: refuse).
+      runtime::check_plan_stage_inputs(task.task());
       require_utf8_paths(task, out);
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());

@@ -5,6 +5,7 @@
 #include "taskgrasp/runtime/stage.h"
 
 #include "json_text.h"
+#include "plan_checks.h"
 
 #include <nlohmann/json.hpp>
 
@@ -85,6 +86,14 @@ bool has_plan_stage(const grammar::TaskSpec& task) {
 #else
   (void)task;
   return false;
+#endif
+}
+
+void check_plan_stage_inputs(const grammar::TaskSpec& task) {
+#ifdef TASKGRASP_HAS_PLANNER
+  if (has_plan_stage(task)) check_plan_inputs(task);
+#else
+  (void)task;
 #endif
 }
 

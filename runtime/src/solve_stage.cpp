@@ -107,6 +107,11 @@ class SolveStage final : public Stage {
     };
     if (block.refuse_interference && !GraspInterferenceCheck::available())
       throw std::runtime_error("solve: interference: refuse needs the collision checker, and this build has none (it was configured without the planner library, FCL)");
+    // Built before the search, whose worker threads call the acceptance test: a mistake in the
+    // task they read (an unreadable mesh, a scene whose obstacle passes into the object) is the
+    // spec's error, exit 2, not something for a worker thread to meet.
+    if (block.refuse_interference) interference.emplace(t.task());
+    if (refuse_unreachable) reach.emplace(t.task());
     // A grasp the arm reaches is rarer than one free of overlaps (1 in 100-250 of the root
     // draws on a can on a table, against 1 in 10-40 for overlaps), and the tree search finds
     // further grasps some 25 times slower than the draws do (seeds 1-8 of a three-finger pick):

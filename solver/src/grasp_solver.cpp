@@ -7,6 +7,7 @@
 #include "taskgrasp/solver/propagation.h"
 
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -88,8 +89,11 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
   std::atomic<long> refused{0};
   std::uint64_t first_refusal_key = ~std::uint64_t{0};
   std::string first_refusal;
+  std::exception_ptr accept_error;  // under accept_mutex
+  std::atomic<bool> accept_failed{false};
   using Found = std::optional<std::pair<compiler::Configuration, std::vector<double>>>;
   auto attempt = [&](const PostureBounds& b, std::uint64_t seed, std::uint64_t key) -> Found {
+    if (accept_failed.load(std::memory_order_relaxed)) return std::nullopt;  // the search is over but for its unwinding
     ++posture_runs;
     PostureResult r = posture.solve(b, seed, deadline);
     if (!r.converged) return std::nullopt;
@@ -98,7 +102,18 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     compiler::Configuration cfg = compiler::configuration_from_point(task, original, *x);
     if (options.accept) {
       const std::lock_guard<std::mutex> lock(accept_mutex);
-      if (std::optional<std::string> why = options.accept(cfg)) {
+      // An exception from the caller's test must not escape a worker thread (std::terminate):
+      // the first is kept and rethrown once the search is over, and every later point refused.
+      if (accept_error) return std::nullopt;
+      std::optional<std::string> why;
+      try {
+        why = options.accept(cfg);
+      } catch (...) {
+        accept_error = std::current_exception();
+        accept_failed = true;
+        return std::nullopt;
+      }
+      if (why) {
         ++refused;
         if (key < first_refusal_key) {
           first_refusal_key = key;
@@ -198,6 +213,7 @@ GraspSolveResult solve_grasp(const grammar::TaskSpec& task, const compiler::Syst
     out.status = SearchStatus::kFound;
     out.reason = "solution found by root sampling";
   }
+  if (accept_error) std::rethrow_exception(accept_error);
   out.posture_runs = posture_runs.load();
   out.refused = refused.load();
   out.first_refusal = std::move(first_refusal);

@@ -244,6 +244,18 @@ with tempfile.TemporaryDirectory() as tmp:
           in g["certificate"]["detail"] and "were refused: the arm cannot reach them in the scene (" in g["certificate"]["detail"],
           f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
     check(not (tmp / "pick_far/path.json").exists(), "no plan without a grasp")
+    # A scene that cannot be (the can sunk into the table) is refused by run and solve as by
+    # validate, before the solve stage (whose reach check sets the approach up) runs: exit 2,
+    # nothing written. It ended the process from a worker thread before (exit 134).
+    sunk_scene = tmp / "sunk_scene.yaml"
+    sunk_scene.write_text(far_scene.read_text().replace("[2700, 0, 501]", "[700, 0, 480]"))
+    sunk_task = tmp / "pick_sunk.yaml"
+    sunk_task.write_text(far_task.read_text().replace(str(far_scene), str(sunk_scene)))
+    for verb in ("run", "solve", "compile"):
+        r = subprocess.run([exe, verb, str(sunk_task), "-o", str(tmp / f"sunk_{verb}")], capture_output=True, text=True)
+        check(r.returncode == 2 and "sunk_scene.yaml:" in r.stderr and "passes into the object 'can'" in r.stderr
+              and not (tmp / f"sunk_{verb}").exists() and not any(p.name.startswith(f".sunk_{verb}") for p in tmp.iterdir()),
+              f"{verb} of a sunk can: exit 2 at the obstacle, nothing written ({r.returncode}: {r.stderr.strip()})")
 
     # diff sees the plan block and the scene, not only the equations: a seed, a moved obstacle.
     co = tmp / "co_diff"

@@ -341,6 +341,28 @@ TEST(SolveAcceptance, RefusingEveryPointEndsAtALimitNeverInfeasible) {
   EXPECT_EQ(inf.refused, 0);
 }
 
+TEST(SolveAcceptance, AnExceptionFromTheTestReachesTheCallerNotAWorkerThreadsEnd) {
+  // The test runs on the search's worker threads: an exception there used to end the process
+  // (std::terminate, a probe's `run` exiting 134). It is rethrown by solve_grasp instead.
+  compiler::Configuration planted;
+  const Problem p = make_problem(testing::planted_task(sah(), {"index.tip", "thumb.tip"}, compiler::random_angles(sah(), 4), planted));
+  solver::GraspSolveOptions o = fast_options(3);
+  o.search.threads = 2;
+  o.search.max_boxes = 4;
+  int calls = 0;
+  o.accept = [&](const compiler::Configuration&) -> std::optional<std::string> {
+    ++calls;
+    throw std::runtime_error("the test's own failure");
+  };
+  try {
+    (void)solver::solve_grasp(p.task, p.original, p.canonical, o);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "the test's own failure");
+  }
+  EXPECT_EQ(calls, 1) << "later points are refused without calling it again";
+}
+
 class SolveTable32 : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SolveTable32, SolvedOrProvenAndReVerified) {

@@ -108,6 +108,12 @@ void check_runnable(const grammar::LoadedSpec& loaded);
 /// True when the planner is built in and the task has an arm, a scene and a plan block.
 bool has_plan_stage(const grammar::TaskSpec& task);
 
+/// The plan block's checks of check_runnable (the scene, the posture set, the start, a goal the
+/// block gives) for a task with has_plan_stage; nothing otherwise. The verbs that write a run
+/// make them before any stage, so that they refuse what validate refuses, and before the
+/// solve stage, whose reach check sets up the approach. Throws grammar::SpecError.
+void check_plan_stage_inputs(const grammar::TaskSpec& task);
+
 /// The stages for this task: compile, solve (unless the plan block gives its goal directly),
 /// and plan when has_plan_stage(task).
 std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan = {});

@@ -51,7 +51,8 @@ struct GraspSolveOptions {
   /// A polished point is accepted when max_i |r_i| / scale_i is at most this.
   double accept_residual = 1e-10;
   /// Further acceptance of a verified point: empty to accept, else why it is refused. Called
-  /// from the worker threads, one call at a time (the solver serialises the calls).
+  /// from the worker threads, one call at a time (the solver serialises the calls). An exception
+  /// it throws is rethrown by solve_grasp when the search ends, every later point refused.
   std::function<std::optional<std::string>(const compiler::Configuration&)> accept;
   /// Root attempts made, if more than root_attempts, once one was refused (accept):
   /// a task whose equations are easy but whose first points overlap gets more draws before
