@@ -130,6 +130,44 @@ std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, cons
   return q;
 }
 
+// How far apart the checked points of a grasp's final approach are.
+constexpr double kFinalApproachStepMm = 5.0;
+
+// Why the straight motion from the pre-grasp `pre` (arm at its goal) to the grasp, the palm
+// moving retreat_mm in along its x with the hand's posture fixed, collides; empty if it does
+// not. Checked every kFinalApproachStepMm, the arm on the IK solution nearest the step before;
+// the hand's links may touch the object (their contacts do; the solve stage's interference
+// check is the test of that), nothing else.
+std::string final_approach_blocked(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const Configuration& pre,
+                                   double retreat_mm) {
+  const Eigen::Isometry3d grasp_in_base = s.problem.world_base.inverse() * to_isometry(s.scene.object_pose) * palm_in_object;
+  const ArmIk ik(s.arm);
+  const int n = std::max(1, static_cast<int>(std::ceil(retreat_mm / kFinalApproachStepMm)));
+  Configuration x = pre;
+  for (int k = n - 1; k >= 0; --k) {
+    const double back_mm = retreat_mm * k / n;
+    Eigen::Isometry3d palm = grasp_in_base;
+    palm.translation() -= back_mm * palm.linear().col(0);
+    const auto sols = ik.solve_palm(palm, IkOptions{true, true});
+    const auto at = [&] { return " at " + grammar::format_number(back_mm) + " mm back"; };
+    if (sols.empty()) return "no IK solution" + at();
+    const IkSolution* nearest = &sols.front();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& sol : sols) {
+      double d = 0;
+      for (std::size_t j = 0; j < kArmJoints; ++j) d += std::abs(sol.q_rad[j] - x.arm_rad[j]);
+      if (d < best) {
+        best = d;
+        nearest = &sol;
+      }
+    }
+    x.arm_rad = nearest->q_rad;
+    for (const auto& [a, b] : s.model->colliding_pairs(x))
+      if (!(b == "object" && a.rfind("hand:", 0) == 0)) return a + " / " + b + at();
+  }
+  return {};
+}
+
 PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const std::map<std::string, double>& hand_rad,
                            double retreat_mm, bool from_grasp) {
   PalmGoal out;
@@ -159,19 +197,35 @@ PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm
   Configuration x = s.problem.goal;
   x.hand_rad = hand_rad;
   const Eigen::VectorXd xi = s.space->to_unit(s.problem.start);
-  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, const IkSolution*>> free;  // by normalised distance from the start
   for (const auto& sol : sols) {
     x.arm_rad = sol.q_rad;
     if (s.model->in_collision(x)) continue;
-    ++out.free_solutions;
-    const double d = (s.space->to_unit(x) - xi).norm();
-    if (d < best) {
-      best = d;
-      out.arm_rad = sol.q_rad;
-      out.branch = sol.branch;
-    }
+    free.emplace_back((s.space->to_unit(x) - xi).norm(), &sol);
   }
-  if (out.arm_rad) return out;
+  std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.free_solutions = static_cast<int>(free.size());
+  // A grasp's goal is its pre-grasp, where the plan ends; the hand then moves the last
+  // retreat_mm in along the palm's x, its posture fixed. That motion must be free too, or the
+  // path leads to a grasp the hand cannot take (a probe's finger inside the box's wall).
+  std::string blocked;
+  for (const auto& [d, sol] : free) {
+    x.arm_rad = sol->q_rad;
+    const std::string why = from_grasp && retreat_mm > 0 ? final_approach_blocked(s, palm_in_object, x, retreat_mm) : std::string();
+    if (why.empty()) {
+      out.arm_rad = sol->q_rad;
+      out.branch = sol->branch;
+      return out;
+    }
+    if (blocked.empty()) blocked = why;
+  }
+  if (!blocked.empty()) {
+    out.why = PalmGoal::Why::kApproachBlocked;
+    out.unreachable = "the hand's last " + grammar::format_number(retreat_mm) + " mm in, from the pre-grasp " +
+                      (free.size() == 1 ? "the arm reaches" : "of each of the " + std::to_string(free.size()) + " free IK solutions") +
+                      " to the grasp, collide" + (free.size() == 1 ? "s" : "") + " (the first: " + blocked + ")";
+    return out;
+  }
   out.unreachable = goal_collision_reason(*s.model, x, sols, what, out.why);
   // An object at the arm's base: a scene written in metres under length: mm.
   const Eigen::Vector3d object_in_base = s.problem.world_base.inverse() * to_isometry(s.scene.object_pose).translation();

@@ -31,6 +31,7 @@ std::optional<GraspReach> GraspReachCheck::operator()(const compiler::Configurat
   out.kind = goal.why == Why::kOutOfReach    ? "out_of_reach"
              : goal.why == Why::kInCollision ? "in_collision"
              : goal.why == Why::kHandSelf    ? "hand_self_collision"
+             : goal.why == Why::kApproachBlocked ? "approach_blocked"
                                              : "";
   if (goal.arm_rad)
     for (std::size_t k = 0; k < planner::kArmJoints; ++k) out.goal_arm_rad.emplace_back(s.arm.joints()[k].name, (*goal.arm_rad)[k]);

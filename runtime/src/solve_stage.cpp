@@ -35,11 +35,12 @@ struct Refusals {
   long unreachable = 0;  // reach: refuse
   std::map<std::string, long> unreachable_by_kind;  // GraspReach::kind
 
-  // "300 out of its reach, 250 with every IK solution in collision, 194 with the hand against itself"
+  // "300 out of the arm's reach, 250 with every IK solution in collision, 194 with the hand against itself"
   std::string unreachable_kinds() const {
-    static const std::pair<const char*, const char*> kWords[] = {{"out_of_reach", "out of its reach"},
+    static const std::pair<const char*, const char*> kWords[] = {{"out_of_reach", "out of the arm's reach"},
                                                                  {"in_collision", "with every IK solution in collision"},
-                                                                 {"hand_self_collision", "with the hand against itself"}};
+                                                                 {"hand_self_collision", "with the hand against itself"},
+                                                                 {"approach_blocked", "with the hand's way in from the pre-grasp blocked"}};
     std::string out;
     for (const auto& [kind, words] : kWords)
       if (const auto it = unreachable_by_kind.find(kind); it != unreachable_by_kind.end())
@@ -52,9 +53,9 @@ struct Refusals {
   // After a feasible grasp: "31 overlapping grasps refused first".
   std::string refused_first(long total) const {
     if (unreachable == 0) return std::to_string(total) + " overlapping grasp" + (total == 1 ? "" : "s") + " refused first";
-    if (overlapping == 0) return grasps(total) + " out of the arm's reach refused first";
+    if (overlapping == 0) return std::to_string(total) + " unreachable grasp" + (total == 1 ? "" : "s") + " refused first";
     return grasps(total) + " refused first: " + std::to_string(overlapping) + " overlapping, " + std::to_string(unreachable) +
-           " out of the arm's reach";
+           " unreachable";
   }
 
   // After a limit, with the search's first refusal (tagged).
@@ -63,9 +64,9 @@ struct Refusals {
     const auto untagged = [&](const char* tag) { return first.rfind(tag, 0) == 0 ? first.substr(std::string(tag).size()) : first; };
     if (unreachable == 0) return head + ": the hand's collision geometry overlapped (first: " + untagged(kOverlapTag) + ")";
     if (overlapping == 0)
-      return head + ": the arm cannot reach them in the scene (" + unreachable_kinds() + "; first: " + untagged(kReachTag) + ")";
+      return head + " as unreachable, the plan stage having no goal at them (" + unreachable_kinds() + "; first: " + untagged(kReachTag) + ")";
     return head + ": " + std::to_string(overlapping) + " for overlapping collision geometry, " + std::to_string(unreachable) +
-           " that the arm cannot reach (" + unreachable_kinds() + "; first: " + first + ")";
+           " unreachable (" + unreachable_kinds() + "; first: " + first + ")";
   }
 };
 

@@ -180,6 +180,20 @@ with tempfile.TemporaryDirectory() as tmp:
     m5 = json.loads((tmp / "h5/manifest.json").read_text())
     check(m5["stages"][0]["outputs"] == ["grasp.json", "path.json"], f"the manifest lists what the plan stage wrote ({m5['stages']})")
     check(m5["stages"][0]["status"] == "unreachable", f"the manifest's status is path.json's ({m5['stages'][0]['status']})")
+    # The plan ends at the pre-grasp, 50 mm back; the hand's straight way in to the grasp must
+    # be free too. A 6 mm cube 5 mm back from the palm's grasp pose, on that way, makes the
+    # same grasp unreachable, and the reason says where.
+    x_axis = [R[r][0] for r in range(3)]
+    cube = [[700, 0, 501][r] + pos[r] - 5 * x_axis[r] for r in range(3)]
+    blocked_scene = tmp / "blocked_scene.yaml"
+    blocked_scene.write_text((root / "specs/scenes/can_on_table.yaml").read_text() +
+                             "  - {box: [6, 6, 6], pose: {position: [%.4f, %.4f, %.4f]}}\n" % tuple(cube))
+    blocked = tmp / "blocked.yaml"
+    blocked.write_text(nogoal.read_text().replace(f"{root}/specs/scenes/can_on_table.yaml", str(blocked_scene)))
+    r = subprocess.run([exe, "plan", str(blocked), "-o", str(tmp / "blocked_run"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
+    bp = json.loads((tmp / "blocked_run/path.json").read_text()) if (tmp / "blocked_run/path.json").exists() else {}
+    check(r.returncode == 4 and "the hand's last 50 mm in, from the pre-grasp" in bp.get("reason", "") and "obstacle:" in bp.get("reason", ""),
+          f"a blocked way in from the pre-grasp is unreachable ({r.returncode}: {bp.get('reason')})")
     # A grasp whose hand collides with itself (the thumb curled into the palm) is unreachable
     # whatever the arm does, and the reason says that rather than blame the arm's IK.
     curled = dict(grasp, joints=dict(grasp["joints"], **{"thumb.base": 0.45, "thumb.mcp.flexion": math.radians(74), "thumb.pip": math.radians(74)}))
@@ -216,7 +230,7 @@ with tempfile.TemporaryDirectory() as tmp:
         reach = g["reach"]
         check(reach["rule"] == "refuse" and reach["reachable"] and reach["free_solutions"] >= 1 and g["stats"]["refused"] > 0,
               f"grasps out of reach were refused first ({reach}, {g['stats'].get('refused')})")
-        check("grasps out of the arm's reach refused first" in r.stdout + r.stderr, f"the solve line says so ({r.stdout})")
+        check("unreachable grasps refused first" in r.stdout + r.stderr, f"the solve line says so ({r.stdout})")
         p = json.loads((tmp / "pick/path.json").read_text())
         check(p["goal_source"] == "grasp.json" and p["points"][-1]["positions"][:6] == list(reach["goal_arm_rad"].values()),
               "the path ends at grasp.json's goal arm angles")
@@ -240,8 +254,8 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "run", str(far_task), "-o", str(tmp / "pick_far"), "--max-time", "1"], capture_output=True, text=True)
     g = json.loads((tmp / "pick_far/grasp.json").read_text()) if (tmp / "pick_far/grasp.json").exists() else {}
     check(r.returncode == 4 and g.get("status") == "limit" and
-          "out of its reach; first: the grasp's palm pose, 50 mm back along its -x, is out of the arm's reach"
-          in g["certificate"]["detail"] and "were refused: the arm cannot reach them in the scene (" in g["certificate"]["detail"],
+          "out of the arm's reach; first: the grasp's palm pose, 50 mm back along its -x, is out of the arm's reach"
+          in g["certificate"]["detail"] and "were refused as unreachable, the plan stage having no goal at them (" in g["certificate"]["detail"],
           f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
     check(not (tmp / "pick_far/path.json").exists(), "no plan without a grasp")
     # A scene that cannot be (the can sunk into the table) is refused by run and solve as by

@@ -59,7 +59,9 @@ struct ApproachSetup {
 
 /// The arm's goal configuration for a palm pose: the IK solutions (every branch and turn) of
 /// the palm carried `retreat_mm` back along its -x, and of those free of collisions with the
-/// hand at `hand_rad`, the one nearest the start (normalised joint distance).
+/// hand at `hand_rad`, the one nearest the start (normalised joint distance). For a grasp's
+/// pose (`from_grasp`, retreat_mm > 0), the first of those from which the hand's straight
+/// motion in to the grasp is free too (checked every 5 mm; the hand may touch the object).
 struct PalmGoal {
   std::optional<ArmAngles> arm_rad;  ///< none when unreachable
   std::optional<IkBranch> branch;
@@ -70,7 +72,7 @@ struct PalmGoal {
   std::string unreachable;
   /// Its kind: no IK solution; every one in collision; the hand's posture against itself
   /// (which no arm configuration changes).
-  enum class Why { kReachable, kOutOfReach, kInCollision, kHandSelf } why = Why::kReachable;
+  enum class Why { kReachable, kOutOfReach, kInCollision, kHandSelf, kApproachBlocked } why = Why::kReachable;
 };
 
 /// The goal of a palm pose in the object frame (`from_grasp` words the reasons for a grasp's).

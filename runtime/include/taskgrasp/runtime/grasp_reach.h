@@ -5,7 +5,8 @@
 // arm that carries it: a grasp from the palm's far side, or one whose retreat passes the arm
 // through the table, satisfies them as well as any, and the plan stage then has no goal
 // (its grasp's palm pose, carried back by the plan block's `retreat`, has no IK solution free of
-// collisions in the scene). The check is the plan stage's own goal (planner::reach_grasp on
+// collisions in the scene, or none from which the hand can move in to the grasp). The check is
+// the plan stage's own goal (planner::reach_grasp on
 // the approach set up once per task), so that the solve stage can refuse such grasps
 // (`reach: refuse`, the default) and the grasp it writes is one the plan stage can start
 // from, or report them (`reach: report`).
@@ -33,7 +34,8 @@ struct GraspReach {
   std::string reason;  ///< why not, when unreachable (the plan stage's words)
   /// Its kind, when unreachable: "out_of_reach" (no IK solution within the arm's limits),
   /// "in_collision" (every solution collides), "hand_self_collision" (the hand's posture
-  /// against itself, whatever the arm does).
+  /// against itself, whatever the arm does), "approach_blocked" (the hand's straight motion
+  /// from the pre-grasp in to the grasp collides, from every free solution).
   std::string kind;
 };
 
