@@ -99,7 +99,9 @@ SceneSpec read_scene(const Value& v, ReadContext& ctx) {
     if (const Value* p = r.get("arm_base")) s.arm_base = read_pose(*p, ctx, "arm_base");
   });
   // Required: left out, the object would sit silently at the world origin, inside the arm's base.
-  s.object_pose = read_pose(r.require("object_pose"), ctx, "object_pose");
+  const Value& object_pose = r.require("object_pose");
+  s.object_pose_where = object_pose.where;
+  s.object_pose = read_pose(object_pose, ctx, "object_pose");
   return s;
 }
 

@@ -130,6 +130,61 @@ std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, cons
   return q;
 }
 
+// How far the palm can be from the arm's base: the chain's links end to end.
+double palm_reach_mm(const ArmModel& arm) {
+  const auto seg = arm.segment_poses(ArmAngles{});
+  double reach = (arm.palm_pose(seg).translation() - seg[kArmJoints].translation()).norm();
+  for (std::size_t k = 0; k < kArmJoints; ++k) reach += (seg[k + 1].translation() - seg[k].translation()).norm();
+  return reach;
+}
+
+// A task that plans from its grasp, with its object farther from the arm's base than any grasp
+// of it can be: the palm within palm_reach_mm of the base, each contact's hand patch within
+// its links' lengths end to end (whatever the angles) of the palm, each object patch within its
+// control points' reach of the object's origin (a Bezier patch lies in their hull). A scene
+// whose can is 2.5 m away, or written in metres under length: mm, would otherwise spend the
+// solve stage's whole time limit refusing grasps. Throws at the scene's object_pose. A hand
+// with a prismatic joint is not bounded so, and is not checked.
+void check_object_within_reach(const ApproachSetup& s, const grammar::TaskSpec& task) {
+  if (task.contacts.empty()) return;
+  const auto fk = compiler::forward_kinematics(s.hand, {});
+  std::map<std::string, double> chain{{s.hand.root, 0.0}};  // a bound on each link origin's distance from the palm
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& j : s.hand.joints) {
+      if (j.type == grammar::JointType::kPrismatic) return;
+      if (!chain.count(j.parent) || chain.count(j.child)) continue;
+      const auto p = fk.find(j.parent), c = fk.find(j.child);
+      if (p == fk.end() || c == fk.end()) return;
+      chain[j.child] = chain[j.parent] + (c->second.position_mm - p->second.position_mm).norm();
+      grew = true;
+    }
+  }
+  const auto farthest = [](const grammar::PatchSpec& patch) {
+    double r = 0.0;
+    for (const auto& q : patch.patch.control_points()) r = std::max(r, q.norm());
+    return r;
+  };
+  double hand = 0.0, object = 0.0;
+  for (const auto& c : task.contacts) {
+    const grammar::PatchSpec* hp = grammar::find_patch(s.hand.patches, c.hand_patch);
+    const grammar::PatchSpec* op = grammar::find_patch(s.object.patches, c.object_patch);
+    if (!hp || !op || !chain.count(hp->link)) return;
+    hand = std::max(hand, chain[hp->link] + farthest(*hp));
+    object = std::max(object, farthest(*op));
+  }
+  const double arm = palm_reach_mm(s.arm);
+  const double distance = (s.problem.world_base.inverse() * to_isometry(s.scene.object_pose)).translation().norm();
+  if (distance <= arm + hand + object) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "the object is %.0f mm from the arm's base, and no grasp of it can be reached: the palm reaches at most %.0f mm "
+                "from the base, the contacts' hand patches lie within %.0f mm of the palm and the object's within %.0f mm of its "
+                "origin (%.0f mm in all)%s",
+                distance, arm, hand, object, arm + hand + object, distance > 10 * (arm + hand + object) ? "; is the scene in the units it declares?" : "");
+  throw SpecError(s.scene.object_pose_where.line ? s.scene.object_pose_where : s.scene.where, msg);
+}
+
 // How far apart the checked points of a grasp's final approach are.
 constexpr double kFinalApproachStepMm = 5.0;
 
@@ -182,9 +237,7 @@ PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm
     // How far, when it is beyond any reach (a scene in metres under length: mm is near the
     // base, one in millimetres under length: m thousands of metres away): the chain's links
     // end to end bound the palm's distance from the base.
-    const auto seg = s.arm.segment_poses(ArmAngles{});
-    double reach = (s.arm.palm_pose(seg).translation() - seg[kArmJoints].translation()).norm();
-    for (std::size_t k = 0; k < kArmJoints; ++k) reach += (seg[k + 1].translation() - seg[k].translation()).norm();
+    const double reach = palm_reach_mm(s.arm);
     const double distance = (s.problem.world_base.inverse() * palm_world).translation().norm();
     char far[160] = "";
     if (distance > reach)
@@ -271,6 +324,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   p.instances = block.instances;
   p.max_seconds = block.max_time_s;
   p.strategy = block.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? ArmStrategy::kSphere : ArmStrategy::kLinear;
+  if (block.goal_from_grasp()) check_object_within_reach(*s, task);
 
   // Postures: the block's, else the hand's (both resolved by the grammar).
   s->postures_file = block.postures_file.empty() ? s->hand.postures_file : block.postures_file;

@@ -245,10 +245,10 @@ with tempfile.TemporaryDirectory() as tmp:
           and g["reach"]["kind"] in ("out_of_reach", "in_collision", "hand_self_collision")
           and g["reach"]["reason"] and "refused" not in g["stats"], f"reach: report keeps an unreachable grasp ({r.returncode}: {g.get('reach')})")
     check("but the arm cannot reach it in the scene" in r.stdout + r.stderr, f"and the solve line says so ({r.stdout})")
-    # A can beyond the arm's reach: every grasp is refused, and the limit says why.
+    # A can 1.8 m away, just inside the bound below: every grasp is refused, and the limit says why.
     far_scene = tmp / "far_scene.yaml"
     far_scene.write_text((root / "specs/scenes/can_on_table.yaml").read_text().replace("object_pose: {position: [700, 0, 501]}",
-                                                                                      "object_pose: {position: [2700, 0, 501]}"))
+                                                                                      "object_pose: {position: [1800, 0, 501]}"))
     far_task = tmp / "pick_far.yaml"
     far_task.write_text(report.read_text().replace(", reach: report", "").replace(f"{root}/specs/scenes/can_on_table.yaml", str(far_scene)))
     r = subprocess.run([exe, "run", str(far_task), "-o", str(tmp / "pick_far"), "--max-time", "1"], capture_output=True, text=True)
@@ -258,11 +258,18 @@ with tempfile.TemporaryDirectory() as tmp:
           in g["certificate"]["detail"] and "were refused as unreachable, the plan stage having no goal at them (" in g["certificate"]["detail"],
           f"a can out of reach: a limit that says why ({r.returncode}: {g.get('certificate')})")
     check(not (tmp / "pick_far/path.json").exists(), "no plan without a grasp")
+    # 2.7 m away, beyond what the arm, the hand's contact patches and the can's patches can
+    # span together: a spec that cannot be, refused by validate at the scene's object_pose.
+    (tmp / "farther_scene.yaml").write_text(far_scene.read_text().replace("[1800, 0, 501]", "[2700, 0, 501]"))
+    (tmp / "pick_farther.yaml").write_text(far_task.read_text().replace(str(far_scene), str(tmp / "farther_scene.yaml")))
+    r = subprocess.run([exe, "validate", str(tmp / "pick_farther.yaml")], capture_output=True, text=True)
+    check(r.returncode == 2 and "farther_scene.yaml:" in r.stderr and "the object is 2746 mm from the arm's base, and no grasp of it can be reached"
+          in r.stderr, f"an object beyond any grasp's reach: exit 2 at object_pose ({r.returncode}: {r.stderr.strip()})")
     # A scene that cannot be (the can sunk into the table) is refused by run and solve as by
     # validate, before the solve stage (whose reach check sets the approach up) runs: exit 2,
     # nothing written. It ended the process from a worker thread before (exit 134).
     sunk_scene = tmp / "sunk_scene.yaml"
-    sunk_scene.write_text(far_scene.read_text().replace("[2700, 0, 501]", "[700, 0, 480]"))
+    sunk_scene.write_text(far_scene.read_text().replace("[1800, 0, 501]", "[700, 0, 480]"))
     sunk_task = tmp / "pick_sunk.yaml"
     sunk_task.write_text(far_task.read_text().replace(str(far_scene), str(sunk_scene)))
     for verb in ("run", "solve", "compile"):

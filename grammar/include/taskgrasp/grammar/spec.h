@@ -141,6 +141,7 @@ struct SceneSpec {
   std::string name;
   std::vector<GeometrySpec> obstacles;  ///< in the world frame
   Pose object_pose;                     ///< object frame in the world frame
+  SourceLocation object_pose_where;
   Pose arm_base;                        ///< arm base in the world frame
   std::string source_file;
   SourceLocation where;
