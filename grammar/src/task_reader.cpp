@@ -355,11 +355,14 @@ void warn_idle_stages(const Value& task, const Value& stages, const TaskSpec& t,
       ctx.sink.warn(e.key_where, stage + " is not implemented yet; its block is ignored");
     } else if (e.key == "solve" && plan_runs && plan && plan->plan && !plan->plan->goal_from_grasp()) {
       ctx.sink.warn(e.key_where, stage + " will not run: the plan block gives its goal (only `taskgrasp solve` reads this block)");
-    } else if (const Value* reach = e.key == "solve" && e.value.is_map() ? given(e.value, "reach") : nullptr;
-               reach && !plan_runs && reach->is_scalar() && (reach->text == "refuse" || reach->text == "report")) {  // else an error
+    }
+    // reach: on a task with no grasp to plan from (no arm or scene, or a plan block that gives
+    // its goal, for which only `taskgrasp solve` reads the solve block).
+    const bool plans_from_grasp = plan_runs && plan && (!plan->plan || plan->plan->goal_from_grasp());
+    if (const Value* reach = e.key == "solve" && e.value.is_map() ? given(e.value, "reach") : nullptr;
+        reach && !plans_from_grasp && reach->is_scalar() && (reach->text == "refuse" || reach->text == "report"))  // else an error
       ctx.sink.warn(reach->where, "reach: checks nothing: only a task that plans an approach from its grasp (an arm, a scene and a "
                                   "plan stage without a goal) has an arm to reach it with");
-    }
   }
   warn_missing_geometry(stages, t, plan_runs, ctx);
 }

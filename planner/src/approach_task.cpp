@@ -325,6 +325,10 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   p.max_seconds = block.max_time_s;
   p.strategy = block.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? ArmStrategy::kSphere : ArmStrategy::kLinear;
   if (block.goal_from_grasp()) check_object_within_reach(*s, task);
+  // A retreat longer than the arm itself: 50 written under length: m is 50 metres.
+  if (const double r = grammar::retreat_mm_of(block.goal ? &*block.goal : nullptr), reach = palm_reach_mm(s->arm); r > reach)
+    throw SpecError(block.goal->where, "plan.goal.retreat is " + grammar::format_number(r) + " mm, longer than the arm's whole reach (" +
+                                           grammar::format_number(std::round(reach)) + " mm): is it in the task's units?");
 
   // Postures: the block's, else the hand's (both resolved by the grammar).
   s->postures_file = block.postures_file.empty() ? s->hand.postures_file : block.postures_file;

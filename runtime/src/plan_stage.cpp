@@ -183,13 +183,13 @@ class PlanStage final : public Stage {
     char line[256];
     if (r.solved) {
       std::snprintf(line, sizeof line,
-                    "approach path of %zu waypoints in %.3f s (%ld samples, %ld PRM nodes, %ld collision checks; instance %d of %d)",
-                    r.waypoints.size(), r.stats.seconds, r.stats.samples, r.stats.prm_nodes, r.stats.collision_checks, r.stats.winner,
-                    r.stats.instances);
+                    "approach path of %zu waypoints in %.3f s (%ld sample%s, %ld PRM node%s, %ld collision checks; instance %d of %d)",
+                    r.waypoints.size(), r.stats.seconds, r.stats.samples, r.stats.samples == 1 ? "" : "s", r.stats.prm_nodes,
+                    r.stats.prm_nodes == 1 ? "" : "s", r.stats.collision_checks, r.stats.winner, r.stats.instances);
     } else {
       out.status = StageStatus::kLimit;
-      std::snprintf(line, sizeof line, "no approach path (%s) after %.3f s, %ld samples", r.reason.c_str(), r.stats.seconds,
-                    r.stats.samples);
+      std::snprintf(line, sizeof line, "no approach path (%s) after %.3f s, %ld sample%s", r.reason.c_str(), r.stats.seconds,
+                    r.stats.samples, r.stats.samples == 1 ? "" : "s");
     }
     out.message = line;
     out.seed = p.seed;

@@ -232,6 +232,11 @@ TEST(Warnings, AReachRuleWithoutAnArmToReachWithChecksNothing) {
                                            "(an arm, a scene and a plan stage without a goal) has an arm to reach it with"}));
   EXPECT_TRUE(load(head + "stages: {solve: ~}\n").warnings.empty()) << "the default says nothing";
   EXPECT_TRUE(load(head + kArm + kScene + "stages:\n  solve: {reach: report}\n  plan: ~\n").warnings.empty());
+  // A plan block that gives its goal plans from no grasp either (only `taskgrasp solve` reads
+  // the solve block then, and finds no arm's goal to check).
+  const auto given = warning_lines(load(head + kArm + kScene + "stages:\n  solve: {reach: report}\n  plan: {goal: {arm: [0, 0, 0, 0, 0, 0]}}\n"));
+  ASSERT_EQ(given.size(), 2u);
+  EXPECT_NE(given[1].find("warning: reach: checks nothing"), std::string::npos) << given[1];
 }
 
 TEST(Warnings, AnObjectAHundredTimesSmallerOrLargerThanTheHandIsAUnitsSlip) {
