@@ -71,17 +71,11 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
       const std::string h = hint(o, {"depth_first", "breadth_first"});
       throw SpecError(v.where, "unknown search order '" + o + "'" + (h.empty() ? " (it is depth_first or breadth_first)" : h));
     }
-  } else if (key == "interference") {
+  } else if (key == "interference" || key == "reach") {  // what the solve stage does with an overlapping, an unreachable grasp
     const std::string rule = read_string(v, key);
     if (rule != "report" && rule != "refuse") {
       const std::string h = hint(rule, {"report", "refuse"});
-      throw SpecError(v.where, "unknown interference rule '" + rule + "'" + (h.empty() ? " (it is report or refuse)" : h));
-    }
-  } else if (key == "reach") {
-    const std::string rule = read_string(v, key);
-    if (rule != "report" && rule != "refuse") {
-      const std::string h = hint(rule, {"report", "refuse"});
-      throw SpecError(v.where, "unknown reach rule '" + rule + "'" + (h.empty() ? " (it is refuse or report)" : h));
+      throw SpecError(v.where, "unknown " + key + " rule '" + rule + "'" + (h.empty() ? " (it is report or refuse)" : h));
     }
   } else if (key == "strategy") {
     const std::string s = read_string(v, key);

@@ -121,15 +121,6 @@ void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, 
   if (const auto i = first_overlap(base, to_isometry(scene.arm_base))) fail(*i, "the arm's base");
 }
 
-}  // namespace
-
-std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, const GraspGoal& grasp) {
-  std::map<std::string, double> q = compiler::hand_angles_in_effect(hand, {});
-  for (auto& [k, v] : q)
-    if (const auto it = grasp.hand_rad.find(k); it != grasp.hand_rad.end()) v = it->second;
-  return q;
-}
-
 // How far the palm can be from the arm's base: the chain's links end to end.
 double palm_reach_mm(const ArmModel& arm) {
   const auto seg = arm.segment_poses(ArmAngles{});
@@ -221,6 +212,15 @@ std::string final_approach_blocked(const ApproachSetup& s, const Eigen::Isometry
       if (!(b == "object" && a.rfind("hand:", 0) == 0)) return a + " / " + b + at();
   }
   return {};
+}
+
+}  // namespace
+
+std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, const GraspGoal& grasp) {
+  std::map<std::string, double> q = compiler::hand_angles_in_effect(hand, {});
+  for (auto& [k, v] : q)
+    if (const auto it = grasp.hand_rad.find(k); it != grasp.hand_rad.end()) v = it->second;
+  return q;
 }
 
 PalmGoal resolve_palm_goal(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const std::map<std::string, double>& hand_rad,

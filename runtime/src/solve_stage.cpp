@@ -98,7 +98,8 @@ class SolveStage final : public Stage {
       return (*interference)(c);
     };
     // The arm's reach, for a task whose plan stage takes its goal from this grasp (reach:
-    // refuse by default): the plan stage's approach, set up when first needed.
+    // refuse by default): the plan stage's approach, set up once (before the search when it
+    // refuses, else for the report on the grasp found).
     const bool reach_applies = t.task().plans_from_grasp() && GraspReachCheck::available();
     const bool refuse_unreachable = reach_applies && block.refuse_unreachable;
     std::optional<GraspReachCheck> reach;
@@ -113,10 +114,10 @@ class SolveStage final : public Stage {
     // spec's error, exit 2, not something for a worker thread to meet.
     if (block.refuse_interference) interference.emplace(t.task());
     if (refuse_unreachable) reach.emplace(t.task());
-    // A grasp the arm reaches is rarer than one free of overlaps (1 in 100-250 of the root
-    // draws on a can on a table, against 1 in 10-40 for overlaps), and the tree search finds
-    // further grasps some 25 times slower than the draws do (seeds 1-8 of a three-finger pick):
-    // so more draws, about 3 ms each, before the tree.
+    // A grasp the arm reaches is rarer than one free of overlaps (1 in 120-1400 of the root
+    // draws of examples/pick_can.yaml, seeds 1-8, against 1 in 10-40 for overlaps), and the
+    // tree search finds further grasps some 25 times slower than the draws do: so more draws,
+    // 3-10 ms each, before the tree.
     if (refuse_unreachable) o.refused_root_attempts = kReachRootAttempts;
     Refusals refusals;  // counted by the acceptance test, which the solver calls one at a time
     if (block.refuse_interference || refuse_unreachable) {
