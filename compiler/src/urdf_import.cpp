@@ -228,6 +228,25 @@ std::string xml_error(const tinyxml2::XMLDocument& xml) {
   }
 }
 
+// TinyXML-2 gives a line only: for an error it names an element of (the element's start), the
+// column of that element's first start tag on the line; else 0 (the line alone).
+int xml_error_column(const tinyxml2::XMLDocument& xml, const std::string& text) {
+  const std::string str = xml.ErrorStr() ? xml.ErrorStr() : "";
+  const auto at = str.find("XMLElement name=");
+  if (at == std::string::npos || xml.ErrorLineNum() < 1) return 0;
+  std::string element = str.substr(at + 16);
+  element = element.substr(0, element.find_first_of(" \n"));
+  std::size_t start = 0;
+  for (int line = 1; line < xml.ErrorLineNum() && start != std::string::npos; ++line) {
+    start = text.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start == std::string::npos) return 0;
+  const std::size_t end = text.find('\n', start);
+  const std::size_t tag = text.substr(start, end == std::string::npos ? std::string::npos : end - start).find("<" + element);
+  return tag == std::string::npos ? 0 : static_cast<int>(tag) + 1;
+}
+
 // urdfdom reports its errors through console_bridge; collect them for the SpecError message.
 
 class CollectingOutputHandler : public console_bridge::OutputHandler {
@@ -390,7 +409,8 @@ class Importer {
       if (xml.Parse(text_.data(), text_.size()) != tinyxml2::XML_SUCCESS) {
         grammar::IncludeChain chain = request_.chain;
         chain.push_back(request_.where);
-        throw SpecError({path_.string(), xml.ErrorLineNum(), 0}, "URDF file '" + file_ + "' is not well-formed XML: " + xml_error(xml), chain);
+        throw SpecError({path_.string(), xml.ErrorLineNum(), xml_error_column(xml, text_)},
+                        "URDF file '" + file_ + "' is not well-formed XML: " + xml_error(xml), chain);
       }
     }
     std::vector<std::string> errors;

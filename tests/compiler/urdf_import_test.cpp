@@ -389,7 +389,7 @@ TEST(UrdfImport, MalformedXmlIsReportedAtItsUrdfLine) {
     ADD_FAILURE() << "loaded";
   } catch (const taskgrasp::grammar::SpecError& e) {
     const std::string urdf = taskgrasp::grammar::display_path(fs::canonical(dir / "arm.urdf").string());
-    EXPECT_EQ(e.report(), urdf + ":2: error: URDF file '" + fs::canonical(dir / "arm.urdf").string() + "' is not well-formed XML: the <link> element that starts here is "
+    EXPECT_EQ(e.report(), urdf + ":2:3: error: URDF file '" + fs::canonical(dir / "arm.urdf").string() + "' is not well-formed XML: the <link> element that starts here is "
                                  "closed by another element's end tag\n  included from " +
                               taskgrasp::grammar::display_path((dir / "arm.yaml").string()) + ":3:7");
   }
@@ -548,7 +548,7 @@ TEST(UrdfImportErrors, UnparsableFile) {
     import_urdf_hand(request_for(garbage));
     ADD_FAILURE() << "no error";
   } catch (const SpecError& e) {
-    EXPECT_EQ(e.where(), (taskgrasp::grammar::SourceLocation{garbage.string(), 2, 0}));
+    EXPECT_EQ(e.where(), (taskgrasp::grammar::SourceLocation{garbage.string(), 2, 1})) << "the <link> left open";
     EXPECT_EQ(e.chain(), taskgrasp::grammar::IncludeChain{kWhere});
     EXPECT_NE(e.message().find("is not well-formed XML"), std::string::npos) << e.message();
   }
