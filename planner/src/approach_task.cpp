@@ -5,6 +5,8 @@
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/collision_geometry.h"
 
+#include "palm_ik.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -181,40 +183,39 @@ constexpr double kFinalApproachStepMm = 5.0;
 
 // Why the straight motion from the pre-grasp `pre` (arm at its goal) to the grasp, the palm
 // moving retreat_mm in along its x with the hand's posture fixed, collides; empty if it does
-// not. Checked every kFinalApproachStepMm, the arm on the IK solution nearest the step before;
+// not. Checked every kFinalApproachStepMm, the arm on the IK solution nearest the step before
+// (PalmIk, as the planner's own palm moves);
 // the hand's links may touch the object (their contacts do; the solve stage's interference
 // check is the test of that), nothing else.
 std::string final_approach_blocked(const ApproachSetup& s, const Eigen::Isometry3d& palm_in_object, const Configuration& pre,
                                    double retreat_mm) {
-  const Eigen::Isometry3d grasp_in_base = s.problem.world_base.inverse() * to_isometry(s.scene.object_pose) * palm_in_object;
-  const ArmIk ik(s.arm);
+  const Eigen::Isometry3d grasp_world = to_isometry(s.scene.object_pose) * palm_in_object;
+  const PalmIk palm(*s.space, s.problem.world_base);
   const int n = std::max(1, static_cast<int>(std::ceil(retreat_mm / kFinalApproachStepMm)));
-  Configuration x = pre;
+  Eigen::VectorXd u = s.space->to_unit(pre);
   for (int k = n - 1; k >= 0; --k) {
     const double back_mm = retreat_mm * k / n;
-    Eigen::Isometry3d palm = grasp_in_base;
-    palm.translation() -= back_mm * palm.linear().col(0);
-    const auto sols = ik.solve_palm(palm, IkOptions{true, true});
+    Eigen::Isometry3d at_step = grasp_world;
+    at_step.translation() -= back_mm * at_step.linear().col(0);
     const auto at = [&] { return " at " + grammar::format_number(back_mm) + " mm back"; };
-    if (sols.empty()) return "no IK solution" + at();
-    const IkSolution* nearest = &sols.front();
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& sol : sols) {
-      double d = 0;
-      for (std::size_t j = 0; j < kArmJoints; ++j) d += std::abs(sol.q_rad[j] - x.arm_rad[j]);
-      if (d < best) {
-        best = d;
-        nearest = &sol;
-      }
-    }
-    x.arm_rad = nearest->q_rad;
-    for (const auto& [a, b] : s.model->colliding_pairs(x))
+    const auto next = palm.with_palm_at(at_step, u);
+    if (!next) return "no IK solution" + at();
+    u = *next;
+    for (const auto& [a, b] : s.model->colliding_pairs(s.space->from_unit(u)))
       if (!(b == "object" && a.rfind("hand:", 0) == 0)) return a + " / " + b + at();
   }
   return {};
 }
 
 }  // namespace
+
+GraspGoal grasp_goal(const compiler::Configuration& grasp) {
+  GraspGoal g;
+  g.hand_rad = grasp.angles;
+  g.object_in_palm.linear() = grasp.object_rotation;
+  g.object_in_palm.translation() = grasp.object_position_mm;
+  return g;
+}
 
 std::map<std::string, double> grasp_hand_rad(const grammar::HandSpec& hand, const GraspGoal& grasp) {
   std::map<std::string, double> q = compiler::hand_angles_in_effect(hand, {});
@@ -304,8 +305,9 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   const grammar::SourceLocation where = plan ? plan->where : task.where;
   if (!task.arm) throw SpecError(where, "the plan stage needs an `arm:`");
   if (!task.scene) throw SpecError(where, "the plan stage needs a `scene:`");
-  auto s = std::make_unique<ApproachSetup>(ApproachSetup{ArmModel::from_spec(*task.arm), task.hand, *task.scene, task.object,
-                                                          nullptr, nullptr, std::nullopt, "", {}, {}, "", std::nullopt, ""});
+  // Built in place (an aggregate moved from a temporary made GCC 12 warn of an uninitialised map).
+  std::unique_ptr<ApproachSetup> s(new ApproachSetup{ArmModel::from_spec(*task.arm), task.hand, *task.scene, task.object, nullptr, nullptr,
+                                                     std::nullopt, "", {}, {}, "", std::nullopt, "", grammar::kGraspRetreatMm});
   check_scene_overlaps(s->arm, s->scene, s->object);
   s->model = std::make_unique<CollisionModel>(s->arm, s->hand, s->scene, &s->object);
   s->space = std::make_unique<HandArmSpace>(s->arm, s->hand, *s->model);
@@ -325,10 +327,6 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   p.max_seconds = block.max_time_s;
   p.strategy = block.strategy == grammar::PlanBlockSpec::Strategy::kSphere ? ArmStrategy::kSphere : ArmStrategy::kLinear;
   if (block.goal_from_grasp()) check_object_within_reach(*s, task);
-  // A retreat longer than the arm itself: 50 written under length: m is 50 metres.
-  if (const double r = grammar::retreat_mm_of(block.goal ? &*block.goal : nullptr), reach = palm_reach_mm(s->arm); r > reach)
-    throw SpecError(block.goal->where, "plan.goal.retreat is " + grammar::format_number(r) + " mm, longer than the arm's whole reach (" +
-                                           grammar::format_number(std::round(reach)) + " mm): is it in the task's units?");
 
   // Postures: the block's, else the hand's (both resolved by the grammar).
   s->postures_file = block.postures_file.empty() ? s->hand.postures_file : block.postures_file;
@@ -355,6 +353,10 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   std::optional<Eigen::Isometry3d> palm_in_object;
   const double retreat = grammar::retreat_mm_of(goal);  // a grasp's: so that the fingers clear the object
   s->grasp_retreat_mm = retreat;
+  // A retreat longer than the arm itself: 50 written under length: m is 50 metres.
+  if (const double reach = palm_reach_mm(s->arm); goal && retreat > reach)  // without a goal it is kGraspRetreatMm
+    throw SpecError(goal->where, "plan.goal.retreat is " + grammar::format_number(retreat) + " mm, longer than the arm's whole reach (" +
+                                     grammar::format_number(std::round(reach)) + " mm): is it in the task's units?");
   if (goal && !goal->configuration.arm_rad.empty()) {
     s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");
     s->problem.goal.hand_rad = compiler::hand_angles_in_effect(s->hand, goal->configuration.hand_rad);

@@ -15,12 +15,8 @@ GraspReachCheck::~GraspReachCheck() = default;
 bool GraspReachCheck::available() { return true; }
 
 std::optional<GraspReach> GraspReachCheck::operator()(const compiler::Configuration& config) const {
-  planner::GraspGoal g;
-  g.hand_rad = config.angles;
-  g.object_in_palm.linear() = config.object_rotation;
-  g.object_in_palm.translation() = config.object_position_mm;
   const planner::ApproachSetup& s = *impl_->setup;
-  const planner::PalmGoal goal = planner::reach_grasp(s, g);
+  const planner::PalmGoal goal = planner::reach_grasp(s, planner::grasp_goal(config));
   GraspReach out;
   out.reachable = goal.arm_rad.has_value();
   out.retreat_mm = s.grasp_retreat_mm;

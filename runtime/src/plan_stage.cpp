@@ -34,12 +34,7 @@ namespace {
 using json = nlohmann::ordered_json;
 
 planner::GraspGoal parse_grasp(const std::string& text, const std::string& name, const grammar::TaskSpec& task) {
-  const compiler::Configuration c = read_grasp_json(text, name, &task);
-  planner::GraspGoal g;
-  g.hand_rad = c.angles;
-  g.object_in_palm.linear() = c.object_rotation;
-  g.object_in_palm.translation() = c.object_position_mm;
-  return g;
+  return planner::grasp_goal(read_grasp_json(text, name, &task));
 }
 
 class PlanStage final : public Stage {

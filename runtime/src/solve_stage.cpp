@@ -48,12 +48,15 @@ struct Refusals {
     return out;
   }
 
-  static std::string grasps(long n) { return std::to_string(n) + " grasp" + (n == 1 ? "" : "s"); }
+  // "1 grasp", "31 overlapping grasps".
+  static std::string grasps(long n, const std::string& kind = "") {
+    return std::to_string(n) + " " + kind + (kind.empty() ? "" : " ") + "grasp" + (n == 1 ? "" : "s");
+  }
 
   // After a feasible grasp: "31 overlapping grasps refused first".
   std::string refused_first(long total) const {
-    if (unreachable == 0) return std::to_string(total) + " overlapping grasp" + (total == 1 ? "" : "s") + " refused first";
-    if (overlapping == 0) return std::to_string(total) + " unreachable grasp" + (total == 1 ? "" : "s") + " refused first";
+    if (unreachable == 0) return grasps(total, "overlapping") + " refused first";
+    if (overlapping == 0) return grasps(total, "unreachable") + " refused first";
     return grasps(total) + " refused first: " + std::to_string(overlapping) + " overlapping, " + std::to_string(unreachable) +
            " unreachable";
   }

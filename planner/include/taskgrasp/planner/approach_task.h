@@ -16,6 +16,7 @@
 // (default 50 mm) so that the fingers do not touch the object.
 #pragma once
 
+#include "taskgrasp/compiler/compile_task.h"
 #include "taskgrasp/planner/approach_planner.h"
 #include "taskgrasp/planner/arm_ik.h"
 #include "taskgrasp/planner/arm_model.h"
@@ -34,6 +35,9 @@ struct GraspGoal {
   std::map<std::string, double> hand_rad;
   Eigen::Isometry3d object_in_palm = Eigen::Isometry3d::Identity();
 };
+
+/// The goal part of a solved configuration: its angles and the object's pose in the palm frame.
+GraspGoal grasp_goal(const compiler::Configuration& grasp);
 
 struct ApproachSetup {
   ArmModel arm;
