@@ -339,6 +339,7 @@ class Importer {
     path_ = fs::absolute(request_.path, ec).lexically_normal();
     if (ec) path_ = request_.path;
     file_ = path_.string();
+    shown_ = grammar::display_path(file_);
     read_and_parse();
     choose_root();
     prepare_fusions();
@@ -389,16 +390,16 @@ class Importer {
 
   void read_and_parse() {
     std::error_code ec;
-    if (!fs::exists(path_, ec)) fail("URDF file '" + file_ + "' not found");
-    if (fs::is_directory(path_, ec)) fail("URDF path '" + file_ + "' is a directory, not a file");
+    if (!fs::exists(path_, ec)) fail("URDF file '" + shown_ + "' not found");
+    if (fs::is_directory(path_, ec)) fail("URDF path '" + shown_ + "' is a directory, not a file");
     std::ifstream in(path_, std::ios::binary);
-    if (!in) fail("cannot read URDF file '" + file_ + "'");
+    if (!in) fail("cannot read URDF file '" + shown_ + "'");
     std::ostringstream buffer;
     buffer << in.rdbuf();
     text_ = buffer.str();
     locations_ = scan_element_locations(text_, file_);
     if (!locations_.too_deep.file.empty())
-      fail("URDF file '" + file_ + "' nests elements more than " + std::to_string(kMaxElementDepth) + " deep (at line " +
+      fail("URDF file '" + shown_ + "' nests elements more than " + std::to_string(kMaxElementDepth) + " deep (at line " +
            std::to_string(locations_.too_deep.line) + ", column " + std::to_string(locations_.too_deep.column) +
            "; a URDF needs about 5); it is not parsed");
 
@@ -410,15 +411,15 @@ class Importer {
         grammar::IncludeChain chain = request_.chain;
         chain.push_back(request_.where);
         throw SpecError({path_.string(), xml.ErrorLineNum(), xml_error_column(xml, text_)},
-                        "URDF file '" + file_ + "' is not well-formed XML: " + xml_error(xml), chain);
+                        "URDF file '" + shown_ + "' is not well-formed XML: " + xml_error(xml), chain);
       }
     }
     std::vector<std::string> errors;
     model_ = parse_urdf_text(text_, errors);
     if (!model_) {
-      fail("cannot parse URDF file '" + file_ + "': " + (errors.empty() ? std::string("urdfdom gave no details") : join(errors, "; ")));
+      fail("cannot parse URDF file '" + shown_ + "': " + (errors.empty() ? std::string("urdfdom gave no details") : join(errors, "; ")));
     }
-    if (!model_->getRoot()) fail("URDF file '" + file_ + "' has no root link");
+    if (!model_->getRoot()) fail("URDF file '" + shown_ + "' has no root link");
   }
 
   void choose_root() {
@@ -428,7 +429,7 @@ class Importer {
       std::vector<std::string> names;
       for (const auto& [name, link] : model_->links_) names.push_back(name);
       throw SpecError(request_.root_where.file.empty() ? request_.where : request_.root_where,
-                      request_.root_key + " '" + hand_.root + "' is not a link of URDF file '" + file_ + "'" + did_you_mean(hand_.root, names));
+                      request_.root_key + " '" + hand_.root + "' is not a link of URDF file '" + shown_ + "'" + did_you_mean(hand_.root, names));
     }
   }
 
@@ -764,7 +765,8 @@ class Importer {
 
   const grammar::UrdfRequest& request_;
   fs::path path_;
-  std::string file_;
+  std::string file_;   // the URDF's absolute path: its locations' file
+  std::string shown_;  // the same as messages name it (grammar::display_path)
   std::string text_;
   urdf::ModelInterfaceSharedPtr model_;
   ElementLocations locations_;

@@ -2,6 +2,7 @@
 
 #include "geometry_reader.h"
 #include "recovery.h"
+#include "taskgrasp/grammar/diagnostics.h"
 
 #include <algorithm>
 #include <string>
@@ -71,7 +72,8 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
       if (std::find(links.begin(), links.end(), a.flange_link) != links.end()) throw;
       if (!ctx.store.collecting()) throw;  // a load that stops at the first error
       ctx.store.collect(e);
-      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link of '" + u.text + "'" + hint(a.flange_link, links));
+      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link of URDF file '" + display_path(a.urdf_path) + "'" +
+                                        hint(a.flange_link, links));
     }
     std::vector<std::string> below;
     for (const auto& l : chain.links) below.push_back(l.name);
@@ -82,8 +84,8 @@ ArmSpec read_arm(const Value& v, ReadContext& ctx) {
         ctx.store.hash_data_file(g.mesh_path, u.where);
       }
     if (std::find(below.begin(), below.end(), a.flange_link) == below.end())
-      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link below base_link '" + a.base_link + "' in '" +
-                                        u.text + "'" + hint(a.flange_link, below));
+      throw SpecError(flange.where, "flange_link '" + a.flange_link + "' is not a link below base_link '" + a.base_link + "' in URDF file '" +
+                                        display_path(a.urdf_path) + "'" + hint(a.flange_link, below));
   }
   return a;
 }

@@ -354,11 +354,12 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
     return std::string("ok");
   };
   const std::string arm = (dir / "arm.yaml").string();
+  const std::string shown = taskgrasp::grammar::display_path(urdf);  // as every message names the URDF
   EXPECT_EQ(error_of("base_link", "flange"), "ok");
   EXPECT_EQ(error_of("base_lnk", "flange"),
-            arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + urdf + "' (did you mean 'base_link'?)");
+            arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + shown + "' (did you mean 'base_link'?)");
   EXPECT_EQ(error_of("base_link", "flang"),
-            arm + ":5:14: error: flange_link 'flang' is not a link below base_link 'base_link' in '" + urdf + "' (did you mean 'flange'?)");
+            arm + ":5:14: error: flange_link 'flang' is not a link below base_link 'base_link' in URDF file '" + shown + "' (did you mean 'flange'?)");
   // Both misspelt: a load that goes on after errors tells both, the flange checked against
   // every link of the URDF (a bad base_link hid it before).
   std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: " << urdf << "\nbase_link: base_lnk\nflange_link: flang\n";
@@ -369,8 +370,8 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
     taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
     ADD_FAILURE() << "loaded";
   } catch (const taskgrasp::grammar::SpecError& e) {
-    EXPECT_EQ(e.report(), arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + urdf + "' (did you mean 'base_link'?)\n" +
-                              arm + ":5:14: error: flange_link 'flang' is not a link of '" + urdf + "' (did you mean 'flange'?)");
+    EXPECT_EQ(e.report(), arm + ":4:12: error: base_link 'base_lnk' is not a link of URDF file '" + shown + "' (did you mean 'base_link'?)\n" +
+                              arm + ":5:14: error: flange_link 'flang' is not a link of URDF file '" + shown + "' (did you mean 'flange'?)");
   }
   fs::remove_all(dir);
 }
