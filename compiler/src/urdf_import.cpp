@@ -63,6 +63,12 @@ struct ElementLocations {
   std::unordered_map<std::string, std::vector<SourceLocation>> collisions;  ///< per link, in order
   /// The first start tag nested kMaxElementDepth deep, if any (file empty when none).
   SourceLocation too_deep;
+  /// What the file leaves open at its end, innermost first found: a comment, CDATA section,
+  /// processing instruction or tag never ended ("comment", ...), else the innermost element
+  /// never closed ("<link>"); `unclosed_at` has an empty file when nothing is left open.
+  /// TinyXML-2 reports such an error at the line where the construct starts, without a column.
+  std::string unclosed;
+  SourceLocation unclosed_at;
 };
 
 // urdfdom's TinyXML parses recursively: 60000 nested elements overflowed its stack (a
@@ -112,25 +118,39 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
   const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
 
   int depth = 0;
+  std::vector<std::pair<std::string, std::size_t>> open;  // elements open, with their offsets
   std::string current_link;  // the top-level <link> being read, if any
   std::size_t joint_index = 0;
   std::size_t i = 0;
   while ((i = text.find('<', i)) != std::string::npos) {
+    const std::size_t construct_start = i;
+    std::string construct;  // what `skip_past` skips, for the unclosed report
     const auto skip_past = [&](std::string_view terminator) {
       const std::size_t end = text.find(terminator, i);
-      return end == std::string::npos ? std::string::npos : end + terminator.size();
+      if (end == std::string::npos) {
+        out.unclosed = construct;
+        out.unclosed_at = location_at(construct_start);
+        return std::string::npos;
+      }
+      return end + terminator.size();
     };
     if (starts_with(i, "<!--")) {
+      construct = "comment";
       i = skip_past("-->");
     } else if (starts_with(i, "<![CDATA[")) {
+      construct = "CDATA section";
       i = skip_past("]]>");
     } else if (starts_with(i, "<?")) {
+      construct = "processing instruction";
       i = skip_past("?>");
     } else if (starts_with(i, "<!")) {
+      construct = "declaration";
       i = skip_past(">");
     } else if (starts_with(i, "</")) {
       depth = std::max(0, depth - 1);
+      if (!open.empty()) open.pop_back();
       if (depth <= 1) current_link.clear();
+      construct = "end tag";
       i = skip_past(">");
     } else {
       // A start tag: its name, then attributes up to '>' or '/>' (quoted values may hold '>').
@@ -138,6 +158,10 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
       std::size_t p = i + 1;
       while (p < text.size() && !is_space(text[p]) && text[p] != '/' && text[p] != '>') ++p;
       const std::string tag = text.substr(i + 1, p - i - 1);
+      if (tag.empty()) {  // a '<' that begins no tag: the XML parser's error, not an element
+        ++i;
+        continue;
+      }
       std::map<std::string, std::string> attributes;
       bool self_closing = false;
       bool complete = false;
@@ -172,7 +196,11 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
         }
         if (p == name_start) ++p;  // stray character: make progress
       }
-      if (!complete) break;
+      if (!complete) {
+        out.unclosed = "<" + tag + "> start tag";
+        out.unclosed_at = location_at(tag_start);
+        return out;
+      }
       const SourceLocation where = location_at(tag_start);
       if (depth >= kMaxElementDepth) {
         out.too_deep = where;
@@ -195,56 +223,82 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
       } else if (depth == 2 && tag == "collision" && !current_link.empty()) {
         out.collisions[current_link].push_back(where);
       }
-      if (!self_closing) ++depth;
+      if (!self_closing) {
+        ++depth;
+        open.emplace_back(tag, tag_start);
+      }
       i = p + 1;
     }
-    if (i == std::string::npos) break;
+    if (i == std::string::npos) return out;
+  }
+  if (!open.empty()) {
+    out.unclosed = "<" + open.back().first + ">";
+    out.unclosed_at = location_at(open.back().second);
   }
   return out;
 }
 
 // ---------------------------------------------------------------------------------------------
-// TinyXML-2's error, in words: its ErrorStr() is "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14
-// (0xe) Line number=18: XMLElement name=link", and its line is the element's start.
-std::string xml_error(const tinyxml2::XMLDocument& xml) {
+// TinyXML-2's error, in words, and where. Its ErrorStr() is "Error=XML_ERROR_MISMATCHED_ELEMENT
+// ErrorID=14 (0xe) Line number=18: XMLElement name=link", its line that of the construct in
+// error's start, and it gives no column: the column is that construct's, found on the line (the
+// element's start tag; what the scan left open at the file's end), else 0 (the line alone).
+struct XmlError {
+  int line = 0;
+  int column = 0;
+  std::string words;
+};
+
+XmlError xml_error(const tinyxml2::XMLDocument& xml, const std::string& text, const ElementLocations& scanned) {
+  XmlError out;
+  out.line = xml.ErrorLineNum();
   const std::string str = xml.ErrorStr() ? xml.ErrorStr() : "";
   std::string element;
   if (const auto at = str.find("XMLElement name="); at != std::string::npos) {
     element = str.substr(at + 16);
     element = element.substr(0, element.find_first_of(" \n"));
   }
+  // A construct the file leaves open, starting on the error's line: the file ended inside it.
+  if (!scanned.unclosed_at.file.empty() && scanned.unclosed_at.line == out.line &&
+      xml.ErrorID() != tinyxml2::XML_ERROR_MISMATCHED_ELEMENT) {
+    out.column = scanned.unclosed_at.column;
+    out.words = scanned.unclosed.front() == '<' && scanned.unclosed.back() == '>'
+                    ? "the " + scanned.unclosed + " element that starts here is never closed (the file ends first)"
+                    : "the " + scanned.unclosed + " that starts here never ends (the file ends first)";
+    return out;
+  }
   switch (xml.ErrorID()) {
     case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
-      return "the <" + element + "> element that starts here is closed by another element's end tag";
+      out.words = "the <" + element + "> element that starts here is closed by another element's end tag";
+      break;
     case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
-      return "an attribute of " + (element.empty() ? std::string("an element") : "<" + element + ">") +
-             " cannot be read (a value needs quotes at both ends)";
+      out.words = "an attribute of " + (element.empty() ? std::string("an element") : "<" + element + ">") +
+                  " cannot be read (a value needs quotes at both ends)";
+      break;
     case tinyxml2::XML_ERROR_PARSING_ELEMENT:
-      return "an element here cannot be read (a tag left open, or a '<' that begins no tag)";
+    case tinyxml2::XML_ERROR_PARSING:
+      out.words = "an element here cannot be read (a tag left open, or a '<' that begins no tag)";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      out.words = "a comment here cannot be read (it needs '<!--' ... '-->')";
+      break;
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
-      return "the file holds no element";
+      out.words = "the file holds no element";
+      break;
     default:
-      return std::string(xml.ErrorName()) + (element.empty() ? "" : " (<" + element + ">)");
+      out.words = std::string(xml.ErrorName()) + (element.empty() ? "" : " (<" + element + ">)");
   }
-}
-
-// TinyXML-2 gives a line only: for an error it names an element of (the element's start), the
-// column of that element's first start tag on the line; else 0 (the line alone).
-int xml_error_column(const tinyxml2::XMLDocument& xml, const std::string& text) {
-  const std::string str = xml.ErrorStr() ? xml.ErrorStr() : "";
-  const auto at = str.find("XMLElement name=");
-  if (at == std::string::npos || xml.ErrorLineNum() < 1) return 0;
-  std::string element = str.substr(at + 16);
-  element = element.substr(0, element.find_first_of(" \n"));
+  if (element.empty() || out.line < 1) return out;
   std::size_t start = 0;
-  for (int line = 1; line < xml.ErrorLineNum() && start != std::string::npos; ++line) {
+  for (int line = 1; line < out.line && start != std::string::npos; ++line) {
     start = text.find('\n', start);
     if (start != std::string::npos) ++start;
   }
-  if (start == std::string::npos) return 0;
+  if (start == std::string::npos) return out;
   const std::size_t end = text.find('\n', start);
   const std::size_t tag = text.substr(start, end == std::string::npos ? std::string::npos : end - start).find("<" + element);
-  return tag == std::string::npos ? 0 : static_cast<int>(tag) + 1;
+  if (tag != std::string::npos) out.column = static_cast<int>(tag) + 1;
+  return out;
 }
 
 // urdfdom reports its errors through console_bridge; collect them for the SpecError message.
@@ -410,8 +464,9 @@ class Importer {
       if (xml.Parse(text_.data(), text_.size()) != tinyxml2::XML_SUCCESS) {
         grammar::IncludeChain chain = request_.chain;
         chain.push_back(request_.where);
-        throw SpecError({path_.string(), xml.ErrorLineNum(), xml_error_column(xml, text_)},
-                        "URDF file '" + shown_ + "' is not well-formed XML: " + xml_error(xml), chain);
+        const XmlError error = xml_error(xml, text_, locations_);
+        throw SpecError({path_.string(), error.line, error.column}, "URDF file '" + shown_ + "' is not well-formed XML: " + error.words,
+                        chain);
       }
     }
     std::vector<std::string> errors;

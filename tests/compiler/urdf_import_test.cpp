@@ -378,22 +378,35 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
 
 TEST(UrdfImport, MalformedXmlIsReportedAtItsUrdfLine) {
   // urdfdom says only "Error reading end tag."; TinyXML-2, read first, gives the line, and the
-  // error is included from the `urdf:` that names the file.
+  // error is included from the `urdf:` that names the file. The column is the construct's in
+  // error: the element a wrong end tag closes, or what the file's end leaves open.
   const fs::path dir = fs::temp_directory_path() / ("tg_arm_xml_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "arm.urdf") << "<robot name=\"x\">\n  <link name=\"a\">\n  </lnk>\n</robot>\n";
   std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: arm.urdf\nbase_link: a\nflange_link: a\n";
-  taskgrasp::grammar::LoadOptions options;
-  options.urdf_importer = import_urdf_hand;
-  try {
-    taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
-    ADD_FAILURE() << "loaded";
-  } catch (const taskgrasp::grammar::SpecError& e) {
-    const std::string urdf = taskgrasp::grammar::display_path(fs::canonical(dir / "arm.urdf").string());
-    EXPECT_EQ(e.report(), urdf + ":2:3: error: URDF file '" + fs::canonical(dir / "arm.urdf").string() + "' is not well-formed XML: the <link> element that starts here is "
-                                 "closed by another element's end tag\n  included from " +
-                              taskgrasp::grammar::display_path((dir / "arm.yaml").string()) + ":3:7");
-  }
+  const auto report_of = [&](const std::string& urdf_text) {
+    std::ofstream(dir / "arm.urdf") << urdf_text;
+    taskgrasp::grammar::LoadOptions options;
+    options.urdf_importer = import_urdf_hand;
+    try {
+      taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
+    } catch (const taskgrasp::grammar::SpecError& e) {
+      return e.report();
+    }
+    return std::string("loaded");
+  };
+  const std::string urdf = taskgrasp::grammar::display_path(fs::canonical(dir / "arm.yaml").parent_path().string() + "/arm.urdf");
+  const std::string tail = "\n  included from " + taskgrasp::grammar::display_path((dir / "arm.yaml").string()) + ":3:7";
+  const std::string head = ": error: URDF file '" + urdf + "' is not well-formed XML: ";
+  EXPECT_EQ(report_of("<robot name=\"x\">\n  <link name=\"a\">\n  </lnk>\n</robot>\n"),
+            urdf + ":2:3" + head + "the <link> element that starts here is closed by another element's end tag" + tail);
+  // A file cut short: TinyXML-2 names the innermost open element's line.
+  EXPECT_EQ(report_of("<robot name=\"x\">\n  <link name=\"a\">\n    <visual>\n"),
+            urdf + ":3:5" + head + "the <visual> element that starts here is never closed (the file ends first)" + tail);
+  EXPECT_EQ(report_of("<robot name=\"x\">\n  <link name=\"a\"/> <!-- the base\n</robot>\n"),
+            urdf + ":2:20" + head + "the comment that starts here never ends (the file ends first)" + tail);
+  // No construct to point at: the line alone.
+  EXPECT_EQ(report_of("<robot name=\"x\">\n  <link name=\"a\"/> <\n</robot>\n"),
+            urdf + ":2" + head + "an element here cannot be read (a tag left open, or a '<' that begins no tag)" + tail);
   fs::remove_all(dir);
 }
 
