@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -40,6 +41,17 @@ const char* kind_word(Equation::Kind k) {
     case Equation::Kind::kBernstein: return "bern";
   }
   return "?";
+}
+
+std::string number_error(const std::string& text) {
+  // A finite number's spelling whose value a double cannot hold (1e-400, 1e400) is told apart
+  // from a word that is no number at all.
+  double x = 0;
+  const char* b = text.data() + (!text.empty() && text[0] == '+');
+  const auto res = std::from_chars(b, text.data() + text.size(), x);
+  if (res.ptr == text.data() + text.size() && res.ec == std::errc::result_out_of_range)
+    return "the number '" + text + "' is out of the range of a double";
+  return text.empty() ? "expected a number" : "expected a number, got '" + text + "'";
 }
 
 }  // namespace
@@ -131,8 +143,10 @@ class LineParser {
  public:
   LineParser(std::string_view line, const std::string& file, int number) : line_(line), file_(file), number_(number) {}
 
-  [[noreturn]] void fail(const std::string& msg) const {
-    throw SpecError({file_, number_, static_cast<int>(pos_) + 1}, msg);
+  [[noreturn]] void fail(const std::string& msg) const { fail_at(pos_, msg); }
+  /// An error at a byte offset of the line (its column is offset + 1).
+  [[noreturn]] void fail_at(std::size_t offset, const std::string& msg) const {
+    throw SpecError({file_, number_, static_cast<int>(offset) + 1}, msg);
   }
   void skip() {
     while (pos_ < line_.size() && line_[pos_] == ' ') ++pos_;
@@ -160,10 +174,17 @@ class LineParser {
     pos_ += s.size();
   }
   double number() {
+    skip();
+    const std::size_t start = pos_;
     const std::string w = until(" ,;])");
     auto x = grammar::parse_number(w);
-    if (!x) fail("expected a number, got '" + w + "'");
+    if (!x) fail_at(start, number_error(w));
     return *x;
+  }
+  /// The end of a line: nothing but spaces may follow what it holds.
+  void expect_end() {
+    skip();
+    if (!at_end()) fail("unexpected text at end of line");
   }
   std::string_view rest() const { return line_.substr(pos_); }
   /// The task name after `task `: in double quotes with \" and \\ escapes, or else the rest
@@ -191,44 +212,58 @@ class LineParser {
   std::size_t pos_ = 0;
 };
 
-// A whole number in [lo, hi] read as a double, before it is cast (a cast out of range is undefined).
-int whole(double x, double lo, double hi, const std::string& what, LineParser& p) {
-  if (!(x >= lo && x <= hi) || x != std::floor(x)) p.fail(what + " must be a whole number in [" + format_number(lo) + ", " + format_number(hi) + "]");
+// A whole number in [lo, hi] read as a double, before it is cast (a cast out of range is
+// undefined); an error is told at the number.
+int whole(LineParser& p, double lo, double hi, const std::string& what) {
+  p.skip();
+  const std::size_t at = p.pos();
+  const double x = p.number();
+  if (!(x >= lo && x <= hi) || x != std::floor(x))
+    p.fail_at(at, what + " must be a whole number in [" + format_number(lo) + ", " + format_number(hi) + "]");
   return static_cast<int>(x);
 }
 
-int lookup(const System& s, const std::string& name, LineParser& p) {
+int lookup(const System& s, const std::string& name, LineParser& p, std::size_t offset) {
   const int i = s.index_of(name);
-  if (i < 0) p.fail("unknown variable '" + name + "'");
+  if (i < 0) p.fail_at(offset, "unknown variable '" + name + "'");
   return i;
 }
 
-Polynomial parse_polynomial(std::string_view text, const System& s, LineParser& p) {
+/// The polynomial `text`, which starts at byte `base` of the line: an error is told at the
+/// term or factor it is in.
+Polynomial parse_polynomial(std::string_view text, std::size_t base, const System& s, LineParser& p) {
   Polynomial out;
-  std::vector<std::string> tokens;
+  struct Token {
+    std::string text;
+    std::size_t at;  // offset in the line
+  };
+  std::vector<Token> tokens;
   std::size_t i = 0;
   while (i < text.size()) {
     while (i < text.size() && text[i] == ' ') ++i;
     const std::size_t start = i;
     while (i < text.size() && text[i] != ' ') ++i;
-    if (start < i) tokens.emplace_back(text.substr(start, i - start));
+    if (start < i) tokens.push_back({std::string(text.substr(start, i - start)), base + start});
   }
-  if (tokens.size() == 1 && tokens[0] == "0") return out;
+  if (tokens.empty()) p.fail_at(base, "expected a polynomial before ' = 0'");
+  if (tokens.size() == 1 && tokens[0].text == "0") return out;
   double sign = 1.0;
   bool expect_term = true;
-  for (const auto& tok : tokens) {
+  for (const auto& [tok, at] : tokens) {
     if (!expect_term) {
       if (tok == "+") sign = 1.0;
       else if (tok == "-") sign = -1.0;
-      else p.fail("expected '+' or '-' between terms, got '" + tok + "'");
+      else p.fail_at(at, "expected '+' or '-' between terms, got '" + tok + "'");
       expect_term = true;
       continue;
     }
     std::string t = tok;
+    std::size_t t_at = at;
     double c = sign;
     if (!t.empty() && t[0] == '-') {
       c = -c;
       t = t.substr(1);
+      ++t_at;
     }
     Monomial m;
     std::size_t a = 0;
@@ -237,19 +272,26 @@ Polynomial parse_polynomial(std::string_view text, const System& s, LineParser& 
       std::size_t b = t.find('*', a);
       if (b == std::string::npos) b = t.size();
       const std::string factor = t.substr(a, b - a);
-      if (factor.empty()) p.fail("empty factor in '" + tok + "'");
-      if (first && grammar::parse_number(factor)) {
-        c *= *grammar::parse_number(factor);
+      const std::size_t factor_at = t_at + a;
+      if (factor.empty()) p.fail_at(factor_at, "empty factor in '" + tok + "'");
+      if (const auto x = first ? grammar::parse_number(factor) : std::nullopt) {
+        c *= *x;
       } else {
+        // A leading factor spelt as a number but not one (1e-400) is no variable either.
+        const bool numeral = std::isdigit(static_cast<unsigned char>(factor[0])) || factor[0] == '.';
+        if (first && numeral && factor.find('^') == std::string::npos && s.index_of(factor) < 0)
+          p.fail_at(factor_at, number_error(factor));
         int e = 1;
         std::string name = factor;
         if (auto hat = factor.rfind('^'); hat != std::string::npos) {
           auto ex = grammar::parse_number(factor.substr(hat + 1));
-          if (!ex) p.fail("bad exponent in '" + factor + "'");
-          e = whole(*ex, 1, 64, "the exponent in '" + factor + "'", p);
+          if (!ex) p.fail_at(factor_at + hat + 1, "bad exponent in '" + factor + "'");
+          if (!(*ex >= 1 && *ex <= 64) || *ex != std::floor(*ex))
+            p.fail_at(factor_at + hat + 1, "the exponent in '" + factor + "' must be a whole number in [1, 64]");
+          e = static_cast<int>(*ex);
           name = factor.substr(0, hat);
         }
-        m = multiply(m, {{lookup(s, name, p), e}});
+        m = multiply(m, {{lookup(s, name, p, factor_at), e}});
       }
       first = false;
       a = b + 1;
@@ -257,7 +299,7 @@ Polynomial parse_polynomial(std::string_view text, const System& s, LineParser& 
     out.add_term(m, c);
     expect_term = false;
   }
-  if (expect_term && !tokens.empty()) p.fail("polynomial ends with an operator");
+  if (expect_term) p.fail_at(tokens.back().at, "polynomial ends with an operator");
   return out;
 }
 
@@ -275,16 +317,17 @@ System parse_system(std::string_view text, const std::string& file) {
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
-    if (line.empty() || line[0] == '#') continue;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // a CRLF checkout
+    if (line.empty() || line[0] == '#') continue;  // blank lines and comments, anywhere
     LineParser p(line, file, line_no);
-    if (line_no == 1) {
+    if (!header_done[0]) {
       if (line != kMagic) p.fail("not a taskgrasp equation file (expected '" + std::string(kMagic) + "')");
       header_done[0] = true;
       continue;
     }
     const std::string kw = p.word();
-    if (kw == "tool") s.tool_version = p.word(), header_done[1] = true;
-    else if (kw == "spec") s.spec_hash = p.word(), header_done[2] = true;
+    if (kw == "tool") s.tool_version = p.word(), header_done[1] = true, p.expect_end();
+    else if (kw == "spec") s.spec_hash = p.word(), header_done[2] = true, p.expect_end();
     else if (kw == "task") s.task = p.task_name(), header_done[3] = true;
     else if (kw == "form") {
       const std::string f = p.word();
@@ -292,23 +335,36 @@ System parse_system(std::string_view text, const std::string& file) {
       else if (f == "canonical") s.form = Form::kCanonical;
       else p.fail("unknown form '" + f + "'");
       header_done[4] = true;
+      p.expect_end();
     } else if (kw == "redundant") {
-      s.redundant = whole(p.number(), 0, 1e9, "the redundant count", p);
+      s.redundant = whole(p, 0, 1e9, "the redundant count");
       header_done[5] = true;
+      p.expect_end();
     } else if (kw == "var") {
+      p.skip();
+      const std::size_t name_at = p.pos();
       const std::string name = p.word();
       p.expect("[");
       const double lo = p.number();
       p.expect(",");
       const double hi = p.number();
       p.expect("]");
-      if (s.index_of(name) >= 0) p.fail("duplicate variable '" + name + "'");
-      if (!(lo <= hi)) p.fail("variable '" + name + "' has an empty range (" + format_number(lo) + " > " + format_number(hi) + ")");
+      p.expect_end();
+      if (s.index_of(name) >= 0) p.fail_at(name_at, "duplicate variable '" + name + "'");
+      if (!(lo <= hi)) p.fail_at(name_at, "variable '" + name + "' has an empty range (" + format_number(lo) + " > " + format_number(hi) + ")");
       s.add_variable(name, {lo, hi});
     } else if (kw == "eq" || kw == "sq" || kw == "mul" || kw == "bern") {
       Equation e;
+      p.skip();
+      const std::size_t tag_at = p.pos();
       e.tag = p.word();
-      if (!tags.insert(e.tag).second) p.fail("duplicate equation tag '" + e.tag + "'");
+      if (!tags.insert(e.tag).second) p.fail_at(tag_at, "duplicate equation tag '" + e.tag + "'");
+      // A variable's name up to one of `stops`, an unknown one told at its start.
+      const auto variable_until = [&](std::string_view stops) {
+        p.skip();
+        const std::size_t at = p.pos();
+        return lookup(s, p.until(stops), p, at);
+      };
       p.expect("@");
       e.origin = p.until(":");
       p.expect(":");
@@ -317,36 +373,35 @@ System parse_system(std::string_view text, const std::string& file) {
         const std::string_view rest = p.rest();
         const std::size_t eqpos = rest.rfind(" = 0");
         if (eqpos == std::string_view::npos || eqpos + 4 != rest.size()) p.fail("expected '... = 0'");
-        e.poly = parse_polynomial(rest.substr(0, eqpos), s, p);
+        e.poly = parse_polynomial(rest.substr(0, eqpos), p.pos(), s, p);
       } else {
-        e.target = lookup(s, p.until("="), p);
+        e.target = variable_until("=");
         p.expect("=");
         if (kw == "sq") {
           e.kind = Equation::Kind::kSquare;
-          const std::string a = p.until("^");
+          e.a = variable_until("^");
           p.expect("^2");
-          e.a = lookup(s, a, p);
         } else if (kw == "mul") {
           e.kind = Equation::Kind::kProduct;
-          e.a = lookup(s, p.until("*"), p);
+          e.a = variable_until("*");
           p.expect("*");
-          e.b = lookup(s, p.until(" "), p);
+          e.b = variable_until(" ");
         } else {
           e.kind = Equation::Kind::kBernstein;
           p.expect("B(");
-          e.a = lookup(s, p.until(",;"), p);
+          e.a = variable_until(",;");
           bool bivariate = false;
           p.skip();
           if (p.rest().substr(0, 1) == ",") {
             p.expect(",");
-            e.b = lookup(s, p.until(";"), p);
+            e.b = variable_until(";");
             bivariate = true;
           }
           p.expect(";");
-          e.f.degree_u = whole(p.number(), 0, 64, "a Bernstein degree", p);
+          e.f.degree_u = whole(p, 0, 64, "a Bernstein degree");
           if (bivariate) {
             p.expect(",");
-            e.f.degree_v = whole(p.number(), 0, 64, "a Bernstein degree", p);
+            e.f.degree_v = whole(p, 0, 64, "a Bernstein degree");
           }
           p.expect(";");
           for (int i = 0; i <= e.f.degree_u; ++i) {
@@ -356,10 +411,7 @@ System parse_system(std::string_view text, const std::string& file) {
           p.expect(")");
         }
       }
-      if (!p.at_end() && kw != "eq") {
-        p.skip();
-        if (!p.at_end()) p.fail("unexpected text at end of line");
-      }
+      if (kw != "eq") p.expect_end();  // an eq line ends at its ' = 0'
       s.equations.push_back(std::move(e));
     } else {
       p.fail("unknown line kind '" + kw + "'");

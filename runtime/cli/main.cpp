@@ -71,7 +71,15 @@ int exit_for(runtime::StageStatus s) {
   return kInternal;
 }
 
-bool is_eqs(const std::string& path) { return path.size() > 4 && path.substr(path.size() - 4) == ".eqs"; }
+// An equation file: named .eqs, or (renamed) opening with the IR's first line.
+bool is_eqs(const std::string& path) {
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".eqs") return true;
+  std::error_code ec;
+  if (path == "-" || !fs::is_regular_file(path, ec)) return false;  // a pipe is read once, by its reader
+  std::string first_line;
+  if (std::ifstream in(path); in) std::getline(in, first_line);
+  return first_line.rfind("taskgrasp-eqs ", 0) == 0;
+}
 
 // One side of `taskgrasp diff`: an equation system, and for a task its planner configuration.
 struct DiffSide {
@@ -166,7 +174,7 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> validate_specs;
   auto* validate = app.add_subcommand("validate", "check spec files; reports their errors as file:line:col (at most 20 per file)");
-  validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task); - reads standard input")->required();
+  validate->add_option("SPEC", validate_specs, "spec files (hand, object, arm, scene or task; or .eqs equation files, as diff reads them); - reads standard input")->required();
 
   std::string spec, out_dir;
   bool force = false;
@@ -308,6 +316,12 @@ int main(int argc, char** argv) {
         throw runtime::UsageError("- (standard input) can be validated once");
       for (const auto& s : validate_specs) {
         try {
+          if (is_eqs(s)) {  // an equation file (a system.eqs edited by hand): read as diff reads it
+            const compiler::System system = compiler::parse_system(read_file(s), s);
+            std::cout << s << ": ok (equation system: " << system.variables.size() << " variables, " << system.equations.size()
+                      << " equations)\n";
+            continue;
+          }
           // - is standard input; its references are found from the working directory.
           const auto loaded = s == "-" ? grammar::load_spec_text(std::string(std::istreambuf_iterator<char>(std::cin), {}), "<stdin>", opts)
                                        : grammar::load_spec_file(s, opts);

@@ -186,6 +186,17 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "diff", str(tmp / "named/system.eqs"), str(tmp / "renamed.eqs")], capture_output=True, text=True)
     check(r.returncode == 1 and r.stdout.splitlines()[0] == '~ task: "my \\"task\\": v2 # draft \\\\ x" -> plain.name',
           f"the .eqs parser reads a quoted name back, and diff quotes it ({r.returncode}: {r.stdout[:300]})")
+    # A system.eqs edited by hand: validate reads it as diff does, a damaged line an error at its
+    # column (it once passed as equal), and a renamed copy is still an equation file.
+    r = subprocess.run([exe, "validate", str(tmp / "named/system.eqs")], capture_output=True, text=True)
+    check(r.returncode == 0 and r.stdout.startswith(str(tmp / "named/system.eqs") + ": ok (equation system: "),
+          f"validate reads an .eqs file ({r.returncode}: {r.stdout.strip()} {r.stderr.strip()})")
+    damaged = eqs[:6] + [eqs[6] + " garbage"] + eqs[7:]
+    (tmp / "damaged.txt").write_text("\n".join(damaged) + "\n")
+    for verb in (["validate"], ["diff", str(tmp / "named/system.eqs")]):
+        r = subprocess.run([exe, *verb, str(tmp / "damaged.txt")], capture_output=True, text=True)
+        check(r.returncode == 2 and r.stderr.startswith(f"{tmp / 'damaged.txt'}:7:{len(eqs[6]) + 2}: error: unexpected text at end of line"),
+              f"{verb[0]} refuses text after a line's end ({r.returncode}: {r.stderr.strip()})")
     # The same hand from URDF (metres) differs from the YAML one (millimetres) by rounding
     # only: diff says so exactly, and --tolerance 1e-12 calls them equal.
     (tmp / "d_urdf.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")

@@ -157,6 +157,65 @@ TEST(Compile, IrParserRefusesValuesThePrinterNeverWrites) {
   EXPECT_EQ(error_of("taskgrasp-eqs 1\ntool t\nspec s\nform original\nredundant 0\n"), "1: the header has no 'task' line");
 }
 
+TEST(Compile, IrParserTellsTheColumnOfTheMistake) {
+  // The error is at the token in error, not at the start of what holds it: a reviewer who
+  // edits a system.eqs by hand is sent to the word to fix.
+  const std::string head = "taskgrasp-eqs 1\ntool t\nspec s\ntask x\nform original\nredundant 0\nvar a.x [0, 1]\nvar b [0, 1]\n";
+  const auto where_of = [&](const std::string& line) {
+    try {
+      compiler::parse_system(head + line + "\n", "x.eqs");
+    } catch (const grammar::SpecError& e) {
+      return std::to_string(e.where().line) + ":" + std::to_string(e.where().column) + ": " + e.message();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(where_of("eq t @1: a.x^2 + b - a.zz = 0"), "9:22: unknown variable 'a.zz'");
+  EXPECT_EQ(where_of("eq t @1: a.x^2 + b * a.x = 0"), "9:20: expected '+' or '-' between terms, got '*'");
+  EXPECT_EQ(where_of("eq t @1: a.x^2.5 + b = 0"), "9:14: the exponent in 'a.x^2.5' must be a whole number in [1, 64]");
+  EXPECT_EQ(where_of("eq t @1: b - 1e-400 = 0"), "9:14: the number '1e-400' is out of the range of a double");
+  EXPECT_EQ(where_of("eq t @1: 2*b + -3*a.zz = 0"), "9:19: unknown variable 'a.zz'");
+  EXPECT_EQ(where_of("eq t @1: b + = 0"), "9:12: polynomial ends with an operator");
+  EXPECT_EQ(where_of("var c [-4.3, -4.3x]"), "9:14: expected a number, got '-4.3x'");
+  EXPECT_EQ(where_of("var b [0, 1]"), "9:5: duplicate variable 'b'");
+  EXPECT_EQ(where_of("sq t @1: b = a.y^2"), "9:14: unknown variable 'a.y'");
+  EXPECT_EQ(where_of("mul t @1: b = a.x * c"), "9:21: unknown variable 'c'");
+  EXPECT_EQ(where_of("bern t @1: b = B(a.x; 2.5; 0 0.5 1)"), "9:23: a Bernstein degree must be a whole number in [0, 64]");
+}
+
+TEST(Compile, IrParserRefusesTextAfterALinesEnd) {
+  // A damaged line is an error, never read as if the damage were not there: every kind of
+  // line ends where the printer ends it.
+  const std::string head = "taskgrasp-eqs 1\ntool t\nspec s\ntask x\n";
+  const std::string body = "form original\nredundant 0\nvar a [-1, 1]\n";
+  const auto error_of = [](const std::string& text) {
+    try {
+      compiler::parse_system(text, "x.eqs");
+    } catch (const grammar::SpecError& e) {
+      return std::to_string(e.where().line) + ":" + std::to_string(e.where().column) + ": " + e.message();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of(head + body), "no error");
+  for (const std::string damage : {" garbage", "]", "0", ";", ")", ":"}) {
+    EXPECT_EQ(error_of(head + "form original\nredundant 0\nvar a [-1, 1]" + damage + "\n"),
+              "7:" + std::to_string(14 + (damage[0] == ' ')) + ": unexpected text at end of line")
+        << damage;
+  }
+  EXPECT_EQ(error_of(head + "form original junk\nredundant 0\n"), "5:15: unexpected text at end of line");
+  EXPECT_EQ(error_of(head + "form original\nredundant 9 junk\n"), "6:13: unexpected text at end of line");
+  EXPECT_EQ(error_of("taskgrasp-eqs 1\ntool t x\nspec s\ntask x\n" + body), "2:8: unexpected text at end of line");
+  EXPECT_EQ(error_of(head + body + "sq t @1: a = a^2 x\n"), "8:18: unexpected text at end of line");
+}
+
+TEST(Compile, IrParserReadsCommentsAnywhereAndCrlfLines) {
+  const std::string text = "taskgrasp-eqs 1\ntool t\nspec s\ntask x\nform original\nredundant 0\nvar a [-1, 1]\neq t @1: a^2 - 1 = 0\n";
+  const auto s = compiler::parse_system(text, "x.eqs");
+  EXPECT_TRUE(compiler::parse_system("# reviewed by A.\n\n" + text, "x.eqs") == s);
+  std::string crlf;
+  for (const char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  EXPECT_TRUE(compiler::parse_system(crlf, "x.eqs") == s);
+}
+
 }  // namespace
 }  // namespace taskgrasp
 
