@@ -42,7 +42,8 @@ std::vector<std::string> split_lines(const std::string& text, bool (*ignore)(con
 
 bool near(double a, double b, double tolerance, double scale) { return std::abs(a - b) <= tolerance * std::max(1.0, scale); }
 
-// Two lines the same but for numbers within `tolerance` (relative, of 1 or the larger).
+// Two lines the same but for numbers within `tolerance` (relative, of 1 or the larger; whole
+// numbers exactly).
 bool lines_near(const std::string& x, const std::string& y, double tolerance) {
   if (x == y) return true;
   if (tolerance <= 0.0) return false;
@@ -63,7 +64,13 @@ bool lines_near(const std::string& x, const std::string& y, double tolerance) {
       } catch (const std::exception&) {
         return false;
       }
-      if (!near(vx, vy, tolerance, std::max(std::abs(vx), std::abs(vy)))) return false;
+      // Whole numbers on both sides are counts and settings (a seed, max_boxes, threads, a
+      // Bernstein degree), never rounding noise: equal or not.
+      const auto whole = [](const std::string& t, std::size_t at, std::size_t used) {
+        return t.substr(at, used).find_first_not_of("-0123456789") == std::string::npos;
+      };
+      if (whole(x, p, used_x) && whole(y, q, used_y) ? vx != vy : !near(vx, vy, tolerance, std::max(std::abs(vx), std::abs(vy))))
+        return false;
       p += used_x, q += used_y;
     } else if (x[p] == y[q]) {
       ++p, ++q;
@@ -177,10 +184,54 @@ SystemDiff diff_systems(const System& before, const System& after, const DiffOpt
   return d;
 }
 
+namespace {
+
+// A line as diff compares it: a file's path written `KEY: "path"` whose digest stands beside it
+// (`KEY_sha256: HEX` on the same line or the next) is replaced by that digest, so that the same
+// file named from two tasks' directories is the same line, and an edited one is not.
+std::string content_key(const std::string& line, const std::string* next) {
+  std::string out;
+  std::size_t from = 0;
+  for (std::size_t q = line.find(": \"", from); q != std::string::npos; q = line.find(": \"", from)) {
+    std::size_t k = q;
+    while (k > 0 && (std::isalnum(static_cast<unsigned char>(line[k - 1])) || line[k - 1] == '_')) --k;
+    std::size_t end = q + 3;  // past the closing quote of the YAML double-quoted string
+    while (end < line.size() && line[end] != '"') end += line[end] == '\\' ? 2 : 1;
+    if (end >= line.size()) break;
+    ++end;
+    const std::string digest_key = line.substr(k, q - k) + "_sha256: ";
+    std::string digest;
+    if (const auto d = line.find(digest_key, end); d != std::string::npos) {
+      digest = line.substr(d + digest_key.size(), 64);
+    } else if (next) {
+      const std::size_t indent = next->find_first_not_of(' ');
+      if (indent != std::string::npos && next->compare(indent, digest_key.size(), digest_key) == 0)
+        digest = next->substr(indent + digest_key.size(), 64);
+    }
+    out += line.substr(from, q + 2 - from);
+    out += digest.size() == 64 ? "sha256:" + digest : line.substr(q + 2, end - q - 2);
+    from = end;
+  }
+  return out + line.substr(from);
+}
+
+std::vector<std::string> content_keys(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) out.push_back(content_key(lines[i], i + 1 < lines.size() ? &lines[i + 1] : nullptr));
+  return out;
+}
+
+}  // namespace
+
 SystemDiff diff_lines(const std::string& label, const std::string& before, const std::string& after,
                       bool (*ignore)(const std::string& line), double tolerance) {
   const std::vector<std::string> a = split_lines(before, ignore), b = split_lines(after, ignore);
-  const auto same = [&](const std::string& x, const std::string& y) { return lines_near(x, y, tolerance); };
+  const std::vector<std::string> ka = content_keys(a), kb = content_keys(b);
+  // Line i of a and line j of b: the same as written, or the same but for files named from
+  // two places that the digests beside them say hold the same content.
+  const auto same_at = [&](std::size_t i, std::size_t j) {
+    return lines_near(a[i], b[j], tolerance) || (ka[i] != a[i] && kb[j] != b[j] && lines_near(ka[i], kb[j], tolerance));
+  };
   // Each line's section: the key of the last line before it (or it) that is not indented, so
   // that "seed: 7" says whose seed it is.
   const auto sections = [](const std::vector<std::string>& lines) {
@@ -195,15 +246,15 @@ SystemDiff diff_lines(const std::string& label, const std::string& before, const
   const std::vector<std::string> sa = sections(a), sb = sections(b);
   // What both begin and end with needs no table (a one-line change in a long file).
   std::size_t head = 0;
-  while (head < a.size() && head < b.size() && same(a[head], b[head])) ++head;
+  while (head < a.size() && head < b.size() && same_at(head, head)) ++head;
   std::size_t tail = 0;
-  while (tail < a.size() - head && tail < b.size() - head && same(a[a.size() - 1 - tail], b[b.size() - 1 - tail])) ++tail;
+  while (tail < a.size() - head && tail < b.size() - head && same_at(a.size() - 1 - tail, b.size() - 1 - tail)) ++tail;
   const std::size_t na = a.size() - head - tail, nb = b.size() - head - tail;
   // lcs[i][j]: longest common subsequence of the middles from i and j.
   std::vector<std::vector<int>> lcs(na + 1, std::vector<int>(nb + 1, 0));
   for (std::size_t i = na; i-- > 0;)
     for (std::size_t j = nb; j-- > 0;)
-      lcs[i][j] = same(a[head + i], b[head + j]) ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+      lcs[i][j] = same_at(head + i, head + j) ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
   SystemDiff d;
   const auto tag = [&](const std::string& line, const std::string& section) {
     return label + (section.empty() || line.empty() || line[0] != ' ' ? "" : " (" + section + ")") + ": ";
@@ -218,7 +269,7 @@ SystemDiff diff_lines(const std::string& label, const std::string& before, const
   };
   std::size_t i = 0, j = 0;
   while (i < na || j < nb) {
-    if (i < na && j < nb && same(a[head + i], b[head + j])) {
+    if (i < na && j < nb && same_at(head + i, head + j)) {
       close_run();
       ++i, ++j;
     } else if (j == nb || (i < na && lcs[i + 1][j] >= lcs[i][j + 1])) {

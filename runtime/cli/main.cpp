@@ -225,7 +225,8 @@ int main(int argc, char** argv) {
   diff->add_flag("--canonical", canonical, "compare the canonical forms (specs only)");
   compiler::DiffOptions diff_options;
   diff->add_option("--tolerance", diff_options.tolerance,
-                   "treat ranges and coefficients within this relative tolerance as equal (e.g. 1e-12 for rounding noise); default exact")
+                   "treat ranges and coefficients within this tolerance as equal (e.g. 1e-12 for rounding noise): a coefficient relative to its "
+                   "equation's largest, any other number to max(1, |a|, |b|); whole numbers (seeds, counts) stay exact; default exact")
       ->check(positive);
 
   // A misspelt verb or option, said before CLI11 parses: it would say only "A subcommand is

@@ -131,6 +131,40 @@ TEST(Diff, LinesSayTheirSectionCountAChangeOnceAndTakeATolerance) {
   EXPECT_TRUE(compiler::diff_lines("f", "x: [1, 2]\n", "x: [1.0000001, 2]\n", nullptr, 1e-12).changed == 1);
 }
 
+TEST(Diff, WholeNumbersStayExactWithinATolerance) {
+  // A seed, a box budget, a thread count: counts and settings, never rounding noise. Two
+  // searches with other seeds are two different runs at any tolerance.
+  const std::string a = "solve:\n  seed: 4294967294\n  max_boxes: 999999999\n  threads: 1\n  box_mm: [30, 2]\n";
+  const std::string b = "solve:\n  seed: 4294967295\n  max_boxes: 1000000000\n  threads: 2\n  box_mm: [30.000000000000004, 2]\n";
+  const auto d = compiler::diff_lines("planner.yaml", a, b, nullptr, 1);
+  EXPECT_EQ(d.changed, 3);
+  EXPECT_EQ(d.lines.size(), 6u);
+  EXPECT_EQ(compiler::diff_lines("planner.yaml", a, b, nullptr, 1e-12).changed, 3);  // box_mm: within
+}
+
+TEST(Diff, AFileNamedFromTwoPlacesIsTheSameFileWhenItsDigestIs) {
+  // Each side names its files relative to its own task: the same mesh, URDF or posture set
+  // from two directories differs in path only, and its digest says it is the same content.
+  const std::string digest(64, 'a'), other(64, 'b');
+  const auto mesh = [](const std::string& path, const std::string& sha) {
+    return "object:\n  collision:\n    - {mesh: \"" + path + "\", mesh_sha256: " + sha + ", scale: 1}\n";
+  };
+  const auto urdf = [](const std::string& path, const std::string& sha) {
+    return "arm:\n  urdf: \"" + path + "\"\n  urdf_sha256: " + sha + "\n";
+  };
+  EXPECT_TRUE(compiler::diff_lines("planner.yaml", mesh("../specs/m.off", digest), mesh("../../m.off", digest)).equal());
+  EXPECT_TRUE(compiler::diff_lines("planner.yaml", urdf("../a/tx90.urdf", digest), urdf("b \\\"q\\\".urdf", digest)).equal());
+  // Edited in place or another file: a difference, printed with its path.
+  const auto edited = compiler::diff_lines("planner.yaml", mesh("../specs/m.off", digest), mesh("../specs/m.off", other));
+  EXPECT_EQ(edited.lines, (std::vector<std::string>{"- planner.yaml (object):     - {mesh: \"../specs/m.off\", mesh_sha256: " + digest + ", scale: 1}",
+                                                     "+ planner.yaml (object):     - {mesh: \"../specs/m.off\", mesh_sha256: " + other + ", scale: 1}"}));
+  EXPECT_EQ(compiler::diff_lines("planner.yaml", urdf("a.urdf", digest), urdf("b.urdf", other)).changed, 2);
+  EXPECT_EQ(compiler::diff_lines("planner.yaml", urdf("a.urdf", digest), urdf("a.urdf", other)).lines,
+            (std::vector<std::string>{"- planner.yaml (arm):   urdf_sha256: " + digest, "+ planner.yaml (arm):   urdf_sha256: " + other}));
+  // A path without a digest beside it is compared as written.
+  EXPECT_EQ(compiler::diff_lines("planner.yaml", "postures: \"a.csv\"\n", "postures: \"b.csv\"\n").changed, 1);
+}
+
 TEST(Diff, LinesKeepWhatIsCommonAndReportTheRestInOrder) {
   const auto d = compiler::diff_lines("planner.yaml", "a\nb\nc\nspec: 1\nd\n", "a\nc\nx\nspec: 2\nd\ny\n",
                                       [](const std::string& l) { return l.rfind("spec: ", 0) == 0; });
