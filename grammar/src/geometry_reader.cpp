@@ -43,11 +43,6 @@ Pose read_pose(const Value& v, ReadContext& ctx, const std::string& what) {
   return p;
 }
 
-// The equations hold a patch's control points up to the fourth power (a normal is a product of
-// two differences, and its squared norm is an equation, thesis Eqs. 3.20-3.21): 1e200 mm is a
-// number, but its normal overflowed and read as vanishing. 1 km bounds any grasp, with room.
-constexpr double kMaxControlPointMm = 1e6;
-
 PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
   MapReader r(v, "a patch", keys_of("patch"), ctx);
   PatchSpec p;
@@ -71,12 +66,7 @@ PatchSpec read_patch(const Value& v, ReadContext& ctx, bool on_hand) {
       throw SpecError(row.where, "each row needs " + std::to_string(n + 1) + " control points, not " +
                                      std::to_string(row.items.size()));
     for (const auto& pt : row.items) {
-      const Eigen::Vector3d x = read_point(pt, ctx, "a control point");
-      for (int k = 0; k < 3; ++k)
-        if (!(std::abs(x[k]) <= kMaxControlPointMm))
-          throw SpecError(pt.items[static_cast<std::size_t>(k)].where,
-                          "control point coordinate '" + pt.items[static_cast<std::size_t>(k)].text + "' is too large: a patch's coordinates are at most 1e6 mm (1 km) in size");
-      pts.push_back(x);
+      pts.push_back(read_point(pt, ctx, "a control point"));  // each coordinate at most 1e6 mm (read_length)
     }
   }
   p.patch = BezierPatch(m, n, std::move(pts));

@@ -31,12 +31,15 @@ Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::st
 Range read_range(const Value& v, ReadContext& ctx, const std::string& what, bool angle) {
   if (!v.is_sequence() || v.items.size() != 2) throw SpecError(v.where, what + " must be [lower, upper]");
   Range r;
-  r.lo = angle ? read_angle(v.items[0], ctx, what) : read_length(v.items[0], ctx, what);
-  r.hi = angle ? read_angle(v.items[1], ctx, what) : read_length(v.items[1], ctx, what);
+  // One of them, in the singular: "a joint limit '1e300' is too large".
+  const std::string one = (what.size() > 1 && what.back() == 's') ? what.substr(0, what.size() - 1) : what;
+  const std::string each = (std::string("aeiou").find(one[0]) != std::string::npos ? "an " : "a ") + one;
+  r.lo = angle ? read_angle(v.items[0], ctx, each) : read_length(v.items[0], ctx, each);
+  r.hi = angle ? read_angle(v.items[1], ctx, each) : read_length(v.items[1], ctx, each);
   if (r.lo > r.hi) throw SpecError(v.where, "empty joint range: lower limit " + v.items[0].text + " > upper limit " + v.items[1].text);
   if (r.lo == r.hi) throw SpecError(v.where, "empty joint range: lower and upper limits are both " + v.items[0].text);
   if (angle && r.hi - r.lo > 2 * std::numbers::pi + 1e-12)
-    throw SpecError(v.where, what + " spans more than a full turn");
+    throw SpecError(v.where, "the " + what + " span more than a full turn");
   return r;
 }
 

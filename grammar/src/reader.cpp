@@ -177,8 +177,18 @@ double finite(double x, const Value& v, const std::string& what) {
 }
 }  // namespace
 
+// The equations hold lengths up to the fourth power (a patch normal is a product of two
+// differences, and its squared norm is an equation, thesis Eqs. 3.20-3.21; a prismatic joint's
+// range squared and multiplied): 1e200 mm is a number, but a normal of it overflowed and read
+// as vanishing, and prismatic limits of +-1e300 mm crashed the LP solver. 1 km bounds any
+// grasp, scene and arm, with room.
+constexpr double kMaxLengthMm = 1e6;
+
 double read_length(const Value& v, const ReadContext& ctx, const std::string& what) {
-  return finite(length_in_mm(v, ctx, what), v, what);
+  const double x = finite(length_in_mm(v, ctx, what), v, what);
+  if (!(std::abs(x) <= kMaxLengthMm))
+    throw SpecError(v.where, what + " '" + v.text + "' is too large: lengths are at most 1e6 mm (1 km) in size");
+  return x;
 }
 
 double read_angle(const Value& v, const ReadContext& ctx, const std::string& what) {

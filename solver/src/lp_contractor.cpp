@@ -25,7 +25,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double to_coin(double x) { return x == kInfinity ? COIN_DBL_MAX : x == -kInfinity ? -COIN_DBL_MAX : x; }
+// Clp crashed (a segfault in its dual simplex) on column bounds near 1e300, as a prismatic
+// joint's limits of +-1e300 mm gave through their squares and products, and as well when they
+// were passed as infinite. Clp is given bounds clamped to +-kLpHuge and no row with a
+// coefficient beyond it (that row is free): Clp's answer only chooses the multipliers, and a
+// contraction or an emptied box is certified from them on the exact rows and box (farkas,
+// certified_bound), so what Clp solves need not be the exact LP.
+constexpr double kLpHuge = 1e20;
+
+double to_coin(double x) { return x == kInfinity ? COIN_DBL_MAX : x == -kInfinity ? -COIN_DBL_MAX : std::clamp(x, -kLpHuge, kLpHuge); }
 
 // Sum of doubles with a rigorous lower bound: recursive summation in round-to-nearest has
 // |computed - exact| <= gamma_{n-1} sum |t_i| (Higham, Thm 4.4); 2 (n + 2) u covers gamma and
@@ -179,7 +187,9 @@ struct LpContractor::Impl {
     for (std::size_t k = 0; k < relax.size(); ++k) {
       const auto& r = relax[k];
       const int row = n_linear + static_cast<int>(k);
-      if (r.is_free()) {
+      bool huge = false;
+      for (int q = 0; q < r.size; ++q) huge = huge || !(std::abs(r.coef[static_cast<std::size_t>(q)]) < kLpHuge);
+      if (r.is_free() || huge) {
         rl[static_cast<std::size_t>(row)] = -kInfinity;
         ru[static_cast<std::size_t>(row)] = kInfinity;
         continue;
@@ -462,7 +472,7 @@ bool LpContractor::Impl::pass(Box& box, bool& moved, bool& empty, const Deadline
       }
       cl[uk] = xk.lo;
       cu[uk] = xk.hi;
-      if (options.tighten_in_pass) model.setColumnBounds(k, xk.lo, xk.hi);
+      if (options.tighten_in_pass) model.setColumnBounds(k, to_coin(xk.lo), to_coin(xk.hi));
     }
     if (status == 0 && options.skip_attained) {
       const double* x = model.primalColumnSolution();
