@@ -187,7 +187,8 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
   }
   if (!j.is_object()) throw UsageError(name + ": not a grasp artefact (a JSON " + std::string(j.type_name()) + ", not an object)");
   if (j.contains("joint_names") || j.contains("points")) throw UsageError(name + ": an approach path (path.json), not a grasp.json");
-  const std::string status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+  if (!j.contains("status")) throw UsageError(name + ": not a grasp.json (it has no 'status'; the solve stage writes grasp.json)");
+  const std::string status = j["status"].is_string() ? j["status"].get<std::string>() : "";
   if (status != "feasible") throw UsageError(name + ": the grasp is not feasible (status '" + status + "')");
   if (for_task)  // another hand's or object's grasp would put the hand somewhere meaningless
     for (const auto& [key, mine] : {std::pair<std::string, std::string>{"hand", for_task->hand.name}, {"object", for_task->object.name}})
@@ -206,9 +207,9 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
     throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
   }
   if (!for_task) return c;
-  // A grasp's angles are within the hand's limits and its pose has a rotation; an edited or
-  // stale one (a limit tightened since) is refused, not planned towards. Angles it does not
-  // name are 0 within their limits, as in a plan block.
+  // A grasp's angles are every angle of the hand (the solve stage writes them all), within the
+  // hand's limits and its couplings, and its pose has a rotation; an edited or stale one (a
+  // joint added or a limit tightened since) is refused, not planned towards.
   const std::vector<std::string> angles = compiler::angle_names(for_task->hand);
   for (const auto& [k, v] : c.angles)
     if (std::find(angles.begin(), angles.end(), k) == angles.end())
@@ -216,11 +217,18 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
   for (const auto& joint : for_task->hand.joints)
     for (const auto& a : joint.angles) {
       const auto it = c.angles.find(a.name);
-      if (it == c.angles.end()) continue;
+      if (it == c.angles.end())
+        throw UsageError(name + ": it has no angle '" + a.name + "' of hand '" + for_task->hand.name + "' (a grasp.json names every angle)");
       if (a.limited && !(it->second >= a.limits.lo - 1e-9 && it->second <= a.limits.hi + 1e-9))
         throw UsageError(name + ": its angle '" + a.name + "' = " + grammar::format_number(it->second) + " rad is outside the hand's limits [" +
                          grammar::format_number(a.limits.lo) + ", " + grammar::format_number(a.limits.hi) + "]");
     }
+  for (const auto& k : for_task->hand.couplings) {
+    const double expected = k.ratio * c.angles.at(k.leader) + k.offset;
+    if (!(std::abs(c.angles.at(k.follower) - expected) <= 1e-6))
+      throw UsageError(name + ": its angle '" + k.follower + "' = " + grammar::format_number(c.angles.at(k.follower)) +
+                       " rad does not follow its coupling to '" + k.leader + "' (" + grammar::format_number(expected) + " rad)");
+  }
   const Eigen::Matrix3d& r = c.object_rotation;
   if (!r.allFinite() || !c.object_position_mm.allFinite() || (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
       r.determinant() < 0)

@@ -138,9 +138,18 @@ with tempfile.TemporaryDirectory() as tmp:
     pos = [-70.7107, 23.4265, 242.997]
     Rt = [[R[c][r] for c in range(3)] for r in range(3)]
     inv_pos = [-sum(Rt[r][c] * pos[c] for c in range(3)) for r in range(3)]
-    grasp = {"status": "feasible", "task": "x", "joints": {"thumb.base": 0.0, "index.pip": 0.1, "middle.pip": 0.1, "ring.pip": 0.1,
-             "thumb.pip": 0.1}, "object_pose": {"position": inv_pos, "rotation": Rt}, "certificate": {"kind": "none", "detail": ""},
-             "stats": {}}
+    # A grasp.json names every angle of the hand, the coupled ones following their leaders
+    # (the SA hand's dip = pip): full() writes the rest as the solve stage would.
+    def full(joints):
+        out = {}
+        for f in ("ring", "middle", "index", "thumb"):
+            out |= {f + ".mcp.abduction": 0.0, f + ".mcp.flexion": 0.0, f + ".pip": 0.1}
+        out |= {"thumb.base": 0.0} | joints
+        for f in ("ring", "middle", "index", "thumb"):
+            out[f + ".dip"] = out[f + ".pip"]
+        return out
+    grasp = {"status": "feasible", "task": "x", "joints": full({}), "object_pose": {"position": inv_pos, "rotation": Rt},
+             "certificate": {"kind": "none", "detail": ""}, "stats": {}}
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     lines = [l for l in text.splitlines() if not l.strip().startswith(("goal:", "hand: {thumb.base: 0", "palm:"))]
     nogoal = tmp / "nogoal.yaml"
@@ -201,18 +210,27 @@ with tempfile.TemporaryDirectory() as tmp:
           f"a retreat longer than the arm: exit 2 ({r.returncode}: {r.stderr.strip()})")
     # A grasp whose hand collides with itself (the thumb curled into the palm) is unreachable
     # whatever the arm does, and the reason says that rather than blame the arm's IK.
-    curled = dict(grasp, joints=dict(grasp["joints"], **{"thumb.base": 0.45, "thumb.mcp.flexion": math.radians(74), "thumb.pip": math.radians(74)}))
+    curled = dict(grasp, joints=full({"thumb.base": 0.45, "thumb.mcp.flexion": math.radians(74), "thumb.pip": math.radians(74)}))
     (tmp / "curled_grasp.json").write_text(json.dumps(curled))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "curled"), "--grasp", str(tmp / "curled_grasp.json")], capture_output=True, text=True)
     curled_path = json.loads((tmp / "curled/path.json").read_text()) if (tmp / "curled/path.json").exists() else {}
     check(r.returncode == 4 and "the goal's hand posture collides with itself (hand:palm / hand:thumb." in curled_path.get("reason", "")
           and "whatever the arm does" in curled_path.get("reason", ""), f"a self-colliding grasp says so ({r.returncode}: {curled_path})")
     # A grasp outside the hand's limits (one tightened since it was solved) is refused.
-    bent = dict(grasp, joints=dict(grasp["joints"], **{"index.pip": 100.0}))
+    bent = dict(grasp, joints=full({"index.pip": 100.0}))
     (tmp / "bent_grasp.json").write_text(json.dumps(bent))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "h6"), "--grasp", str(tmp / "bent_grasp.json")], capture_output=True, text=True)
     check(r.returncode == 2 and "'index.pip' = 100 rad is outside the hand's limits" in r.stderr and not (tmp / "h6").exists(),
           f"a grasp outside the limits: exit 2 and why ({r.returncode}: {r.stderr.strip()})")
+    # An angle left out, or a coupled one that does not follow its leader: edited or stale, refused
+    # (the first was planned with the angle at its lower limit, the second silently recomputed).
+    missing = dict(grasp, joints={k: v for k, v in grasp["joints"].items() if k != "index.pip"})
+    unfollowed = dict(grasp, joints=dict(grasp["joints"], **{"index.dip": 1.2}))
+    for label, g, why in (("missing", missing, "it has no angle 'index.pip' of hand 'sah'"),
+                          ("unfollowed", unfollowed, "its angle 'index.dip' = 1.2 rad does not follow its coupling to 'index.pip' (0.1 rad)")):
+        (tmp / f"{label}_grasp.json").write_text(json.dumps(g))
+        r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / label), "--grasp", str(tmp / f"{label}_grasp.json")], capture_output=True, text=True)
+        check(r.returncode == 2 and why in r.stderr and not (tmp / label).exists(), f"a grasp with an angle {label}: exit 2 ({r.returncode}: {r.stderr.strip()})")
     grasp["status"] = "limit"
     (tmp / "grasp.json").write_text(json.dumps(grasp))
     r = subprocess.run([exe, "plan", str(nogoal), "-o", str(tmp / "i"), "--grasp", str(tmp / "grasp.json")], capture_output=True, text=True)
