@@ -167,6 +167,12 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
     if (c.leader == c.follower) throw SpecError(c.where, "a joint angle cannot be coupled to itself");
     if (!followers.insert(c.follower).second) throw SpecError(c.where, "joint angle '" + c.follower + "' already follows another coupling");
     if (c.ratio == 0.0) throw SpecError(c.where, "coupling ratio must not be zero");
+    // The coupling equations are on sines and cosines (thesis §3.4.1): a revolute joint's angle.
+    for (const auto* n : {&c.leader, &c.follower})
+      for (const auto& j : h.joints)
+        for (const auto& a : j.angles)
+          if (a.name == *n && j.type != JointType::kRevolute)
+            throw SpecError(c.where, "couplings are supported between revolute joint angles only ('" + j.name + "' is " + to_string(j.type) + ")");
   }
   // Patches and collision geometry name their links: checked item by item, at the name.
 }
