@@ -216,6 +216,15 @@ class SolveStage final : public Stage {
           out.message += "; " + std::to_string(bare.size()) + " bod" + (bare.size() == 1 ? "y" : "ies") +
                          " without collision geometry, not checked (" + bare.front() + (bare.size() > 1 ? ", ..." : "") + ")";
         }
+        if (report.interference && !report.interference->contact_links_unchecked.empty()) {
+          // A contact link is checked against the object with its solids shrunk by the contact
+          // margin: a mesh, or a solid no thicker than twice the margin, cannot be.
+          const auto& links = report.interference->contact_links_unchecked;
+          out.message += "; " + std::to_string(links.size()) + " contact link" + (links.size() == 1 ? "" : "s") +
+                         " not checked against the object (" + links.front() + (links.size() > 1 ? ", ..." : "") +
+                         ": a mesh, or a solid at most " + grammar::format_number(2 * kContactMarginMm) +
+                         " mm thick, cannot be shrunk by the contact margin)";
+        }
         if (report.reach && !report.reach->reachable)
           out.message += "; but the arm cannot reach it in the scene (" + report.reach->reason + "): see grasp.json's reach";
         if (report.interference && !report.interference->pairs.empty()) {
