@@ -335,35 +335,9 @@ with tempfile.TemporaryDirectory() as tmp:
     (stale / "grasp.json").write_text("{}")
     r = run_verb("compile", "examples/default.yaml", tmp / "again")
     check(r.returncode == 0 and not stale.exists(), f"a dead run's staging directory is removed ({r.returncode}, {stale.exists()})")
-    # A contact link whose solids cannot be shrunk by the 3 mm contact margin (a 6 mm jaw) is
-    # not checked against the object: the solve line says so, as grasp.json does.
-    (tmp / "thin_gripper.yaml").write_text("""kind: hand
-name: gripper
-units: {length: mm, angle: deg}
-root: base
-links: [base, jaw.l, jaw.r]
-joints:
-  - {name: jaw.l.slide, type: prismatic, parent: base, child: jaw.l, point: [0, 0, 50], axis: [0, 1, 0], limits: [5, 60]}
-  - {name: jaw.r.slide, type: prismatic, parent: base, child: jaw.r, point: [0, 0, 50], axis: [0, -1, 0], limits: [5, 60]}
-patches:
-  - {name: jaw.l.pad, link: jaw.l, degree: [1, 1], control_points: [[[-10, 0, 0], [-10, 0, 30]], [[10, 0, 0], [10, 0, 30]]]}
-  - {name: jaw.r.pad, link: jaw.r, degree: [1, 1], control_points: [[[-10, 0, 0], [10, 0, 0]], [[-10, 0, 30], [10, 0, 30]]]}
-collision:
-  - {link: base, box: [40, 140, 20], pose: {position: [0, 0, 40]}}
-  - {link: jaw.l, box: [20, 6, 30], pose: {position: [0, 3, 15]}}
-  - {link: jaw.r, box: [20, 6, 30], pose: {position: [0, -3, 15]}}
-""")
-    (tmp / "thin_block.yaml").write_text("""kind: object
-name: block
-units: {length: mm, angle: deg}
-collision: [{box: [40, 40, 40]}]
-patches:
-  - {name: face.px, degree: [1, 1], control_points: [[[20, -15, -15], [20, -15, 15]], [[20, 15, -15], [20, 15, 15]]]}
-  - {name: face.nx, degree: [1, 1], control_points: [[[-20, -15, -15], [-20, 15, -15]], [[-20, -15, 15], [-20, 15, 15]]]}
-""")
-    (tmp / "thin_task.yaml").write_text("kind: task\nname: pinch\nhand: thin_gripper.yaml\nobject: thin_block.yaml\n"
-                                        "contacts:\n  - {hand: jaw.l.pad, object: face.nx}\n  - {hand: jaw.r.pad, object: face.px}\n")
-    r = run_verb("solve", tmp / "thin_task.yaml", tmp / "thin")
+    # A contact link whose solids cannot be shrunk by the 3 mm contact margin (the fixture's 6 mm
+    # jaws) is not checked against the object: the solve line says so, as grasp.json does.
+    r = run_verb("solve", root / "tests/fixtures/gripper/pinch.yaml", tmp / "thin")
     g = json.loads((tmp / "thin/grasp.json").read_text()) if (tmp / "thin/grasp.json").exists() else {}
     check(r.returncode == 0 and g.get("interference", {}).get("contact_links_unchecked") == ["jaw.l", "jaw.r"]
           and "2 contact links not checked against the object (jaw.l, ...: a mesh, or a solid at most 6 mm thick" in r.stdout + r.stderr,

@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -152,35 +151,10 @@ Box box_around(const System& s, const std::vector<double>& pt, std::mt19937& rng
 // ---- (1) solutions are never cut off --------------------------------------------------------
 
 TEST(LpContractor, BoundsNear1e300NeverReachClp) {
-  // A parallel gripper whose prismatic limits are +-1e300 mm (the grammar now refuses any
+  // The parallel gripper fixture, its prismatic limits +-1e300 mm (the grammar now refuses any
   // length beyond 1e6 mm; the limits are set here past it): the tree search's LPs crashed Clp
   // (a segfault in its dual simplex). Every grasp is refused, so that the tree is searched.
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("tg_lp_huge_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "gripper.yaml") << R"(kind: hand
-name: gripper
-units: {length: mm, angle: deg}
-root: base
-links: [base, jaw.l, jaw.r]
-joints:
-  - {name: jaw.l.slide, type: prismatic, parent: base, child: jaw.l, point: [0, 0, 50], axis: [0, 1, 0], limits: [5, 60]}
-  - {name: jaw.r.slide, type: prismatic, parent: base, child: jaw.r, point: [0, 0, 50], axis: [0, -1, 0], limits: [5, 60]}
-patches:
-  - {name: jaw.l.pad, link: jaw.l, degree: [1, 1], control_points: [[[-10, 0, 0], [-10, 0, 30]], [[10, 0, 0], [10, 0, 30]]]}
-  - {name: jaw.r.pad, link: jaw.r, degree: [1, 1], control_points: [[[-10, 0, 0], [10, 0, 0]], [[-10, 0, 30], [10, 0, 30]]]}
-)";
-  std::ofstream(dir / "block.yaml") << R"(kind: object
-name: block
-units: {length: mm, angle: deg}
-patches:
-  - {name: face.px, degree: [1, 1], control_points: [[[20, -15, -15], [20, -15, 15]], [[20, 15, -15], [20, 15, 15]]]}
-  - {name: face.nx, degree: [1, 1], control_points: [[[-20, -15, -15], [-20, 15, -15]], [[-20, -15, 15], [-20, 15, 15]]]}
-)";
-  std::ofstream(dir / "task.yaml") << "kind: task\nname: pinch\nhand: gripper.yaml\nobject: block.yaml\n"
-                                      "contacts:\n  - {hand: jaw.l.pad, object: face.nx}\n  - {hand: jaw.r.pad, object: face.px}\n";
-  auto task = std::get<grammar::TaskSpec>(grammar::load_spec_file(dir / "task.yaml").spec);
-  fs::remove_all(dir);
+  auto task = std::get<grammar::TaskSpec>(grammar::load_spec_file(testing::source_path("tests/fixtures/gripper/pinch.yaml")).spec);
   for (auto& j : task.hand.joints)
     for (auto& a : j.angles) a.limits = {-1e300, 1e300};
   const auto original = compiler::build_system(task, {}).system;
