@@ -423,6 +423,26 @@ std::string file_hint(const fs::path& ref, const std::vector<fs::path>& tried) {
   }
   return "";
 }
+
+// For a reference that names a directory: a file beside it of the same name and an extension
+// ("meshes/can" for meshes/can.off), never a merely similar name (the directory is what was
+// meant to be named, or a file of its name).
+std::string directory_hint(const fs::path& ref, const std::vector<fs::path>& tried) {
+  const std::string leaf = ref.filename().string();
+  if (leaf.empty()) return "";
+  for (const auto& candidate : tried) {
+    std::error_code ec;
+    std::vector<std::string> names;
+    fs::directory_iterator it(candidate.parent_path(), ec), end;
+    for (int n = 0; !ec && it != end && n < 2000; it.increment(ec), ++n) {
+      std::error_code type_ec;
+      if (it->path().stem().string() == leaf && it->is_regular_file(type_ec)) names.push_back(it->path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    if (!names.empty()) return " (did you mean '" + (ref.parent_path() / names.front()).generic_string() + "'?)";
+  }
+  return "";
+}
 }  // namespace
 
 fs::path DocumentStore::resolve(const std::string& name, const std::string& from_file, const SourceLocation& where) const {
@@ -431,7 +451,7 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   std::vector<fs::path> tried;
   if (ref.is_absolute()) {
     if (is_file(ref)) return canonical_or_self(ref);
-    if (is_dir(ref)) throw SpecError(where, "'" + name + "' is a directory, not a file" + file_hint(ref, {ref}));
+    if (is_dir(ref)) throw SpecError(where, "'" + name + "' is a directory, not a file" + directory_hint(ref, {ref}));
     throw SpecError(where, "no such file '" + name + "'" + file_hint(ref, {ref}));
   }
   std::error_code ec;
@@ -456,7 +476,7 @@ fs::path DocumentStore::resolve(const std::string& name, const std::string& from
   for (const auto& candidate : tried)
     if (is_dir(candidate))
       throw SpecError(where, "'" + name + "' is a directory (" + display_path(canonical_or_self(candidate).string()) + "), not a file" +
-                                 file_hint(ref, tried));
+                                 directory_hint(ref, tried));
   std::string msg = "cannot find '" + name + "'";
   const std::string shown = display_path(start.string());
   msg += explicit_relative ? " relative to " + shown : " in " + shown + " or its ancestors";

@@ -9,6 +9,7 @@
 
 #include "document_store.h"
 #include "reader.h"
+#include "taskgrasp/grammar/loader.h"
 
 #include <cstddef>
 #include <string>
@@ -30,7 +31,7 @@ auto read_reference(const Value& v, ReadContext& ctx, const std::string& kind, R
   if (v.is_scalar()) {
     path = &v;
   } else if (v.is_map() && v.find("use")) {
-    MapReader r(v, "a reference to a " + kind, keys_of("reference_to"), ctx);
+    MapReader r(v, "a reference to " + a_or_an(kind), keys_of("reference_to"), ctx);
     path = &r.require("use");
     with = r.get("with");
     over = r.get("override");

@@ -242,6 +242,7 @@ void read_plan_ends(const Value& block, const HandSpec& hand, bool hand_known, R
     ok &= recover(ctx, [&] {
       if (const Value* x = r.get("retreat")) {
         g.retreat_mm = read_length(*x, ctx, "plan.goal.retreat");
+        g.retreat_where = x->where;
         // The palm is carried back, away from the object: a negative distance would push it in.
         if (*g.retreat_mm < 0) throw SpecError(x->where, "plan.goal.retreat must not be negative (the palm is carried back along its -x)");
       }

@@ -99,7 +99,7 @@ void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, 
     return std::nullopt;
   };
   const auto fail = [&](std::size_t obstacle, const std::string& what) {
-    throw SpecError(scene.obstacles[obstacle].where, "obstacle " + std::to_string(obstacle) + " passes into " + what + " (deeper than " +
+    throw SpecError(scene.obstacles[obstacle].where, "obstacle:" + std::to_string(obstacle) + " passes into " + what + " (deeper than " +
                                                          grammar::format_number(kSceneOverlapMm) +
                                                          " mm): an obstacle may touch it, not overlap it");
   };
@@ -355,7 +355,7 @@ std::unique_ptr<ApproachSetup> make_approach(const grammar::TaskSpec& task, cons
   s->grasp_retreat_mm = retreat;
   // A retreat longer than the arm itself: 50 written under length: m is 50 metres.
   if (const double reach = palm_reach_mm(s->arm); goal && retreat > reach)  // without a goal it is kGraspRetreatMm
-    throw SpecError(goal->where, "plan.goal.retreat is " + grammar::format_number(retreat) + " mm, longer than the arm's whole reach (" +
+    throw SpecError(goal->retreat_where, "plan.goal.retreat is " + grammar::format_number(retreat) + " mm, longer than the arm's whole reach (" +
                                      grammar::format_number(std::round(reach)) + " mm): is it in the task's units?");
   if (goal && !goal->configuration.arm_rad.empty()) {
     s->problem.goal.arm_rad = arm_angles(goal->configuration, s->arm, "plan.goal");

@@ -206,8 +206,9 @@ with tempfile.TemporaryDirectory() as tmp:
     # A retreat longer than the arm (50 under length: m is 50 m): a units slip, exit 2.
     (tmp / "long_retreat.yaml").write_text(nogoal.read_text().replace("    start:", "    goal: {retreat: 5000}\n    start:", 1))
     r = subprocess.run([exe, "validate", str(tmp / "long_retreat.yaml")], capture_output=True, text=True)
-    check(r.returncode == 2 and "plan.goal.retreat is 5000 mm, longer than the arm's whole reach (1511 mm): is it in the task's units?" in r.stderr,
-          f"a retreat longer than the arm: exit 2 ({r.returncode}: {r.stderr.strip()})")
+    at = next(f"{i + 1}:{l.index('5000') + 1}" for i, l in enumerate((tmp / "long_retreat.yaml").read_text().splitlines()) if "retreat: 5000" in l)
+    check(r.returncode == 2 and f"long_retreat.yaml:{at}: error: plan.goal.retreat is 5000 mm, longer than the arm's whole reach "
+          "(1511 mm): is it in the task's units?" in r.stderr, f"a retreat longer than the arm: exit 2, at the value ({r.returncode}: {r.stderr.strip()})")
     # A grasp whose hand collides with itself (the thumb curled into the palm) is unreachable
     # whatever the arm does, and the reason says that rather than blame the arm's IK.
     curled = dict(grasp, joints=full({"thumb.base": 0.45, "thumb.mcp.flexion": math.radians(74), "thumb.pip": math.radians(74)}))

@@ -286,7 +286,7 @@ TEST(ApproachTask, AnObstacleThroughTheObjectOrTheArmBaseIsASceneMistake) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(with(498)).find("error: obstacle 1 passes into the object 'can' (deeper than 1 mm): an obstacle may touch it, "
+  EXPECT_NE(message(with(498)).find("error: obstacle:1 passes into the object 'can' (deeper than 1 mm): an obstacle may touch it, "
                                     "not overlap it"),
             std::string::npos)
       << message(with(498));
@@ -295,7 +295,7 @@ TEST(ApproachTask, AnObstacleThroughTheObjectOrTheArmBaseIsASceneMistake) {
   box.size_mm = {150, 150, 100};
   box.pose.position_mm = {0, 0, 50};
   const TaskSpec through_base = with(501, box);
-  EXPECT_NE(message(through_base).find("obstacle " + std::to_string(through_base.scene->obstacles.size() - 1) + " passes into the arm's base"),
+  EXPECT_NE(message(through_base).find("obstacle:" + std::to_string(through_base.scene->obstacles.size() - 1) + " passes into the arm's base"),
             std::string::npos)
       << message(through_base);
 }

@@ -195,6 +195,7 @@ struct PlanGoalSpec {
   std::optional<Pose> palm_in_object;  ///< mm
   SourceLocation palm_where;
   std::optional<double> retreat_mm;
+  SourceLocation retreat_where;  ///< the retreat's value, when given
   std::optional<Eigen::Vector3d> interest_point_world_mm;
   SourceLocation where;
 
