@@ -1,5 +1,6 @@
 #include "json_text.h"
 
+#include "taskgrasp/grammar/file_digest.h"
 #include "taskgrasp/grammar/utf8.h"
 #include "taskgrasp/runtime/run_directory.h"
 
@@ -89,6 +90,28 @@ std::string json_text(const nlohmann::ordered_json& j) {
   std::string out;
   write(j, 0, out);
   return out + "\n";
+}
+
+namespace {
+constexpr std::string_view kSealKey = "\"manifest_sha256\": \"";
+constexpr std::size_t kDigestChars = 64;
+}  // namespace
+
+std::string sealed_manifest_text(nlohmann::ordered_json manifest) {
+  manifest.erase("manifest_sha256");
+  manifest["manifest_sha256"] = std::string(kDigestChars, '0');
+  std::string text = json_text(manifest);
+  const std::size_t at = text.rfind(kSealKey);
+  text.replace(at + kSealKey.size(), kDigestChars, grammar::sha256_hex(text));
+  return text;
+}
+
+std::optional<bool> manifest_seal_holds(std::string text) {
+  const std::size_t at = text.rfind(kSealKey);
+  if (at == std::string::npos || text.size() < at + kSealKey.size() + kDigestChars) return std::nullopt;
+  const std::string digest = text.substr(at + kSealKey.size(), kDigestChars);
+  text.replace(at + kSealKey.size(), kDigestChars, std::string(kDigestChars, '0'));
+  return grammar::sha256_hex(text) == digest;
 }
 
 }  // namespace taskgrasp::runtime::detail

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 
 namespace taskgrasp::runtime::detail {
@@ -18,5 +19,14 @@ std::string json_number(double x);
 
 /// `j` as dump(2) would write it, with json_number for floating-point values, plus a newline.
 std::string json_text(const nlohmann::ordered_json& j);
+
+/// manifest.json's text, sealed: its last key, `manifest_sha256`, is the SHA-256 of the text
+/// with that value written as 64 zeros, so that an edit to the manifest itself is seen as an
+/// edit to any other artefact is (its digest under `sha256`).
+std::string sealed_manifest_text(nlohmann::ordered_json manifest);
+
+/// Whether a manifest's text still holds its seal; nothing for a manifest without one (written
+/// before seals, 2026-12-24).
+std::optional<bool> manifest_seal_holds(std::string text);
 
 }  // namespace taskgrasp::runtime::detail

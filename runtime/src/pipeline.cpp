@@ -83,12 +83,14 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
   // one that was edited since (run_directory.h). Deterministic, as the artefacts are.
   nlohmann::ordered_json digests = nlohmann::ordered_json::object();
   for (const auto& name : out.written()) digests[name] = grammar::sha256_hex(out.read(name));
+  // timings.json has no digest here: it differs from run to run, and the manifest may not.
+  const std::string timings_text = detail::json_text({{"tool", "taskgrasp"},
+                                                      {"about", "the times of this run on this machine, in seconds: the one file of a run "
+                                                                "that differs from run to run"},
+                                                      {"stages", timings}});
   manifest["sha256"] = digests;
-  out.write("manifest.json", detail::json_text(manifest));
-  out.write("timings.json", detail::json_text({{"tool", "taskgrasp"},
-                                               {"about", "the times of this run on this machine, in seconds: the one file of a run "
-                                                         "that differs from run to run"},
-                                               {"stages", timings}}));
+  out.write("manifest.json", detail::sealed_manifest_text(manifest));  // the manifest's own digest in it (json_text.h)
+  out.write("timings.json", timings_text);
   return result;
 }
 

@@ -1,5 +1,7 @@
 #include "taskgrasp/runtime/run_directory.h"
 
+#include "json_text.h"
+
 #include "taskgrasp/compiler/artefact_path.h"
 #include "taskgrasp/grammar/file_digest.h"
 #include "taskgrasp/runtime/stage.h"
@@ -19,6 +21,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <random>
@@ -108,6 +111,8 @@ struct EarlierRun {
   std::vector<std::string> files;
   /// Each artefact's SHA-256 as written (a run since 2026-12-23; an older manifest records none).
   std::map<std::string, std::string> sha256;
+  /// The manifest edited since it was written: its seal (json_text.h) no longer holds.
+  bool manifest_edited = false;
 };
 
 std::optional<EarlierRun> earlier_run(const fs::path& dir) {
@@ -115,11 +120,13 @@ std::optional<EarlierRun> earlier_run(const fs::path& dir) {
   if (fs::is_symlink(dir / "manifest.json", ec)) return std::nullopt;  // a run writes files, never links
   std::ifstream in(dir / "manifest.json", std::ios::binary);
   if (!in) return std::nullopt;
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  const nlohmann::json m = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!m.is_object() || m.value("tool", nlohmann::json()) != "taskgrasp" || !m.contains("stages") || !m["stages"].is_array())
     return std::nullopt;
   EarlierRun run;
   run.files = {"manifest.json"};
+  run.manifest_edited = detail::manifest_seal_holds(text) == false;
   // A manifest with digests came with a timings.json, which is in no stage's outputs.
   if (m.contains("sha256")) run.files.push_back("timings.json");
   const std::vector<std::string> ours = artefact_names();
@@ -150,6 +157,7 @@ std::vector<std::string> edited_files(const fs::path& dir, const EarlierRun& run
     }
     if (now != digest) edited.push_back(name);
   }
+  if (run.manifest_edited) edited.insert(std::lower_bound(edited.begin(), edited.end(), std::string("manifest.json")), "manifest.json");
   return edited;
 }
 
@@ -268,7 +276,9 @@ RunDirectory::RunDirectory(fs::path target, bool force) : target_(without_traili
       // --force replaces the run as it was written, never a change made to it since.
       if (const auto edited = earlier ? edited_files(target_abs_, *earlier) : std::vector<std::string>{}; !edited.empty())
         throw UsageError(target_.string() + " holds " + joined(edited) + " changed since taskgrasp wrote " +
-                         (edited.size() == 1 ? "it" : "them") + " (not the SHA-256 its manifest.json records); --force would lose " +
+                         (edited.size() == 1 ? "it" : "them") + " (not the SHA-256 its manifest.json records" +
+                         (std::find(edited.begin(), edited.end(), "manifest.json") != edited.end() ? ", for itself in manifest_sha256" : "") +
+                         "); --force would lose " +
                          (edited.size() == 1 ? "that change" : "those changes") + ": move " + (edited.size() == 1 ? "it" : "them") +
                          " away first, or choose another output directory");
     }

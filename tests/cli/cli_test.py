@@ -4,6 +4,7 @@ schema (grammar/schema/grasp.schema.json), determinism, and no artefacts on bad 
 
 Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
 """
+import hashlib
 import json
 import os
 import pathlib
@@ -51,6 +52,18 @@ with tempfile.TemporaryDirectory() as tmp:
     grasp.unlink()
     r = solve("examples/default.yaml", tmp / "a")
     check(r.returncode == 0, f"with the edited file moved away, --force replaces the run (got {r.returncode}: {r.stderr.strip()})")
+    # The manifest too: it seals its own text (manifest_sha256), so an edit to it is an edit.
+    manifest = tmp / "a/manifest.json"
+    text = manifest.read_text()
+    digest = json.loads(text)["manifest_sha256"]
+    check(hashlib.sha256(text.replace(digest, "0" * 64).encode()).hexdigest() == digest, "manifest_sha256 is the digest of the manifest, zeroed")
+    manifest.write_text(text.replace('"seed": null', '"seed": 5', 1))
+    r = solve("examples/default.yaml", tmp / "a")
+    check(r.returncode == 2 and "holds manifest.json changed since taskgrasp wrote it" in r.stderr and '"seed": 5' in manifest.read_text(),
+          f"--force refuses to replace an edited manifest (got {r.returncode}: {r.stderr.strip()})")
+    manifest.write_text(text)
+    r = solve("examples/default.yaml", tmp / "a")
+    check(r.returncode == 0, f"restored, the manifest is replaced again ({r.returncode}: {r.stderr.strip()})")
     # One and two threads: the same grasp.
     solve("examples/default.yaml", tmp / "c", "--threads", "1")
     k = json.loads((tmp / "c/grasp.json").read_text())
