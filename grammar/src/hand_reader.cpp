@@ -125,7 +125,6 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
 }
 
 void validate_hand(HandSpec& h, ReadContext& ctx) {
-  (void)ctx;
   std::vector<std::string> link_names;
   for (const auto& l : h.links) link_names.push_back(l.name);
   auto has_link = [&](const std::string& n) { return std::find(link_names.begin(), link_names.end(), n) != link_names.end(); };
@@ -133,18 +132,24 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
   if (!has_link(h.root)) throw SpecError(h.where, "root link '" + h.root + "' is not among the links" + hint(h.root, link_names));
   std::map<std::string, const JointSpec*> parent_of;
   std::map<std::string, SourceLocation> angle_seen;
+  // Joint by joint, each mistake told (a load that goes on after errors); the walks to the root
+  // and the couplings are checked only on a tree without them, which would only echo them.
+  bool joints_ok = true;
   for (const auto& j : h.joints) {
-    if (!has_link(j.parent)) throw SpecError(j.where, "joint '" + j.name + "': unknown parent link '" + j.parent + "'" + hint(j.parent, link_names));
-    if (!has_link(j.child)) throw SpecError(j.where, "joint '" + j.name + "': unknown child link '" + j.child + "'" + hint(j.child, link_names));
-    if (j.child == h.root) throw SpecError(j.where, "joint '" + j.name + "' moves the root link '" + h.root + "'");
-    if (auto it = parent_of.find(j.child); it != parent_of.end())
-      throw SpecError(j.where, "link '" + j.child + "' is already the child of joint '" + it->second->name + "' (" + it->second->where.str() + ")");
-    parent_of[j.child] = &j;
-    for (const auto& a : j.angles) {
-      auto [pos, fresh] = angle_seen.emplace(a.name, a.where);
-      if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' " + first_place(pos->second, a.where, "first at"));
-    }
+    joints_ok &= recover(ctx, [&] {
+      if (!has_link(j.parent)) throw SpecError(j.where, "joint '" + j.name + "': unknown parent link '" + j.parent + "'" + hint(j.parent, link_names));
+      if (!has_link(j.child)) throw SpecError(j.where, "joint '" + j.name + "': unknown child link '" + j.child + "'" + hint(j.child, link_names));
+      if (j.child == h.root) throw SpecError(j.where, "joint '" + j.name + "' moves the root link '" + h.root + "'");
+      if (auto it = parent_of.find(j.child); it != parent_of.end())
+        throw SpecError(j.where, "link '" + j.child + "' is already the child of joint '" + it->second->name + "' (" + it->second->where.str() + ")");
+      parent_of[j.child] = &j;
+      for (const auto& a : j.angles) {
+        auto [pos, fresh] = angle_seen.emplace(a.name, a.where);
+        if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' " + first_place(pos->second, a.where, "first at"));
+      }
+    });
   }
+  if (!joints_ok) return;
   std::set<std::string> connected{h.root};  // links known to reach the root: each walk stops there
   for (const auto& l : h.links) {
     // Walk to the root; a cycle or a dangling link never gets there.

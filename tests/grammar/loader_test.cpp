@@ -568,6 +568,21 @@ LoadOptions going_on(int max_errors = 20) {
   return o;
 }
 
+TEST_F(Loader, GoingOnAfterErrorsTellsEveryJointThatBreaksTheTree) {
+  // Two joints that each break the tree (a link given a second parent; the root moved): both
+  // told, and the walk to the root, which only echoes them, is not made.
+  write("hands/t.yaml", "kind: hand\nname: t\nunits: {length: mm, angle: deg}\nroot: base\nlinks: [base, a, b]\njoints:\n"
+                        "  - {name: j1, type: revolute, parent: base, child: a, axis: [0, 1, 0], limits: [0, 90]}\n"
+                        "  - {name: j2, type: revolute, parent: b, child: a, axis: [0, 1, 0], limits: [0, 90]}\n"
+                        "  - {name: j3, type: revolute, parent: b, child: base, axis: [0, 1, 0], limits: [0, 90]}\n"
+                        "patches:\n  - {name: pad, link: a, degree: [0, 0], control_points: [[[0, 0, 0]]]}\n");
+  const auto e = error_of("hands/t.yaml", going_on());
+  ASSERT_TRUE(e);
+  const std::string hand = (dir_ / "hands/t.yaml").string();
+  EXPECT_EQ(e->report(), hand + ":8:5: error: link 'a' is already the child of joint 'j1' (" + hand + ":7:5)\n" + hand +
+                             ":9:5: error: joint 'j3' moves the root link 'base'");
+}
+
 TEST_F(Loader, GoingOnAfterErrorsReportsEachOnceInTheOrderOfTheFile) {
   // Two mistakes in the hand (a joint's limits, a patch's link), then in the task a contact
   // naming no patch of the object, a misspelt key, an unknown stage value and a bad order:
