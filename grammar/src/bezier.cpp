@@ -26,27 +26,33 @@ double bernstein(int i, int n, double t) {
 
 namespace {
 
-// Coefficients of a degree-n Bernstein polynomial restricted to [a, b], reparametrised to [0,1].
+// (1 - t) x + t y, but x itself where y is x: a coordinate the patch holds constant (a flat
+// face's z) stays exactly that constant in a region of it, where the sum rounded it
+// (15 -> 15.000000000000002 in a region s in [0.25, 0.75], a needless line of `diff`).
+double lerp(double x, double y, double t) { return x == y ? x : (1.0 - t) * x + t * y; }
+Eigen::Vector3d lerp(const Eigen::Vector3d& x, const Eigen::Vector3d& y, double t) {
+  return {lerp(x.x(), y.x(), t), lerp(x.y(), y.y(), t), lerp(x.z(), y.z(), t)};
+}
+
+// Coefficients of a degree-n Bernstein polynomial restricted to [a, b], reparametrised to [0,1]:
+// the i-th is the polynomial's blossom at (a, ..., a, b, ..., b), b i times, by de Casteljau
+// steps at a and at b. Never a step at a / b, as a split at b and then at a / b takes: [-15, 15]
+// restricted to [0.25, 0.75] is [-7.5, 7.5], where those two splits gave -7.500000000000002.
 template <typename T>
-std::vector<T> restrict_1d(std::vector<T> c, double a, double b) {
+std::vector<T> restrict_1d(const std::vector<T>& c, double a, double b) {
   const std::size_t n = c.size();
   if (n <= 1) return c;
-  // Left part of a split at b: the first element of every de Casteljau level.
-  std::vector<T> left(n);
-  std::vector<T> work = c;
-  for (std::size_t level = 0; level < n; ++level) {
-    left[level] = work[0];
-    for (std::size_t k = 0; k + 1 < n - level; ++k) work[k] = (1.0 - b) * work[k] + b * work[k + 1];
+  const std::size_t degree = n - 1;
+  std::vector<T> out(n);
+  for (std::size_t i = 0; i <= degree; ++i) {
+    std::vector<T> work = c;
+    for (std::size_t level = 0; level < degree; ++level) {
+      const double t = level < degree - i ? a : b;
+      for (std::size_t k = 0; k + 1 < n - level; ++k) work[k] = lerp(work[k], work[k + 1], t);
+    }
+    out[i] = work[0];
   }
-  // Right part of a split of [0,b] at a/b: the last element of every level.
-  const double t = b > 0.0 ? a / b : 0.0;
-  std::vector<T> right(n);
-  work = left;
-  for (std::size_t level = 0; level < n; ++level) {
-    right[n - 1 - level] = work[n - 1 - level];
-    for (std::size_t k = 0; k + 1 < n - level; ++k) work[k] = (1.0 - t) * work[k] + t * work[k + 1];
-  }
-  return right;
+  return out;
 }
 
 template <typename T>

@@ -171,6 +171,21 @@ TEST(BezierPatch, RestrictedAgreesWithEvaluationOnTheSubRectangle) {
   }
 }
 
+TEST(BezierPatch, ARegionOfAPatchKeepsWhatIsExact) {
+  // A region of a patch is a `diff` reviewers read: the restriction makes no noise of its own.
+  // The whole patch is itself, bit for bit; a coordinate the patch holds constant stays that
+  // constant; and a linear edge over [0.25, 0.75] ends at its exact points (a split at 0.75
+  // then at 1/3 gave -7.500000000000002 and 15.000000000000002).
+  const BezierPatch face(1, 2, {{20, -15, -15}, {20, 0, 0}, {20, 15, 15.1}, {20.3, -15, -15}, {20.3, 0, 0.7}, {20.3, 15, 15}});
+  EXPECT_EQ(face.restricted(0, 1, 0, 1).control_points(), face.control_points());
+  const BezierPatch half = face.restricted(0.25, 0.75, 0.25, 0.75);
+  for (const auto& c : half.control_points()) EXPECT_TRUE(c.x() == 20.075 || c.x() == 20.225) << c.transpose();
+  const BezierPatch edge(1, 1, {{-15, -15, 1.3}, {-15, 15, 1.3}, {15, -15, 1.3}, {15, 15, 1.3}});
+  const BezierPatch mid = edge.restricted(0.25, 0.75, 0, 1);
+  EXPECT_EQ(mid.control_points()[0], Eigen::Vector3d(-7.5, -15, 1.3));
+  EXPECT_EQ(mid.control_points()[3], Eigen::Vector3d(7.5, 15, 1.3));
+}
+
 TEST(BernsteinPoly, ComponentsAndRestriction) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
