@@ -240,6 +240,9 @@ void substitute_scalar(Value& v, Scope& scope) {
     pos = close + 1;
   }
   v.text = out;
+  // A value that is one expression and nothing else ("${i - 1}", quoted as YAML's flow syntax
+  // needs) is the number it computes, not text: a count or a seed takes it.
+  if (t.rfind("${", 0) == 0 && t.find('}') == t.size() - 1 && parse_number(out)) v.quoted = false;
 }
 
 std::vector<Value> expand_for(const Value& item, Scope& scope) {

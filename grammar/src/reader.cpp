@@ -104,6 +104,8 @@ double read_number(const Value& v, const std::string& what) {
 }
 
 int read_int(const Value& v, const std::string& what) {
+  // A count is never text: "8" is a string in YAML (as for seeds, read_seed).
+  if (v.is_scalar() && v.quoted) throw SpecError(v.where, what + " must be a whole number, not the string \"" + v.text + "\"");
   const double x = read_number(v, what);
   if (x != std::floor(x)) throw SpecError(v.where, what + " must be a whole number");
   if (std::abs(x) > 1e9) throw SpecError(v.where, what + " must be a whole number of at most 1e9 in size");
