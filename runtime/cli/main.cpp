@@ -315,6 +315,7 @@ int main(int argc, char** argv) {
       int status = kOk;
       if (std::count(validate_specs.begin(), validate_specs.end(), "-") > 1)
         throw runtime::UsageError("- (standard input) can be validated once");
+      std::set<std::string> warned;
       for (const auto& s : validate_specs) {
         try {
           if (is_eqs(s)) {  // an equation file (a system.eqs edited by hand): read as diff reads it
@@ -326,11 +327,13 @@ int main(int argc, char** argv) {
           // - is standard input; its references are found from the working directory.
           const auto loaded = s == "-" ? grammar::load_spec_text(std::string(std::istreambuf_iterator<char>(std::cin), {}), "<stdin>", opts)
                                        : grammar::load_spec_file(s, opts);
-          print_warnings(loaded);
+          for (const auto& w : loaded.warnings)  // once: an object validated with a task that uses it
+            if (warned.insert(w.str()).second) std::cerr << w.str() << "\n";
           runtime::check_runnable(loaded);
           std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";
         } catch (const grammar::SpecError& e) {
-          for (const auto& w : e.warnings()) std::cerr << w.str() << "\n";
+          for (const auto& w : e.warnings())
+            if (warned.insert(w.str()).second) std::cerr << w.str() << "\n";
           std::cerr << e.report() << "\n";
           status = kBadInput;
         }

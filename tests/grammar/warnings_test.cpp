@@ -44,6 +44,18 @@ TEST(Warnings, APatchWhoseNormalPointsIntoItsBodyIsReported) {
   EXPECT_EQ(flipped.warnings[0].where.line, 5);
 }
 
+TEST(Warnings, ItemsMadeFromOneTextWarnOnce) {
+  // Three patches a `for:` makes from one text, each flipped: one warning at that text, which
+  // says there were more (the text is fixed once), not three at the same line.
+  const auto loaded = load("kind: object\nname: bar\nunits: {length: mm, angle: deg}\ncollision:\n  - {box: [30, 20, 20], pose: {position: [15, 0, 0]}}\n"
+                           "patches:\n  - for: {i: [0, 2]}\n    item:\n      name: \"top.s${i}\"\n      degree: [1, 1]\n"
+                           "      control_points: [[[\"${10*i}\", -10, 10], [\"${10*i + 10}\", -10, 10]], [[\"${10*i}\", 10, 10], [\"${10*i + 10}\", 10, 10]]]\n");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0].message,
+            "the normal of patch 'top.s0' points into the object's collision geometry (normals point out of the body: swap its rows, or its "
+            "columns) (and 2 more like it at this place: items made from the same text)");
+}
+
 TEST(Warnings, NonUnitAxisIsNormalisedWithAWarning) {
   const auto loaded = load(kHandHead + R"(  - name: knuckle
     type: revolute

@@ -76,7 +76,9 @@ class SpecError : public std::runtime_error {
   std::vector<Diagnostic> warnings_;
 };
 
-/// Collects warnings in the order they were raised.
+/// Collects warnings in the order they were raised. Warnings at one place (the items a `for:`
+/// makes from one text, a value a YAML alias repeats) are one warning, the first, which says
+/// how many more there were: the text is fixed once.
 class DiagnosticSink {
  public:
   void warn(SourceLocation where, std::string message);
@@ -85,6 +87,8 @@ class DiagnosticSink {
 
  private:
   std::vector<Diagnostic> diagnostics_;
+  std::vector<std::string> first_message_;  ///< each diagnostic's message as first raised
+  std::vector<int> repeats_;                ///< and how many more were raised at its place
 };
 
 /// Closest candidate by edit distance, for "did you mean" hints; empty when nothing is close.
