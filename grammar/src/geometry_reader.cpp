@@ -105,6 +105,7 @@ GeometrySpec read_geometry(const Value& v, ReadContext& ctx, bool on_links) {
     g.shape = GeometrySpec::Shape::kMesh;
     g.mesh_path = ctx.store.resolve(read_string(*m, "mesh path"), m->where.file, m->where).string();
     ctx.store.hash_data_file(g.mesh_path, m->where);
+    g.mesh_where = m->where;
   }
   if (const Value* b = r.get("box")) {
     ++shapes;

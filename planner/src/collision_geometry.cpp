@@ -225,7 +225,7 @@ void append(TriangleMesh& into, const TriangleMesh& part) {
 TriangleMesh tessellate(const GeometrySpec& g, const grammar::ObjectSpec* owner, const TessellationOptions& options) {
   TriangleMesh m;
   switch (g.shape) {
-    case GeometrySpec::Shape::kMesh: m = compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where); break;
+    case GeometrySpec::Shape::kMesh: m = compiler::load_mesh(g.mesh_path, g.mesh_scale, g.mesh_location()); break;
     case GeometrySpec::Shape::kBox: m = box(g.size_mm); break;
     case GeometrySpec::Shape::kCylinder: m = cylinder(g.size_mm[0], g.size_mm[1], options); break;
     case GeometrySpec::Shape::kCapsule: m = capsule(g.size_mm[0], g.size_mm[1], options); break;

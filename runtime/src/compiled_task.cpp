@@ -28,7 +28,7 @@ int read_meshes(const std::vector<grammar::GeometrySpec>& geometry) {
   int triangles = 0;
   for (const auto& g : geometry)
     if (g.shape == grammar::GeometrySpec::Shape::kMesh)
-      triangles += static_cast<int>(compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where).triangles.size());
+      triangles += static_cast<int>(compiler::load_mesh(g.mesh_path, g.mesh_scale, g.mesh_location()).triangles.size());
   return triangles;
 }
 }  // namespace

@@ -205,7 +205,7 @@ void check_plan_documents(const grammar::LoadedSpec& loaded) {
   if (const auto* arm = std::get_if<grammar::ArmSpec>(&loaded.spec)) {
     const planner::ArmModel model = planner::ArmModel::from_spec(*arm);
     for (const auto& g : model.collision())
-      if (g.shape == grammar::GeometrySpec::Shape::kMesh) compiler::load_mesh(g.mesh_path, g.mesh_scale, g.where);
+      if (g.shape == grammar::GeometrySpec::Shape::kMesh) compiler::load_mesh(g.mesh_path, g.mesh_scale, g.mesh_location());
   }
   if (const auto* hand = std::get_if<grammar::HandSpec>(&loaded.spec); hand && !hand->postures_file.empty())
     planner::read_postures_csv(hand->postures_file, *hand);

@@ -167,6 +167,12 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([exe, "validate", str(tmp / "meshobj.yaml")], capture_output=True, text=True)
     check(r.returncode == 2 and "meshobj.yaml:7:" in r.stderr and "cannot read mesh" in r.stderr,
           f"validate reads the collision meshes ({r.returncode}: {r.stderr.strip()})")
+    # A mistake inside an OFF file: at its line and column there, included from the `mesh:` value.
+    r = subprocess.run([exe, "validate", "tests/fixtures/bad_mesh/object.yaml"], capture_output=True, text=True, cwd=root)
+    check(r.returncode == 2 and r.stderr.splitlines()[:2] == ["tests/fixtures/bad_mesh/bad_face.off:11:7: error: mesh 'tests/fixtures/bad_mesh/bad_face.off': "
+                                                              "face 3 names vertex '4', but the vertices are numbered 0 to 3",
+                                                              "  included from tests/fixtures/bad_mesh/object.yaml:7:12"],
+          f"an OFF file's mistake is told at its line ({r.returncode}: {r.stderr.strip()})")
     (tmp / "glove.csv").write_text("index.flexion,thumb.bend\n0,0\n10,20\n")
     box = (root / "specs/tasks/approach/can_in_box.yaml").read_text()
     box = box.replace("hand: hands/sah.yaml", f"hand: {root}/specs/hands/sah.yaml").replace("object: objects/can.yaml", f"object: {root}/specs/objects/can.yaml")

@@ -95,6 +95,9 @@ struct GeometrySpec {
   double mesh_scale = 1.0;   ///< to mm
   Pose pose;                 ///< in the link frame
   SourceLocation where;
+  SourceLocation mesh_where;  ///< the `mesh:` value, for kMesh from a spec (empty from a URDF)
+  /// Where an error in the mesh file is included from: its `mesh:` value, else the item.
+  const SourceLocation& mesh_location() const { return mesh_where.file.empty() ? where : mesh_where; }
 };
 
 struct HandSpec {
