@@ -228,6 +228,40 @@ std::string_view line_of(std::string_view text, int line) {
   return text.substr(pos, text.find('\n', pos) - pos);
 }
 
+// The flow bracket `open` ('[' or '{') left unclosed at the end of `text`, innermost: its
+// 1-based line and column (in characters), or line 0. Quoted scalars and comments are skipped.
+std::pair<int, int> unclosed_bracket(std::string_view text, char open) {
+  std::vector<std::size_t> stack;  // offsets of the open brackets
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+    } else if (c == '\'' && (i == 0 || std::string_view(" \t\n[{,:").find(text[i - 1]) != std::string_view::npos)) {
+      for (++i; i < text.size(); ++i) {
+        if (text[i] != '\'') continue;
+        if (i + 1 < text.size() && text[i + 1] == '\'') ++i;  // '' is a quote inside
+        else break;
+      }
+    } else if (c == '[' || c == '{') {
+      stack.push_back(i);
+    } else if ((c == ']' || c == '}') && !stack.empty()) {
+      stack.pop_back();
+    }
+  }
+  for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+    if (text[*it] != open) continue;
+    const std::size_t line_start = text.rfind('\n', *it);
+    const std::size_t from = line_start == std::string_view::npos ? 0 : line_start + 1;
+    int column = 1;
+    for (std::size_t k = from; k < *it; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+    return {1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*it), '\n')), column};
+  }
+  return {0, 0};
+}
+
 int tab_in_indentation(std::string_view text, int line) {
   const std::string_view l = line_of(text, line);
   for (std::size_t i = 0; i < l.size() && (l[i] == ' ' || l[i] == '\t'); ++i)
@@ -321,8 +355,12 @@ Value parse_yaml(std::string_view text, const std::string& file) {
       if (k == 0 || (bad_line[k - 1] != '"' && bad_line[k - 1] != '\'')) unquoted_template = true;
     if (unquoted_template && (msg == "end of sequence flow not found" || msg == "end of map flow not found"))
       msg += " (inside [...] and {...}, quote a template: \"${...}\", since { and } are flow characters)";
-    else if (msg == "end of sequence flow not found") msg += " (a '[' is not closed by ']')";
-    else if (msg == "end of map flow not found") msg += " (a '{' is not closed by '}')";
+    else if (msg == "end of sequence flow not found" || msg == "end of map flow not found") {
+      // Told at the bracket left open, where yaml-cpp names the place it gave up (a line on).
+      const bool sequence = msg == "end of sequence flow not found";
+      if (const auto [line, column] = unclosed_bracket(text, sequence ? '[' : '{'); line > 0) where = {file, line, column};
+      msg = sequence ? "this '[' is not closed by ']'" : "this '{' is not closed by '}'";
+    }
     else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";
     throw SpecError(where, "YAML syntax: " + msg);
   }
