@@ -98,10 +98,12 @@ void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, 
       if (pair.second == "object") return std::stoul(pair.first.substr(pair.first.find(':') + 1));
     return std::nullopt;
   };
+  // Both checks are made, and both told: a sunk object and a box through the base at once.
+  std::vector<SpecError> errors;
   const auto fail = [&](std::size_t obstacle, const std::string& what) {
-    throw SpecError(scene.obstacles[obstacle].where, "obstacle:" + std::to_string(obstacle) + " passes into " + what + " (deeper than " +
-                                                         grammar::format_number(kSceneOverlapMm) +
-                                                         " mm): an obstacle may touch it, not overlap it");
+    errors.emplace_back(scene.obstacles[obstacle].where, "obstacle:" + std::to_string(obstacle) + " passes into " + what + " (deeper than " +
+                                                             grammar::format_number(kSceneOverlapMm) +
+                                                             " mm): an obstacle may touch it, not overlap it");
   };
   if (const auto i = first_overlap(object, to_isometry(scene.object_pose))) fail(*i, "the object '" + object.name + "'");
   // The arm's links fixed to its base, in the base frame; the base at scene.arm_base.
@@ -121,6 +123,10 @@ void check_scene_overlaps(const ArmModel& arm, const grammar::SceneSpec& scene, 
     }
   }
   if (const auto i = first_overlap(base, to_isometry(scene.arm_base))) fail(*i, "the arm's base");
+  if (errors.empty()) return;
+  SpecError first = errors.front();
+  first.set_more({errors.begin() + 1, errors.end()}, false);
+  throw first;
 }
 
 // How far the palm can be from the arm's base: the chain's links end to end.

@@ -298,6 +298,15 @@ TEST(ApproachTask, AnObstacleThroughTheObjectOrTheArmBaseIsASceneMistake) {
   EXPECT_NE(message(through_base).find("obstacle:" + std::to_string(through_base.scene->obstacles.size() - 1) + " passes into the arm's base"),
             std::string::npos)
       << message(through_base);
+  // Both at once: both told, the object's first.
+  try {
+    make_approach(with(498, box));
+    ADD_FAILURE() << "no error";
+  } catch (const SpecError& e) {
+    EXPECT_NE(e.message().find("passes into the object 'can'"), std::string::npos) << e.report();
+    ASSERT_EQ(e.more().size(), 1u) << e.report();
+    EXPECT_NE(e.more()[0].message().find("passes into the arm's base"), std::string::npos) << e.report();
+  }
 }
 
 TEST(ApproachTask, AGoalThatAUnitsSlipPutsOutOfPlaceAsksAboutTheUnits) {
