@@ -336,6 +336,18 @@ TEST(UrdfImport, SahUrdfYamlLoadsAsSahYaml) {
   }
 }
 
+// An arm spec loaded with the URDF importer: "ok", or its error report.
+std::string arm_report(const fs::path& arm_yaml) {
+  taskgrasp::grammar::LoadOptions options;
+  options.urdf_importer = import_urdf_hand;
+  try {
+    taskgrasp::grammar::load_spec_file(arm_yaml, options);
+  } catch (const taskgrasp::grammar::SpecError& e) {
+    return e.report();
+  }
+  return "ok";
+}
+
 TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
   // `validate` reads the arm's URDF too: a base_link or flange_link that is not there is an
   // error at its value, as the hand's `root:` is.
@@ -344,14 +356,7 @@ TEST(UrdfImport, AnArmsLinksAreCheckedWhereTheyAreWritten) {
   const std::string urdf = (fs::path(TASKGRASP_SOURCE_DIR) / "specs/arms/tx90.urdf").string();
   const auto error_of = [&](const std::string& base, const std::string& flange) {
     std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: " << urdf << "\nbase_link: " << base << "\nflange_link: " << flange << "\n";
-    taskgrasp::grammar::LoadOptions options;
-    options.urdf_importer = import_urdf_hand;
-    try {
-      taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
-    } catch (const taskgrasp::grammar::SpecError& e) {
-      return e.report();
-    }
-    return std::string("ok");
+    return arm_report(dir / "arm.yaml");
   };
   const std::string arm = (dir / "arm.yaml").string();
   const std::string shown = taskgrasp::grammar::display_path(urdf);  // as every message names the URDF
@@ -385,14 +390,7 @@ TEST(UrdfImport, MalformedXmlIsReportedAtItsUrdfLine) {
   std::ofstream(dir / "arm.yaml") << "kind: arm\nname: a\nurdf: arm.urdf\nbase_link: a\nflange_link: a\n";
   const auto report_of = [&](const std::string& urdf_text) {
     std::ofstream(dir / "arm.urdf") << urdf_text;
-    taskgrasp::grammar::LoadOptions options;
-    options.urdf_importer = import_urdf_hand;
-    try {
-      taskgrasp::grammar::load_spec_file(dir / "arm.yaml", options);
-    } catch (const taskgrasp::grammar::SpecError& e) {
-      return e.report();
-    }
-    return std::string("loaded");
+    return arm_report(dir / "arm.yaml");
   };
   const std::string urdf = taskgrasp::grammar::display_path(fs::canonical(dir / "arm.yaml").parent_path().string() + "/arm.urdf");
   const std::string tail = "\n  included from " + taskgrasp::grammar::display_path((dir / "arm.yaml").string()) + ":3:7";
