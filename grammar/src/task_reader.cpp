@@ -61,8 +61,11 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
     const long n = read_int(v, key);
     if (n < 1 || n > kMaxThreads) throw SpecError(v.where, stage + "." + key + " must be from 1 to " + std::to_string(kMaxThreads));
   } else if (key == "max_boxes" || key == "neighbours" || key == "samples" || key == "n_a" ||
-           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds" || key == "root_attempts")
+           key == "n_h" || key == "synergies" || key == "max_charts" || key == "pmds")
     positive(read_int(v, key));
+  else if (key == "root_attempts") {  // 0: no root sampling, the tree search at once
+    if (read_int(v, key) < 0) throw SpecError(v.where, stage + "." + key + " must not be negative (0 goes to the tree search at once)");
+  }
   else if (key == "seed") {
     read_seed(v, key);
   } else if (key == "order") {

@@ -64,6 +64,13 @@ with tempfile.TemporaryDirectory() as tmp:
     manifest.write_text(text)
     r = solve("examples/default.yaml", tmp / "a")
     check(r.returncode == 0, f"restored, the manifest is replaced again ({r.returncode}: {r.stderr.strip()})")
+    # root_attempts: 0 skips root sampling: the grasp is the tree search's.
+    (tmp / "no_roots.yaml").write_text((root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+                                       .replace("solve: {sigma: 0.1, order: depth_first}", "solve: {sigma: 0.1, order: depth_first, root_attempts: 0}"))
+    r = solve(tmp / "no_roots.yaml", tmp / "no_roots")
+    nr = json.loads((tmp / "no_roots/grasp.json").read_text()) if (tmp / "no_roots/grasp.json").exists() else {}
+    check(r.returncode == 0 and nr.get("status") == "feasible" and nr["stats"]["root_attempt"] == -1 and "branch and prune" in r.stdout + r.stderr,
+          f"root_attempts: 0 goes to the tree search ({r.returncode}: {r.stdout.strip()} {r.stderr.strip()})")
     # One and two threads: the same grasp.
     solve("examples/default.yaml", tmp / "c", "--threads", "1")
     k = json.loads((tmp / "c/grasp.json").read_text())
