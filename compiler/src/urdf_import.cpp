@@ -65,9 +65,11 @@ struct ElementLocations {
   SourceLocation too_deep;
   /// What the file leaves open at its end, innermost first found: a comment, CDATA section,
   /// processing instruction or tag never ended ("comment", ...), else the innermost element
-  /// never closed ("<link>"); `unclosed_at` has an empty file when nothing is left open.
-  /// TinyXML-2 reports such an error at the line where the construct starts, without a column.
+  /// never closed ("<link>", `unclosed_element`); `unclosed_at` has an empty file when nothing
+  /// is left open. TinyXML-2 reports such an error at the line where the construct starts,
+  /// without a column.
   std::string unclosed;
+  bool unclosed_element = false;
   SourceLocation unclosed_at;
 };
 
@@ -233,6 +235,7 @@ ElementLocations scan_element_locations(const std::string& text, const std::stri
   }
   if (!open.empty()) {
     out.unclosed = "<" + open.back().first + ">";
+    out.unclosed_element = true;
     out.unclosed_at = location_at(open.back().second);
   }
   return out;
@@ -262,9 +265,8 @@ XmlError xml_error(const tinyxml2::XMLDocument& xml, const std::string& text, co
   if (!scanned.unclosed_at.file.empty() && scanned.unclosed_at.line == out.line &&
       xml.ErrorID() != tinyxml2::XML_ERROR_MISMATCHED_ELEMENT) {
     out.column = scanned.unclosed_at.column;
-    out.words = scanned.unclosed.front() == '<' && scanned.unclosed.back() == '>'
-                    ? "the " + scanned.unclosed + " element that starts here is never closed (the file ends first)"
-                    : "the " + scanned.unclosed + " that starts here never ends (the file ends first)";
+    out.words = scanned.unclosed_element ? "the " + scanned.unclosed + " element that starts here is never closed (the file ends first)"
+                                         : "the " + scanned.unclosed + " that starts here never ends (the file ends first)";
     return out;
   }
   switch (xml.ErrorID()) {

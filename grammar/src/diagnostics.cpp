@@ -53,14 +53,14 @@ std::string Diagnostic::str() const {
 void DiagnosticSink::warn(SourceLocation where, std::string message) {
   for (std::size_t k = 0; k < diagnostics_.size(); ++k) {
     if (!(diagnostics_[k].where == where)) continue;
-    if (message == first_message_[k]) return;  // the very same warning again
-    ++repeats_[k];
-    diagnostics_[k].message = first_message_[k] + " (and " + std::to_string(repeats_[k]) + " more like it at this place: " +
-                              (repeats_[k] == 1 ? "an item" : "items") + " made from the same text)";
+    Raised& r = raised_[k];
+    if (message == r.first_message) return;  // the very same warning again
+    ++r.repeats;
+    diagnostics_[k].message = r.first_message + " (and " + std::to_string(r.repeats) + " more like it at this place: " +
+                              (r.repeats == 1 ? "an item" : "items") + " made from the same text)";
     return;
   }
-  first_message_.push_back(message);
-  repeats_.push_back(0);
+  raised_.push_back({message, 0});
   diagnostics_.push_back({Severity::kWarning, std::move(where), std::move(message)});
 }
 

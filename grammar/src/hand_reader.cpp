@@ -28,12 +28,10 @@ Eigen::Vector3d read_unit_vector(const Value& v, ReadContext& ctx, const std::st
   return a;
 }
 
-Range read_range(const Value& v, ReadContext& ctx, const std::string& what, bool angle) {
+// `what` names the two limits ("joint limits"), `each` one of them ("a joint limit").
+Range read_range(const Value& v, ReadContext& ctx, const std::string& what, const std::string& each, bool angle) {
   if (!v.is_sequence() || v.items.size() != 2) throw SpecError(v.where, what + " must be [lower, upper]");
   Range r;
-  // One of them, in the singular: "a joint limit '1e300' is too large".
-  const std::string one = (what.size() > 1 && what.back() == 's') ? what.substr(0, what.size() - 1) : what;
-  const std::string each = (std::string("aeiou").find(one[0]) != std::string::npos ? "an " : "a ") + one;
   r.lo = angle ? read_angle(v.items[0], ctx, each) : read_length(v.items[0], ctx, each);
   r.hi = angle ? read_angle(v.items[1], ctx, each) : read_length(v.items[1], ctx, each);
   if (r.lo > r.hi) throw SpecError(v.where, "empty joint range: lower limit " + v.items[0].text + " > upper limit " + v.items[1].text);
@@ -103,7 +101,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
       JointAngleSpec s;
       s.where = item_where(a);
       s.name = j.name + "." + read_identifier(ar.require("name"), "angle name");
-      s.limits = read_range(ar.require("limits"), ctx, "angle limits", true);
+      s.limits = read_range(ar.require("limits"), ctx, "angle limits", "an angle limit", true);
       j.angles.push_back(s);
     }
     if (j.angles[0].name == j.angles[1].name) {
@@ -116,7 +114,7 @@ JointSpec read_joint(const Value& v, ReadContext& ctx) {
     JointAngleSpec s;
     s.where = limits->where;
     s.name = j.name;
-    s.limits = read_range(*limits, ctx, "joint limits", angular);
+    s.limits = read_range(*limits, ctx, "joint limits", "a joint limit", angular);
     j.angles.push_back(s);
   } else if (limits || angles) {
     throw SpecError((limits ? limits : angles)->where, "a fixed joint has no limits");
@@ -132,6 +130,7 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
   if (!has_link(h.root)) throw SpecError(h.where, "root link '" + h.root + "' is not among the links" + hint(h.root, link_names));
   std::map<std::string, const JointSpec*> parent_of;
   std::map<std::string, SourceLocation> angle_seen;
+  std::map<std::string, const JointSpec*> joint_of;  // each angle's joint
   // Joint by joint, each mistake told (a load that goes on after errors); the walks to the root
   // and the couplings are checked only on a tree without them, which would only echo them.
   bool joints_ok = true;
@@ -146,6 +145,7 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
       for (const auto& a : j.angles) {
         auto [pos, fresh] = angle_seen.emplace(a.name, a.where);
         if (!fresh) throw SpecError(a.where, "duplicate joint angle '" + a.name + "' " + first_place(pos->second, a.where, "first at"));
+        joint_of[a.name] = &j;
       }
     });
   }
@@ -174,10 +174,8 @@ void validate_hand(HandSpec& h, ReadContext& ctx) {
     if (c.ratio == 0.0) throw SpecError(c.where, "coupling ratio must not be zero");
     // The coupling equations are on sines and cosines (thesis §3.4.1): a revolute joint's angle.
     for (const auto* n : {&c.leader, &c.follower})
-      for (const auto& j : h.joints)
-        for (const auto& a : j.angles)
-          if (a.name == *n && j.type != JointType::kRevolute)
-            throw SpecError(c.where, "couplings are supported between revolute joint angles only ('" + j.name + "' is " + to_string(j.type) + ")");
+      if (const JointSpec& j = *joint_of.at(*n); j.type != JointType::kRevolute)
+        throw SpecError(c.where, "couplings are supported between revolute joint angles only ('" + j.name + "' is " + to_string(j.type) + ")");
   }
   // Patches and collision geometry name their links: checked item by item, at the name.
 }

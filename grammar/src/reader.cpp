@@ -67,10 +67,13 @@ const Value& MapReader::require(std::string_view key) const {
   // Written as null (`contacts: ~`, or over a base to remove its value): told at the key, not
   // at the map's start.
   if (!v)
-    for (const auto& e : v_.entries)
-      if (e.key == key && e.value.is_null() && e.key_where.line > 0)
-        // Over a base the entry keeps the base's key, and the null is the override's.
-        throw SpecError(e.value.where.line > 0 && e.value.where.file != e.key_where.file ? e.value.where : e.key_where, what_ + " requires '" + e.key + "', which is null here (a null cannot remove a required key)");
+    for (const auto& e : v_.entries) {
+      if (e.key != key || !e.value.is_null() || e.key_where.line <= 0) continue;
+      // Over a base the entry keeps the base's key, and the null is the override's.
+      const bool overridden = e.value.where.line > 0 && e.value.where.file != e.key_where.file;
+      throw SpecError(overridden ? e.value.where : e.key_where,
+                      what_ + " requires '" + e.key + "', which is null here (a null cannot remove a required key)");
+    }
   if (!v) throw SpecError(v_.where, what_ + " is missing required key '" + std::string(key) + "'");
   return *v;
 }

@@ -65,8 +65,7 @@ void check_stage_value(const std::string& stage, const std::string& key, const V
     positive(read_int(v, key));
   else if (key == "root_attempts") {  // 0: no root sampling, the tree search at once
     if (read_int(v, key) < 0) throw SpecError(v.where, stage + "." + key + " must not be negative (0 goes to the tree search at once)");
-  }
-  else if (key == "seed") {
+  } else if (key == "seed") {
     read_seed(v, key);
   } else if (key == "order") {
     const std::string o = read_string(v, key);

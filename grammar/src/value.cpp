@@ -228,9 +228,20 @@ std::string_view line_of(std::string_view text, int line) {
   return text.substr(pos, text.find('\n', pos) - pos);
 }
 
-// The flow bracket `open` ('[' or '{') left unclosed at the end of `text`, innermost: its
-// 1-based line and column (in characters), or line 0. Quoted scalars and comments are skipped.
-std::pair<int, int> unclosed_bracket(std::string_view text, char open) {
+// Byte `offset` of `text` as a place in `file`: its 1-based line and column, the column in
+// characters, as an editor counts them.
+SourceLocation location_of(std::string_view text, std::size_t offset, const std::string& file) {
+  const std::size_t line_start = offset == 0 ? std::string_view::npos : text.rfind('\n', offset - 1);
+  const std::size_t from = line_start == std::string_view::npos ? 0 : line_start + 1;
+  int column = 1;
+  for (std::size_t k = from; k < offset; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return {file, line, column};
+}
+
+// The offset of the flow bracket `open` ('[' or '{') left unclosed at the end of `text`,
+// innermost; npos if none. Quoted scalars and comments are skipped.
+std::size_t unclosed_bracket(std::string_view text, char open) {
   std::vector<std::size_t> stack;  // offsets of the open brackets
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -251,15 +262,9 @@ std::pair<int, int> unclosed_bracket(std::string_view text, char open) {
       stack.pop_back();
     }
   }
-  for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
-    if (text[*it] != open) continue;
-    const std::size_t line_start = text.rfind('\n', *it);
-    const std::size_t from = line_start == std::string_view::npos ? 0 : line_start + 1;
-    int column = 1;
-    for (std::size_t k = from; k < *it; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
-    return {1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*it), '\n')), column};
-  }
-  return {0, 0};
+  for (auto it = stack.rbegin(); it != stack.rend(); ++it)
+    if (text[*it] == open) return *it;
+  return std::string_view::npos;
 }
 
 int tab_in_indentation(std::string_view text, int line) {
@@ -326,14 +331,9 @@ Value parse_yaml(std::string_view text, const std::string& file) {
   // YAML is UTF-8 (or UTF-16/32 with a byte order mark, which no editor writes unasked); any
   // other byte reached a JSON artefact and crashed it (a Latin-1 name: exit 70).
   if (const std::size_t at = invalid_utf8_at(text); at != std::string_view::npos) {
-    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t from = line_start == std::string_view::npos || at == 0 ? 0 : line_start + 1;
-    int column = 1;  // in characters, as an editor counts them
-    for (std::size_t k = from; k < at; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     static const char kHex[] = "0123456789ABCDEF";
     const auto c = static_cast<unsigned char>(text[at]);
-    throw SpecError({file, line, column}, std::string("not UTF-8: byte 0x") + kHex[c >> 4] + kHex[c & 15] +
+    throw SpecError(location_of(text, at, file), std::string("not UTF-8: byte 0x") + kHex[c >> 4] + kHex[c & 15] +
                                               " here does not begin a UTF-8 character (a spec file is YAML, which is UTF-8; save it as UTF-8)");
   }
   YAML::Node root;
@@ -358,7 +358,7 @@ Value parse_yaml(std::string_view text, const std::string& file) {
     else if (msg == "end of sequence flow not found" || msg == "end of map flow not found") {
       // Told at the bracket left open, where yaml-cpp names the place it gave up (a line on).
       const bool sequence = msg == "end of sequence flow not found";
-      if (const auto [line, column] = unclosed_bracket(text, sequence ? '[' : '{'); line > 0) where = {file, line, column};
+      if (const std::size_t at = unclosed_bracket(text, sequence ? '[' : '{'); at != std::string_view::npos) where = location_of(text, at, file);
       msg = sequence ? "this '[' is not closed by ']'" : "this '{' is not closed by '}'";
     }
     else if (msg == "end of sequence not found" || msg == "end of map not found") msg += " (check the indentation)";

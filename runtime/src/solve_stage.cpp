@@ -211,17 +211,20 @@ class SolveStage final : public Stage {
           out.message = line;
         }
 
+        // "3 bodies ... (hand:palm, ...)": how many, and the first of them.
+        const auto counted = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+        const auto first_of = [](const std::string& first, std::size_t n) { return first + (n > 1 ? ", ..." : ""); };
         if (report.interference && !report.interference->without_geometry.empty()) {
           const auto& bare = report.interference->without_geometry;
-          out.message += "; " + std::to_string(bare.size()) + " bod" + (bare.size() == 1 ? "y" : "ies") +
-                         " without collision geometry, not checked (" + bare.front() + (bare.size() > 1 ? ", ..." : "") + ")";
+          out.message += "; " + counted(bare.size(), "body", "bodies") + " without collision geometry, not checked (" +
+                         first_of(bare.front(), bare.size()) + ")";
         }
         if (report.interference && !report.interference->contact_links_unchecked.empty()) {
           // A contact link is checked against the object with its solids shrunk by the contact
           // margin: a mesh, or a solid no thicker than twice the margin, cannot be.
           const auto& links = report.interference->contact_links_unchecked;
-          out.message += "; " + std::to_string(links.size()) + " contact link" + (links.size() == 1 ? "" : "s") +
-                         " not checked against the object (" + links.front() + (links.size() > 1 ? ", ..." : "") +
+          out.message += "; " + counted(links.size(), "contact link", "contact links") + " not checked against the object (" +
+                         first_of(links.front(), links.size()) +
                          ": a mesh, or a solid at most " + grammar::format_number(2 * kContactMarginMm) +
                          " mm thick, cannot be shrunk by the contact margin)";
         }
@@ -229,9 +232,9 @@ class SolveStage final : public Stage {
           out.message += "; but the arm cannot reach it in the scene (" + report.reach->reason + "): see grasp.json's reach";
         if (report.interference && !report.interference->pairs.empty()) {
           const auto& pairs = report.interference->pairs;
-          out.message += "; but the hand's collision geometry overlaps at " + std::to_string(pairs.size()) + " pair" +
-                         (pairs.size() == 1 ? "" : "s") + " (" + pairs.front().first + " / " + pairs.front().second +
-                         (pairs.size() > 1 ? ", ..." : "") + "), which the contact equations do not exclude: see grasp.json's interference";
+          out.message += "; but the hand's collision geometry overlaps at " + counted(pairs.size(), "pair", "pairs") + " (" +
+                         first_of(pairs.front().first + " / " + pairs.front().second, pairs.size()) +
+                         "), which the contact equations do not exclude: see grasp.json's interference";
         }
         report.certificate_detail =
             cert.proven

@@ -86,9 +86,12 @@ class DiagnosticSink {
   bool empty() const { return diagnostics_.empty(); }
 
  private:
+  struct Raised {
+    std::string first_message;  ///< as first raised at its place
+    int repeats = 0;            ///< how many more were raised there
+  };
   std::vector<Diagnostic> diagnostics_;
-  std::vector<std::string> first_message_;  ///< each diagnostic's message as first raised
-  std::vector<int> repeats_;                ///< and how many more were raised at its place
+  std::vector<Raised> raised_;  ///< one per diagnostic
 };
 
 /// Closest candidate by edit distance, for "did you mean" hints; empty when nothing is close.
