@@ -3,15 +3,17 @@ add_library(taskgrasp_runtime
   src/compile_stage.cpp
   src/compiled_task.cpp
   src/grasp_artefact.cpp
+  src/grasp_quality.cpp
   src/json_text.cpp
   src/pipeline.cpp
+  src/quality_stage.cpp
   src/run_directory.cpp
   src/solve_stage.cpp
 )
 add_library(taskgrasp::runtime ALIAS taskgrasp_runtime)
 target_include_directories(taskgrasp_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(taskgrasp_runtime
-  PUBLIC taskgrasp::compiler taskgrasp::solver
+  PUBLIC taskgrasp::compiler taskgrasp::solver taskgrasp::quality
   PRIVATE taskgrasp::urdf taskgrasp::mesh nlohmann_json::nlohmann_json taskgrasp_warnings)
 target_compile_definitions(taskgrasp_runtime PRIVATE
   TASKGRASP_YAMLCPP_VERSION="${yaml-cpp_VERSION}" TASKGRASP_URDFDOM_VERSION="${urdfdom_VERSION}")

@@ -28,7 +28,7 @@ target_link_libraries(urdf_import_test PRIVATE taskgrasp::urdf ${urdfdom_LIBRARI
 target_compile_definitions(urdf_import_test PRIVATE TASKGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(urdf_import_test DISCOVERY_TIMEOUT 60)
 
-add_executable(runtime_tests runtime/grasp_artefact_test.cpp runtime/json_text_test.cpp runtime/pipeline_test.cpp runtime/run_directory_test.cpp runtime/solve_test.cpp)
+add_executable(runtime_tests runtime/grasp_artefact_test.cpp runtime/grasp_quality_test.cpp runtime/json_text_test.cpp runtime/pipeline_test.cpp runtime/run_directory_test.cpp runtime/solve_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)  # json_text.h, internal
 target_link_libraries(runtime_tests PRIVATE taskgrasp_test_support taskgrasp::runtime taskgrasp::solver nlohmann_json::nlohmann_json GTest::gtest_main taskgrasp_warnings)
 if(TASKGRASP_SANITIZE)
@@ -47,6 +47,10 @@ add_executable(solver_tests
 target_include_directories(solver_tests PRIVATE solver ${PROJECT_SOURCE_DIR}/solver/src)  # lp test checks internal polytopes
 target_link_libraries(solver_tests PRIVATE taskgrasp_test_support taskgrasp::solver GTest::gtest_main taskgrasp_warnings)
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(quality_tests quality/quality_index_test.cpp)
+target_link_libraries(quality_tests PRIVATE taskgrasp::quality GTest::gtest_main taskgrasp_warnings)
+gtest_discover_tests(quality_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(solver_timing solver/solver_timing.cpp)  # a measurement program, not a test
 target_include_directories(solver_timing PRIVATE solver)

@@ -159,7 +159,7 @@ void quality_block(std::ostringstream& o, const grammar::QualitySpec& q) {
     o << "quality: null\n";
     return;
   }
-  o << "quality:  # read by no stage yet (the optimize stage, thesis ch.4, has not landed)\n";
+  o << "quality:  # evaluated by the quality stage at the solved grasp (quality.json)\n";
   o << "  combination: " << (q.combination == grammar::QualitySpec::Combination::kParallel ? "parallel" : "serial") << "\n";
   o << "  criteria:\n";
   for (const auto& c : q.criteria) {

@@ -528,17 +528,19 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
   });
 }
 
-// A criterion's parameters. Force closure (thesis §4.3) with a linearised friction cone takes
-// `mu`, the friction coefficient (positive), and `cone_generators`, its edges (a whole number,
-// at least 2: the planar cone of a planar hand, tasks/planar/circles.yaml, thesis Fig. 4.9; 3
-// or more span a cone in space). The other indices take none.
+// A criterion's parameters. Force closure (thesis §4.3) and the grasp volume, both of the
+// hull of a linearised friction cone's wrenches, take `mu`, the friction coefficient
+// (positive), and `cone_generators`, its edges (a whole number, at least 2: the planar cone of
+// a planar hand, tasks/planar/circles.yaml, thesis Fig. 4.9; 3 or more span a cone in space).
+// The other indices take none.
 void check_parameters(const std::string& index, const Value& ps) {
-  const std::vector<std::string> known = index == "force_closure" ? std::vector<std::string>{"mu", "cone_generators"} : std::vector<std::string>{};
+  const bool cone = index == "force_closure" || index == "grasp_volume";
+  const std::vector<std::string> known = cone ? std::vector<std::string>{"mu", "cone_generators"} : std::vector<std::string>{};
   for (const auto& e : ps.entries) {
     if (std::find(known.begin(), known.end(), e.key) == known.end()) {
       if (known.empty())
         throw SpecError(e.key_where, index + " has no parameter '" + e.key + "' (it takes none" +
-                                         (e.key == "mu" || e.key == "cone_generators" ? "; " + e.key + " is force_closure's)" : ")"));
+                                         (e.key == "mu" || e.key == "cone_generators" ? "; " + e.key + " is force_closure's and grasp_volume's)" : ")"));
       const std::string h = hint(e.key, known);
       throw SpecError(e.key_where, index + " has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
     }

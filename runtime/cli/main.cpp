@@ -370,7 +370,10 @@ int main(int argc, char** argv) {
       require_utf8_paths(task, out);
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
-      else if (*solve) stages.push_back(runtime::make_solve_stage(limits));
+      else if (*solve) {
+        stages.push_back(runtime::make_solve_stage(limits));
+        if (runtime::has_quality_stage(task.task())) stages.push_back(runtime::make_quality_stage());
+      }
       else {
         runtime::PlanLimits run_plan_limits;
         run_plan_limits.max_seconds = limits.max_seconds;

@@ -61,16 +61,12 @@ class CompileStage final : public Stage {
 
 std::unique_ptr<Stage> make_compile_stage(SolveLimits solve, PlanLimits plan) { return std::make_unique<CompileStage>(solve, std::move(plan)); }
 
-std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits) {
-  std::vector<std::unique_ptr<Stage>> s;
-  s.push_back(make_compile_stage(limits));
-  s.push_back(make_solve_stage(limits));
-  return s;
-}
-
 std::vector<std::string> artefact_names() {
   std::vector<std::string> names = {"manifest.json", "timings.json"};
-  std::vector<std::unique_ptr<Stage>> stages = available_stages();
+  std::vector<std::unique_ptr<Stage>> stages;
+  stages.push_back(make_compile_stage());
+  stages.push_back(make_solve_stage());
+  stages.push_back(make_quality_stage());
 #ifdef TASKGRASP_HAS_PLANNER
   stages.push_back(make_plan_stage());
 #endif
@@ -98,13 +94,15 @@ void check_plan_stage_inputs(const grammar::TaskSpec& task) {
 }
 
 std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan) {
-  if (!has_plan_stage(task)) return available_stages(limits);
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(make_compile_stage(limits, plan));
-  const grammar::StageSpec* p = task.stage("plan");
-  if (!p->plan || p->plan->goal_from_grasp()) s.push_back(make_solve_stage(limits));  // the goal comes from grasp.json
+  const grammar::StageSpec* p = has_plan_stage(task) ? task.stage("plan") : nullptr;
+  if (!p || !p->plan || p->plan->goal_from_grasp()) {  // the plan's goal, if any, comes from grasp.json
+    s.push_back(make_solve_stage(limits));
+    if (has_quality_stage(task)) s.push_back(make_quality_stage());
+  }
 #ifdef TASKGRASP_HAS_PLANNER
-  s.push_back(make_plan_stage(plan));
+  if (p) s.push_back(make_plan_stage(plan));
 #else
   (void)plan;
 #endif

@@ -31,9 +31,7 @@ const grammar::PatchSpec& patch_named(const std::vector<grammar::PatchSpec>& ps,
   throw std::logic_error("unknown patch " + n);
 }
 
-struct ContactGeometry {
-  Eigen::Vector3d point_hand, point_object, normal_hand, normal_object;
-};
+}  // namespace
 
 ContactGeometry contact_geometry(const grammar::TaskSpec& task, const compiler::Configuration& cfg,
                                  const std::map<std::string, compiler::LinkPose>& poses, const grammar::ContactSpec& c) {
@@ -49,8 +47,6 @@ ContactGeometry contact_geometry(const grammar::TaskSpec& task, const compiler::
   g.normal_object = opatch.is_surface() ? Eigen::Vector3d(cfg.object_rotation * opatch.normal(prm[2], prm[3]).normalized()) : Eigen::Vector3d::Zero();
   return g;
 }
-
-}  // namespace
 
 GraspCheck check_grasp(const grammar::TaskSpec& task, const compiler::Configuration& cfg) {
   GraspCheck out;
@@ -205,6 +201,17 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
     }
   } catch (const json::exception& e) {
     throw UsageError(name + ": its joints or object_pose are missing or malformed (" + e.what() + ")");
+  }
+  try {
+    if (j.contains("contacts"))
+      for (const auto& k : j.at("contacts")) {
+        const auto& h = k.at("hand_params");
+        const auto& o = k.at("object_params");
+        c.contact_params[k.at("hand_patch").get<std::string>() + "~" + k.at("object_patch").get<std::string>()] = {
+            h.at(0).get<double>(), h.at(1).get<double>(), o.at(0).get<double>(), o.at(1).get<double>()};
+      }
+  } catch (const json::exception& e) {
+    throw UsageError(name + ": its contacts are malformed (" + e.what() + ")");
   }
   if (!for_task) return c;
   // A grasp's angles are every angle of the hand (the solve stage writes them all), within the

@@ -34,7 +34,8 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
       {"yaml-cpp", TASKGRASP_YAMLCPP_VERSION},
       {"urdfdom", TASKGRASP_URDFDOM_VERSION},
       {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
-      {"clp", TASKGRASP_CLP_VERSION},  // from the libraries' CMake targets (solver/, planner/CMakeLists.txt)
+      {"clp", TASKGRASP_CLP_VERSION},  // from the libraries' CMake targets (solver/, quality/, planner/CMakeLists.txt)
+      {"qhull", TASKGRASP_QHULL_VERSION},
   };
 #ifdef TASKGRASP_HAS_PLANNER
   manifest["dependencies"]["ompl"] = TASKGRASP_OMPL_VERSION;

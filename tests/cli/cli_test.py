@@ -17,6 +17,7 @@ import jsonschema
 from harness import check, exe, finish, root, run_verb, same_run, two_checkouts
 
 schema = json.loads((root / "grammar/schema/grasp.schema.json").read_text())
+quality_schema = json.loads((root / "grammar/schema/quality.schema.json").read_text())
 
 
 def solve(spec, out, *extra):
@@ -36,12 +37,44 @@ with tempfile.TemporaryDirectory() as tmp:
     check(set(g["joints"]) >= {"index.mcp.flexion", "thumb.base"}, "joints by name")
     # Deterministic: the same run twice writes the same bytes; only timings.json differs.
     solve("examples/default.yaml", tmp / "b")
-    for n in ("grasp.json", "manifest.json"):
+    for n in ("grasp.json", "quality.json", "manifest.json"):
         check((tmp / "a" / n).read_bytes() == (tmp / "b" / n).read_bytes(), f"two runs with the same seed write the same {n}")
     check("seconds" not in g["stats"], "no time in grasp.json")
     t = json.loads((tmp / "a/timings.json").read_text())
-    check([s["stage"] for s in t["stages"]] == ["solve"] and t["stages"][0]["solver_seconds"] >= 0,
-          f"timings.json has the solve stage's times ({t})")
+    check([s["stage"] for s in t["stages"]] == ["solve", "quality"] and t["stages"][0]["solver_seconds"] >= 0,
+          f"timings.json has the solve and quality stages' times ({t})")
+    # The quality stage: the task's criteria at the grasp (thesis ch.4). Two hard fingers hold
+    # no torque about the line through them, so the pinch has no force closure, and the object
+    # spins about that line with the joints still: both indices 0, each saying why.
+    q = json.loads((tmp / "a/quality.json").read_text())
+    jsonschema.validate(q, quality_schema)
+    m = json.loads((tmp / "a/manifest.json").read_text())
+    check([(s["stage"], s["inputs"], s["outputs"]) for s in m["stages"]] ==
+          [("solve", [], ["grasp.json"]), ("quality", ["grasp.json"], ["quality.json"])], f"the manifest's stages ({m['stages']})")
+    check([(c["index"], c["value"], c["reason"], c["meets_threshold"]) for c in q["criteria"]] ==
+          [("force_closure", 0.0, "the primitive wrenches span 5 of 6 dimensions (no force closure)", True),
+           ("manipulability", 0.0, "the object can move with the joints still (the contacts do not hold it)", True)],
+          f"the pinch's indices ({q['criteria']})")
+    check(q["criteria"][0]["parameters"] == {"cone_generators": 8, "mu": 1.0} and q["accepted"] and q["value"] == 0.0,
+          f"force closure with the spec's cone, accepted at threshold 0 ({q})")
+    check("quality: at the solved grasp: force_closure 0, manipulability 0; accepted, value 0" in r.stdout, f"the quality line ({r.stdout})")
+    # The planar hand's three fingertips on the circles (thesis Figs. 4.7-4.9): a planar grasp,
+    # its wrenches (fx, fy, torque) in 3 dimensions, with force closure.
+    r = run_verb("run", "specs/tasks/planar/circles.yaml", tmp / "circles")
+    q = json.loads((tmp / "circles/quality.json").read_text())
+    jsonschema.validate(q, quality_schema)
+    check(r.returncode == 0 and q["wrench_frame"]["dims"] == 3 and q["wrench_frame"]["plane_normal"] == [0.0, 0.0, 1.0],
+          f"the circles grasp is planar ({r.stderr} {q['wrench_frame']})")
+    fc = q["criteria"][0]
+    check(fc["index"] == "force_closure" and 0 < fc["value"] <= 1 and fc["reason"] == "", f"the circles grasp has force closure ({fc})")
+    check(q["accepted"] == all(c["meets_threshold"] for c in q["criteria"]), "accepted when every threshold is met")
+    # A task without criteria has no quality stage.
+    plain = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+    plain = plain[:plain.index("quality:")] + plain[plain.index("stages:"):]
+    (tmp / "plain.yaml").write_text(plain)
+    r = solve(tmp / "plain.yaml", tmp / "plain")
+    check(r.returncode == 0 and not (tmp / "plain/quality.json").exists() and "quality" not in r.stdout,
+          f"no quality.json without criteria ({r.stdout})")
     # --force replaces the run as written, never a change made to it since.
     grasp = tmp / "a/grasp.json"
     grasp.write_text(grasp.read_text().replace('"feasible"', '"edited"', 1))

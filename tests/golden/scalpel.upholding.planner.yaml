@@ -12,7 +12,7 @@ solve:
   lp: true
   eliminate_positions: false
   interference: report
-quality:  # read by no stage yet (the optimize stage, thesis ch.4, has not landed)
+quality:  # evaluated by the quality stage at the solved grasp (quality.json)
   combination: serial
   criteria:
     - {index: force_closure, parameters: {cone_generators: 8, mu: 1}, threshold: 0, weight: 0}

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "taskgrasp/compiler/compile_task.h"
+#include "taskgrasp/compiler/kinematics.h"
 #include "taskgrasp/grammar/spec.h"
 #include "taskgrasp/runtime/grasp_interference.h"
 #include "taskgrasp/runtime/grasp_reach.h"
@@ -27,6 +28,15 @@ struct GraspCheck {
   }
 };
 
+/// One contact of a configuration, in the palm frame: its point on each patch and each patch's
+/// unit outward normal (zero where the patch is a curve). `poses` are the configuration's link
+/// poses (compiler::forward_kinematics).
+struct ContactGeometry {
+  Eigen::Vector3d point_hand, point_object, normal_hand, normal_object;
+};
+ContactGeometry contact_geometry(const grammar::TaskSpec& task, const compiler::Configuration& config,
+                                 const std::map<std::string, compiler::LinkPose>& poses, const grammar::ContactSpec& contact);
+
 /// Re-verifies a configuration on the task's original equations and geometry.
 GraspCheck check_grasp(const grammar::TaskSpec& task, const compiler::Configuration& config);
 
@@ -46,8 +56,8 @@ struct GraspReport {
 /// The artefact text (stable key order, shortest round-trip numbers).
 std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& report);
 
-/// The configuration of a feasible grasp artefact, as the plan stage takes it: the joint
-/// angles and the object's pose in the palm frame (contact_params is left empty). `name`
+/// The configuration of a feasible grasp artefact: the joint angles, the object's pose in the
+/// palm frame and, where its contacts give them, the contact parameters. `name`
 /// names the file in errors: a UsageError (exit 2) when the text is not JSON, not feasible,
 /// or lacks them, and, given `for_task`, when it is a grasp of another hand or object (its
 /// `hand` and `object`, or a joint that is not an angle of the task's hand).

@@ -1,4 +1,5 @@
-// Pipeline stages: compile, solve, optimize, comply, plan (thesis chapters 3-7).
+// Pipeline stages: compile, solve, quality, plan (thesis chapters 3, 4 and 7; optimize and comply,
+// chapters 4 and 5, have not landed).
 //
 // A stage declares the artefacts it reads and writes, reads the immutable CompiledTask and
 // earlier artefacts from the run directory, and reports an outcome as a status value. Stages
@@ -87,8 +88,12 @@ std::unique_ptr<Stage> make_compile_stage(SolveLimits solve = {}, PlanLimits pla
 /// The solve stage (thesis §3.3): grasp.json.
 std::unique_ptr<Stage> make_solve_stage(SolveLimits limits = {});
 
-/// The stages that exist, in pipeline order.
-std::vector<std::unique_ptr<Stage>> available_stages(SolveLimits limits = {});
+/// The quality stage (thesis ch.4, Algorithm 4.2 at one grasp): quality.json, the task's quality
+/// criteria evaluated at the solve stage's grasp.json (grasp_quality.h).
+std::unique_ptr<Stage> make_quality_stage();
+
+/// True when the task has quality criteria, for the quality stage to evaluate.
+bool has_quality_stage(const grammar::TaskSpec& task);
 
 /// The plan stage (thesis ch.7): path.json, a ROS-JointTrajectory-like approach path from the
 /// task's start to its goal (given in the plan block, or from grasp.json), with statistics.
@@ -115,7 +120,7 @@ bool has_plan_stage(const grammar::TaskSpec& task);
 void check_plan_stage_inputs(const grammar::TaskSpec& task);
 
 /// The stages for this task: compile, solve (unless the plan block gives its goal directly),
-/// and plan when has_plan_stage(task).
+/// quality after solve when has_quality_stage(task), and plan when has_plan_stage(task).
 std::vector<std::unique_ptr<Stage>> available_stages(const grammar::TaskSpec& task, SolveLimits limits, PlanLimits plan = {});
 
 struct PipelineResult {

@@ -1,0 +1,34 @@
+// The quality stage: the task's quality criteria at the solve stage's grasp (grasp_quality.h),
+// into quality.json. It reads the grasp from grasp.json, as any reader of the run would.
+#include "taskgrasp/runtime/grasp_artefact.h"
+#include "taskgrasp/runtime/grasp_quality.h"
+#include "taskgrasp/runtime/stage.h"
+
+namespace taskgrasp::runtime {
+namespace {
+
+class QualityStage final : public Stage {
+ public:
+  std::string name() const override { return "quality"; }
+  std::vector<std::string> inputs() const override { return {"grasp.json"}; }
+  std::vector<std::string> outputs() const override { return {"quality.json"}; }
+  StageOutcome run(StageContext& ctx) const override {
+    const grammar::TaskSpec& task = ctx.task.task();
+    const compiler::Configuration cfg = read_grasp_json(ctx.out.read("grasp.json"), "grasp.json", &task);
+    for (const auto& c : task.contacts)
+      if (!cfg.contact_params.count(c.name())) throw UsageError("grasp.json: it has no contact " + c.name() + " of task '" + task.name + "'");
+    const QualityReport report = evaluate_quality(task, cfg);
+    ctx.out.write("quality.json", quality_json(task, report));
+    StageOutcome o;
+    o.message = quality_summary(report);
+    return o;
+  }
+};
+
+}  // namespace
+
+bool has_quality_stage(const grammar::TaskSpec& task) { return !task.quality.criteria.empty(); }
+
+std::unique_ptr<Stage> make_quality_stage() { return std::make_unique<QualityStage>(); }
+
+}  // namespace taskgrasp::runtime
