@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace taskgrasp::runtime {
 namespace {
@@ -240,6 +241,25 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
   if (!r.allFinite() || !c.object_position_mm.allFinite() || (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
       r.determinant() < 0)
     throw UsageError(name + ": its object_pose rotation is not a rotation (orthonormal, determinant 1)");
+  // And it is a grasp: its contacts hold at its configuration, re-verified on the task's own
+  // equations and patches as the solve stage verified it (an object moved or a joint turned
+  // by hand breaks them, within the limits and couplings as the edit may be). A file without
+  // contacts is a goal configuration written by hand, taken as given.
+  if (!j.contains("contacts")) return c;
+  for (const auto& k : for_task->contacts)
+    if (!c.contact_params.count(k.name()))
+      throw UsageError(name + ": it has no contact " + k.name() + " of task '" + for_task->name + "' (a grasp.json gives every contact)");
+  const GraspCheck check = check_grasp(*for_task, c);
+  if (!check.ok()) {
+    auto three = [](double x) {
+      char digits[32];
+      std::snprintf(digits, sizeof digits, "%.3g", x);
+      return std::string(digits);
+    };
+    throw UsageError(name + ": its contacts do not hold at its configuration (largest gap " + three(check.max_gap_mm) + " mm, normal misalignment " +
+                     three(check.max_misalignment) + ", relative equation residual " + three(check.max_relative_residual) +
+                     "; a grasp the solve stage writes is within 1e-6 of each): not a grasp of task '" + for_task->name + "'");
+  }
   return c;
 }
 

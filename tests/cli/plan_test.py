@@ -258,6 +258,24 @@ with tempfile.TemporaryDirectory() as tmp:
         p = json.loads((tmp / "pick/path.json").read_text())
         check(p["goal_source"] == "grasp.json" and p["points"][-1]["positions"][:6] == list(reach["goal_arm_rad"].values()),
               "the path ends at grasp.json's goal arm angles")
+        # That grasp edited (a probe found both planned towards): the can moved 30 mm, or a
+        # finger turned within its limits. Its contacts no longer hold, so it is not a grasp of
+        # the task: exit 2, re-verified on the task's equations, nothing written.
+        moved = json.loads(json.dumps(g))
+        moved["object_pose"]["position"][0] += 30
+        turned = json.loads(json.dumps(g))
+        turned["joints"]["index.mcp.flexion"] += 0.2
+        for label, edited, gap in (("moved", moved, "largest gap 30 mm"), ("turned", turned, "largest gap ")):
+            (tmp / f"{label}_pick.json").write_text(json.dumps(edited))
+            r = subprocess.run([exe, "plan", "examples/pick_can.yaml", "-o", str(tmp / f"{label}_pick"), "--grasp", str(tmp / f"{label}_pick.json")],
+                               capture_output=True, text=True, cwd=root)
+            check(r.returncode == 2 and "its contacts do not hold at its configuration (" + gap in r.stderr
+                  and "not a grasp of task 'pick_can'" in r.stderr and not (tmp / f"{label}_pick").exists(),
+                  f"a solved grasp {label} by hand: exit 2 ({r.returncode}: {r.stderr.strip()})")
+        r = subprocess.run([exe, "plan", "examples/pick_can.yaml", "-o", str(tmp / "replan"), "--grasp", str(tmp / "pick/grasp.json")],
+                           capture_output=True, text=True, cwd=root)
+        check(r.returncode == 0 and json.loads((tmp / "replan/path.json").read_text())["points"] == p["points"],
+              f"the grasp as solved plans as in the run ({r.returncode}: {r.stderr.strip()})")
     # reach: report keeps the first grasp (this seed's is out of reach), says why, and the plan
     # stage then has no goal: exit 4, as before the rule existed.
     report = tmp / "pick_report.yaml"

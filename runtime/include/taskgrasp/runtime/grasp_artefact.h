@@ -59,8 +59,12 @@ std::string grasp_json(const grammar::TaskSpec& task, const GraspReport& report)
 /// The configuration of a feasible grasp artefact: the joint angles, the object's pose in the
 /// palm frame and, where its contacts give them, the contact parameters. `name`
 /// names the file in errors: a UsageError (exit 2) when the text is not JSON, not feasible,
-/// or lacks them, and, given `for_task`, when it is a grasp of another hand or object (its
-/// `hand` and `object`, or a joint that is not an angle of the task's hand).
+/// or lacks them, and, given `for_task`, when it is not a grasp of that task: of another hand or
+/// object (its `hand` and `object`, or a joint that is not an angle of the task's hand), an
+/// angle missing, outside its limits or off its coupling, or, in a file with contacts (every
+/// one the solve stage writes), a contact missing or contacts that do not hold at its
+/// configuration (check_grasp, re-run on the task's equations). A file without contacts is a
+/// goal configuration written by hand, taken as given.
 compiler::Configuration read_grasp_json(const std::string& text, const std::string& name, const grammar::TaskSpec* for_task = nullptr);
 
 }  // namespace taskgrasp::runtime
