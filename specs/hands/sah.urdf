@@ -232,15 +232,15 @@
   </joint>
   <link name="thumb.base">
     <collision>
-      <origin xyz="0.0485 0.003 -0.0435" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.012" length="0.097"/></geometry>
+      <origin xyz="0.0485 0.003 -0.0435" rpy="-0.0460156057288305 2.301900787821305 0"/>
+      <geometry><cylinder radius="0.012" length="0.1304377"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.003 -0.0435" rpy="0 0 0"/>
+      <origin xyz="0.000000040921 -0.000000025899 0.000000025393" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.097 0.003 -0.0435" rpy="0 0 0"/>
+      <origin xyz="0.096999959079 0.006000025899 -0.087000025393" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
     </collision>
   </link>

@@ -217,7 +217,10 @@ patches:
       - [[64, 10, -3], [64, 0, -17], [64, -10, -3]]
 collision:
   - {link: palm, box: [40, 110, 150], pose: {position: [-8, 0, 72]}}
-  - {link: thumb.base, capsule: {radius: 12, length: 97}, pose: {position: [48.5, 3, -43.5], rpy: [0, 90, 0]}}
+  # The thumb base from its joint (the link's origin) to the thumb MCP joint at (97, 6, -87):
+  # the axis Ry(131.8892) Rx(-2.6365) z is (97, 6, -87) / 130.4377 to 2e-6 (a capsule along x
+  # left both joints 43.6 mm from its axis, and 20 mm of the thumb unchecked).
+  - {link: thumb.base, capsule: {radius: 12, length: 130.4377}, pose: {position: [48.5, 3, -43.5], rpy: [-2.6365, 131.8892, 0]}}
   - {link: ring.proximal, capsule: {radius: 10, length: 67.8}, pose: {position: [33.9, 0, 0], rpy: [0, 90, 0]}}
   - {link: ring.middle, capsule: {radius: 10, length: 30}, pose: {position: [15, 0, 0], rpy: [0, 90, 0]}}
   - {link: ring.distal, capsule: {radius: 10, length: 30}, pose: {position: [15, 0, 0], rpy: [0, 90, 0]}}

@@ -36,7 +36,7 @@ hand:
     - "thumb.dip"
   collision:
     - {link: "palm", shape: {box_mm: [40, 110, 150], position_mm: [-8, 0, 72], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}
-    - {link: "thumb.base", shape: {capsule_mm: {radius: 12, length: 97}, position_mm: [48.5, 3, -43.5], rotation: [[2.220446049250313e-16, 0, 1], [0, 1, 0], [-1, 0, 2.220446049250313e-16]]}}
+    - {link: "thumb.base", shape: {capsule_mm: {radius: 12, length: 130.4377}, position_mm: [48.5, 3, -43.5], rotation: [[-0.6676922441865023, -0.03424365087075477, 0.7436494062582409], [0, 0.9989414688154814, 0.04599936826488555], [-0.7444374164785058, 0.030713421427942804, -0.6669854711243697]]}}
     - {link: "ring.proximal", shape: {capsule_mm: {radius: 10, length: 67.8}, position_mm: [33.9, 0, 0], rotation: [[2.220446049250313e-16, 0, 1], [0, 1, 0], [-1, 0, 2.220446049250313e-16]]}}
     - {link: "ring.middle", shape: {capsule_mm: {radius: 10, length: 30}, position_mm: [15, 0, 0], rotation: [[2.220446049250313e-16, 0, 1], [0, 1, 0], [-1, 0, 2.220446049250313e-16]]}}
     - {link: "ring.distal", shape: {capsule_mm: {radius: 10, length: 30}, position_mm: [15, 0, 0], rotation: [[2.220446049250313e-16, 0, 1], [0, 1, 0], [-1, 0, 2.220446049250313e-16]]}}

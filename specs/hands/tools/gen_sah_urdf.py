@@ -56,6 +56,11 @@ def roty(angle):
     return [[c, 0, s], [0, 1, 0], [-s, 0, c]]
 
 
+def rotx(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return [[1, 0, 0], [0, c, -s], [0, s, c]]
+
+
 def matvec(m, v):
     return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]
 
@@ -92,9 +97,9 @@ def box(size_mm, position_mm):
 
 
 def capsule(radius_mm, length_mm, position_mm, rpy):
-    """A capsule as cylinder + two spheres; rpy only (0, +-90 deg, 0) style rotations about y here."""
-    assert rpy[0] == 0 and rpy[2] == 0
-    axis = matvec(roty(rpy[1]), [0, 0, 1])
+    """A capsule as cylinder + two spheres; rpy = (roll, pitch, 0): the axis Ry(pitch) Rx(roll) z."""
+    assert rpy[2] == 0
+    axis = matvec(roty(rpy[1]), matvec(rotx(rpy[0]), [0, 0, 1]))
     half = length_mm / 2
     ends = [clean([position_mm[i] - half * axis[i] for i in range(3)]),
             clean([position_mm[i] + half * axis[i] for i in range(3)])]
@@ -155,7 +160,9 @@ link("palm", [box([40, 110, 150], [-8, 0, 72])])
 for finger, y in (("ring", -40.16), ("middle", 0.00), ("index", 40.16)):
     finger_chain(finger, "palm", [-4.30, y, 145.43], [0, 0, 0], (1, 0, 0), [0, -HALF_PI, 0], (0, 1, 0))
 # thumb base: revolute about the palm's z (sah.yaml's u10), child x axis along the palm's z.
-link("thumb.base", [capsule(12, 97, [48.5, 3, -43.5], [0, HALF_PI, 0])])
+# Its capsule runs from the thumb-base joint (the link's origin) to the thumb MCP joint at
+# (97, 6, -87), as sah.yaml's: length 130.4377 mm, rpy (-2.6365, 131.8892, 0) deg.
+link("thumb.base", [capsule(12, 130.4377, [48.5, 3, -43.5], [math.radians(-2.6365), math.radians(131.8892), 0])])
 joint("thumb.base", "palm", "thumb.base", [-3, 27.10, 0], [0, -HALF_PI, 0], (1, 0, 0), (0, 90))
 finger_chain("thumb", "thumb.base", [97, 6, -87], [0, THUMB_TILT, 0], (0, 0, 1), [math.pi, 0, 0], (0, 1, 0))
 emit("</robot>")
