@@ -144,9 +144,15 @@ quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compi
 
 QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Configuration& cfg) {
   QualityReport r;
-  const quality::GraspGeometry g = grasp_geometry(task, cfg);
+  quality::GraspGeometry g;
+  std::string unusable;  // why the grasp has no geometry the indices can read
+  try {
+    g = grasp_geometry(task, cfg);
+  } catch (const std::invalid_argument& e) {
+    unusable = e.what();
+  }
   r.frame = quality::wrench_frame(g);
-  r.accepted = true;
+  r.accepted = unusable.empty();
   double value = 0.0;
   for (const auto& spec : task.quality.criteria) {
     CriterionResult c;
@@ -155,7 +161,9 @@ QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Co
       c.criterion.parameters.try_emplace("mu", quality::kDefaultMu);
       c.criterion.parameters.try_emplace("cone_generators", quality::kDefaultConeGenerators);
     }
-    if (r.frame.dims == 6 && c.criterion.parameters.count("cone_generators") && c.criterion.parameters.at("cone_generators") < 3) {
+    if (!unusable.empty()) {
+      c.reason = unusable;
+    } else if (r.frame.dims == 6 && c.criterion.parameters.count("cone_generators") && c.criterion.parameters.at("cone_generators") < 3) {
       c.reason = "cone_generators 2 is the planar cone, and this grasp is not planar (its contacts' joints are not all revolute about "
                  "parallel axes orthogonal to every contact normal)";
     } else {

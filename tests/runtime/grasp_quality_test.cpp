@@ -106,5 +106,26 @@ TEST(GraspQuality, PlanarConeOnASpatialGraspIsNotEvaluated) {
   EXPECT_FALSE(r.value);
 }
 
+// A contact between two curves has no normal: no index can be evaluated, each says why, and
+// the grasp is not accepted (rather than the stage failing after the solve).
+TEST(GraspQuality, ContactBetweenTwoCurvesIsNotEvaluated) {
+  const auto hand = testing::load_hand("specs/hands/sah.yaml");
+  compiler::Configuration cfg;
+  auto task = testing::planted_task(hand, {"index.tip", "thumb.tip"}, compiler::random_angles(hand, 5), cfg);
+  const grammar::BezierPatch line(1, 0, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0)});
+  for (auto& p : task.hand.patches)
+    if (p.name == task.contacts[0].hand_patch) p.patch = line;
+  for (auto& p : task.object.patches)
+    if (p.name == task.contacts[0].object_patch) p.patch = line;
+  task.quality.criteria.push_back({"force_closure", {}, 0.0, 1.0, {}});
+  task.quality.criteria.push_back({"manipulability", {}, 0.0, 1.0, {}});
+  const runtime::QualityReport r = runtime::evaluate_quality(task, cfg);
+  for (const auto& c : r.criteria) {
+    EXPECT_FALSE(c.value);
+    EXPECT_EQ(c.reason, "contact " + task.contacts[0].name() + " has no normal (both its patches are curves): the quality indices need one");
+  }
+  EXPECT_FALSE(r.accepted);
+}
+
 }  // namespace
 }  // namespace taskgrasp

@@ -42,7 +42,8 @@ struct QualityReport {
   std::optional<double> value;      ///< w.q when accepted
 };
 
-/// Evaluates `task`'s criteria at `config`.
+/// Evaluates `task`'s criteria at `config`. A grasp grasp_geometry cannot describe (a contact
+/// between two curves has no normal) has every criterion unevaluated, with that reason.
 QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Configuration& config);
 
 /// The artefact text (stable key order, shortest round-trip numbers).
