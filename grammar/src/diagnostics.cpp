@@ -31,13 +31,39 @@ SpecError::SpecError(SourceLocation where, std::string message, IncludeChain cha
       message_(std::move(message)),
       chain_(std::move(chain)) {}
 
-std::string SpecError::report() const {
-  std::string out = where_.str() + ": error: " + message_;
-  for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
-    out += "\n  included from " + it->str();
+namespace {
+
+// One error's lines: the error, then the `use:` chain that led to its file.
+std::string error_lines(const SourceLocation& where, const std::string& message, const IncludeChain& chain) {
+  std::string out = where.str() + ": error: " + message;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) out += "\n  included from " + it->str();
+  return out;
+}
+
+bool before(const SourceLocation& a, const SourceLocation& b) {
+  return a.file == b.file && (a.line < b.line || (a.line == b.line && a.column < b.column));
+}
+
+}  // namespace
+
+std::string SpecError::report() const { return report_with({}); }
+
+std::string SpecError::report_with(const std::vector<Diagnostic>& warnings) const {
+  std::vector<const SpecError*> errors = {this};
+  for (const auto& e : more_) errors.push_back(&e);
+  std::string out;
+  std::size_t w = 0;
+  auto line = [&out](const std::string& text) { out += (out.empty() ? "" : "\n") + text; };
+  for (const SpecError* e : errors) {
+    // The warnings before this error: those of another file, and those earlier in its own.
+    for (; w < warnings.size() && (warnings[w].where.file != e->where_.file || before(warnings[w].where, e->where_)); ++w)
+      line(warnings[w].str());
+    line(error_lines(e->where_, e->message_, e->chain_));
+    if (e != this)
+      for (const auto& m : e->more_) line(m.report());  // an attached error's own (none, from a load)
   }
-  for (const auto& e : more_) out += "\n" + e.report();
-  if (stopped_) out += "\n" + display_path(where_.file) + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size());
+  for (; w < warnings.size(); ++w) line(warnings[w].str());
+  if (stopped_) line(display_path(where_.file) + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size()));
   return out;
 }
 

@@ -545,8 +545,10 @@ void check_parameters(const std::string& index, const Value& ps) {
       throw SpecError(e.key_where, index + " has no parameter '" + e.key + "'" + (h.empty() ? " (it takes mu and cone_generators)" : h));
     }
     if (e.key == "mu" && !(read_number(e.value, "mu") > 0)) throw SpecError(e.value.where, "the friction coefficient mu must be positive");
-    if (e.key == "cone_generators" && read_int(e.value, "cone_generators") < 2)
-      throw SpecError(e.value.where, "cone_generators must be a whole number of at least 2");
+    // 16 edges approximate the cone to 2%; the wrench hull's cost grows steeply with more (a
+    // probe's 256 ran 88 s into a qhull failure, 1000000 past 10 minutes and 1.2 GB).
+    if (e.key == "cone_generators" && (read_int(e.value, "cone_generators") < 2 || read_int(e.value, "cone_generators") > 16))
+      throw SpecError(e.value.where, "cone_generators must be a whole number from 2 to 16");
   }
 }
 
@@ -561,7 +563,10 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
         else throw SpecError(c->where, "unknown combination '" + s + "'" + hint(s, {"serial", "parallel"}));
       }
     });
-    if (const Value* cr = qr.get("criteria")) {
+    const Value* cr = qr.get("criteria");
+    if (!cr || (cr->is_sequence() && cr->items.empty()))
+      ctx.sink.warn(q->where, "the quality block has no criteria: no quality stage runs");
+    if (cr) {
       static const std::vector<std::string> indices = {"force_closure", "manipulability", "isotropy", "grasp_volume"};
       each_item(ctx, require_sequence(*cr, "criteria"), [&](const Value& c) {
         MapReader ir(c, "a quality criterion", keys_of("criterion"), ctx);
@@ -576,6 +581,10 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
             if (!ps->is_map()) throw SpecError(ps->where, "quality parameters must be a map");
             check_parameters(s.index, *ps);
             for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
+          }
+          if (s.index == "force_closure" || s.index == "grasp_volume") {  // the cone in effect: planner.yaml and diff see it
+            s.parameters.try_emplace("mu", QualityCriterionSpec::kDefaultMu);
+            s.parameters.try_emplace("cone_generators", QualityCriterionSpec::kDefaultConeGenerators);
           }
         });
         ok &= recover(ctx, [&] {

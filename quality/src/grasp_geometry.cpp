@@ -30,7 +30,7 @@ Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& r) {
 }  // namespace
 
 void GraspGeometry::check() const {
-  if (pushes.size() != points_mm.size())
+  if (!pushes.empty() && pushes.size() != points_mm.size())
     throw std::invalid_argument("a grasp geometry needs one push per contact point (" + std::to_string(pushes.size()) + " pushes, " +
                                 std::to_string(points_mm.size()) + " points)");
   for (const auto& p : pushes)
@@ -56,8 +56,12 @@ WrenchFrame wrench_frame(const GraspGeometry& g) {
   if (g.contacts() == 0) return f;
   for (const auto& p : g.points_mm) f.reference_mm += p;
   f.reference_mm /= static_cast<double>(g.contacts());
+  // A planar grasp's torques are about the plane normal: only the offsets in the plane count
+  // (the contacts' heights along the normal are a freedom the planar problem does not have).
+  const Eigen::Matrix3d in_plane =
+      g.plane_normal ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() - *g.plane_normal * g.plane_normal->transpose()) : Eigen::Matrix3d::Identity();
   double rho = 0.0;
-  for (const auto& p : g.points_mm) rho = std::max(rho, (p - f.reference_mm).norm());
+  for (const auto& p : g.points_mm) rho = std::max(rho, (in_plane * (p - f.reference_mm)).norm());
   f.rho_mm = rho > 0.0 ? rho : 1.0;
   if (g.plane_normal) {
     const Eigen::Vector3d e3 = *g.plane_normal;
@@ -99,6 +103,7 @@ int cone_edges(const WrenchFrame& f, int generators) { return f.dims == 6 ? gene
 
 Eigen::MatrixXd primitive_wrenches(const GraspGeometry& g, const WrenchFrame& f, double mu, int generators) {
   if (!(mu > 0.0)) throw std::invalid_argument("the friction coefficient must be positive");
+  if (g.pushes.empty() && g.contacts() > 0) throw std::invalid_argument("the primitive wrenches need each contact's push (normal)");
   if (f.dims == 6 && generators < 3) throw std::invalid_argument("a friction cone in space needs at least 3 edges");
   const int edges = cone_edges(f, generators);
   const Eigen::MatrixXd G = grasp_matrix(g, f);
@@ -116,7 +121,6 @@ Eigen::MatrixXd primitive_wrenches(const GraspGeometry& g, const WrenchFrame& f,
         const Eigen::Vector3d t = f.basis.col(2).cross(n);
         force = n + (e == 0 ? mu : -mu) * t;
       }
-      force.normalize();
       const Eigen::VectorXd local = (f.basis.transpose() * force).head(k);
       W.col(edges * c + e) = G.middleCols(k * c, k) * local;
     }

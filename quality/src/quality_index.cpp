@@ -28,6 +28,7 @@ class HullIndex : public QualityIndex {
   HullIndex(double mu, int generators) : mu_(mu), generators_(generators) {}
 
  protected:
+  double mu() const { return mu_; }
   WrenchHull hull(const GraspGeometry& g) const {
     const WrenchFrame f = wrench_frame(g);
     return wrench_hull(primitive_wrenches(g, f, mu_, generators_));
@@ -45,7 +46,9 @@ class ForceClosure final : public HullIndex {
  public:
   using HullIndex::HullIndex;
   std::string name() const override { return "force_closure"; }
-  double upper_bound() const override { return 1.0; }
+  // A ball of radius epsilon in the hull reaches no farther along a pure force direction than
+  // the longest force of a primitive wrench.
+  double upper_bound() const override { return std::sqrt(1.0 + mu() * mu()); }
 
  private:
   IndexValue DoEval(const GraspGeometry& g) const override {
@@ -143,8 +146,10 @@ std::unique_ptr<QualityIndex> make_quality_index(const std::string& name, const 
   const bool friction = name == "force_closure" || name == "grasp_volume";
   for (const auto& [key, value] : parameters)
     if (!friction || (key != "mu" && key != "cone_generators")) throw std::invalid_argument(name + " has no parameter '" + key + "'");
-  const double mu = parameters.count("mu") ? parameters.at("mu") : kDefaultMu;
-  const double gens = parameters.count("cone_generators") ? parameters.at("cone_generators") : kDefaultConeGenerators;
+  if (friction && !(parameters.count("mu") && parameters.count("cone_generators")))
+    throw std::invalid_argument(name + " needs mu and cone_generators");
+  const double mu = friction ? parameters.at("mu") : 0.0;
+  const double gens = friction ? parameters.at("cone_generators") : 0.0;
   if (friction && !(mu > 0.0)) throw std::invalid_argument("the friction coefficient mu must be positive");
   if (friction && !(gens >= 2 && gens == std::floor(gens) && gens <= 1e6))
     throw std::invalid_argument("cone_generators must be a whole number of at least 2");

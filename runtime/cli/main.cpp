@@ -66,7 +66,8 @@ int exit_for(runtime::StageStatus s) {
     case runtime::StageStatus::kOk: return kOk;
     case runtime::StageStatus::kInfeasible: return kInfeasible;
     case runtime::StageStatus::kLimit:
-    case runtime::StageStatus::kUnreachable: return kLimit;
+    case runtime::StageStatus::kUnreachable:
+    case runtime::StageStatus::kRejected: return kLimit;
   }
   return kInternal;
 }
@@ -184,7 +185,7 @@ int main(int argc, char** argv) {
   compile->add_option("-o,--output", out_dir, "output directory")->required();
   compile->add_flag("--force", force, "replace an earlier run in the output directory");
 
-  auto* run = app.add_subcommand("run", "run the pipeline stages that exist on a task, into a run directory");
+  auto* run = app.add_subcommand("run", "run the task's stages into a run directory: compile, solve (grasp.json), quality (quality.json, when the task has criteria), plan (path.json, when it has an arm, a scene and a plan block)");
   run->add_option("SPEC", spec, "task spec")->required();
   run->add_option("-o,--output", out_dir, "run directory")->required();
   run->add_flag("--force", force, "replace an earlier run in the output directory");
@@ -332,9 +333,10 @@ int main(int argc, char** argv) {
           runtime::check_runnable(loaded);
           std::cout << s << ": ok (" << grammar::kind_of(loaded.spec) << ")\n";
         } catch (const grammar::SpecError& e) {
+          std::vector<grammar::Diagnostic> fresh;  // each warning once across the files
           for (const auto& w : e.warnings())
-            if (warned.insert(w.str()).second) std::cerr << w.str() << "\n";
-          std::cerr << e.report() << "\n";
+            if (warned.insert(w.str()).second) fresh.push_back(w);
+          std::cerr << e.report_with(fresh) << "\n";
           status = kBadInput;
         }
       }
@@ -370,10 +372,7 @@ int main(int argc, char** argv) {
       require_utf8_paths(task, out);
       std::vector<std::unique_ptr<runtime::Stage>> stages;
       if (*compile) stages.push_back(runtime::make_compile_stage());
-      else if (*solve) {
-        stages.push_back(runtime::make_solve_stage(limits));
-        if (runtime::has_quality_stage(task.task())) stages.push_back(runtime::make_quality_stage());
-      }
+      else if (*solve) stages.push_back(runtime::make_solve_stage(limits));
       else {
         runtime::PlanLimits run_plan_limits;
         run_plan_limits.max_seconds = limits.max_seconds;
@@ -409,8 +408,7 @@ int main(int argc, char** argv) {
       return d.equal() ? kOk : kDifferent;
     }
   } catch (const grammar::SpecError& e) {
-    for (const auto& w : e.warnings()) std::cerr << w.str() << "\n";
-    std::cerr << e.report() << "\n";
+    std::cerr << e.report_with(e.warnings()) << "\n";
     return kBadInput;
   } catch (const runtime::UsageError& e) {
     std::cerr << "taskgrasp: error: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include "taskgrasp/compiler/mesh_io.h"
 #include "taskgrasp/compiler/transforms.h"
 #include "taskgrasp/compiler/urdf_import.h"
+#include "taskgrasp/runtime/grasp_quality.h"
 #include "taskgrasp/runtime/stage.h"
 
 #include "plan_checks.h"
@@ -62,6 +63,7 @@ CompiledTask compile_task(grammar::LoadedSpec loaded) {
   out.mesh_triangles = read_meshes(task.hand.collision) + read_meshes(task.object.collision) +
                        (task.scene ? read_meshes(task.scene->obstacles) : 0);
   compiler::CompiledSystem built = compiler::build_system(task, co);
+  check_quality_criteria(task);
   out.links = built.links;
   out.original = co.eliminate_positions ? compiler::eliminate_positions(built.system) : std::move(built.system);
   out.canonical = compiler::to_canonical(out.original);

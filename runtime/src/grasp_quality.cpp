@@ -89,18 +89,21 @@ std::string four_digits(double x) {
 
 }  // namespace
 
-quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compiler::Configuration& cfg) {
+quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compiler::Configuration& cfg, std::string* no_normal) {
   quality::GraspGeometry g;
   const auto poses = compiler::forward_kinematics(task.hand, cfg.angles);
   std::vector<std::pair<std::string, Eigen::Vector3d>> local;  // each contact's link and its point there
+  std::string missing;
   for (const auto& c : task.contacts) {
     const ContactGeometry cg = contact_geometry(task, cfg, poses, c);
     const Eigen::Vector3d push = cg.normal_object.norm() > 0 ? Eigen::Vector3d(-cg.normal_object) : cg.normal_hand;
-    if (!(push.norm() > 0))
-      throw std::invalid_argument("contact " + c.name() + " has no normal (both its patches are curves): the quality indices need one");
     g.points_mm.push_back(cg.point_hand);
-    g.pushes.push_back(push.normalized());
-    g.tangents.push_back(cone_tangent(task, cfg, poses, c, g.pushes.back()));
+    if (push.norm() > 0) {
+      g.pushes.push_back(push.normalized());
+      g.tangents.push_back(cone_tangent(task, cfg, poses, c, g.pushes.back()));
+    } else if (missing.empty()) {
+      missing = "contact " + c.name() + " has no normal (neither of its patches is a surface)";
+    }
     const std::string& link = hand_patch(task, c).link;
     const compiler::LinkPose& lk = poses.at(link);
     local.emplace_back(link, lk.rotation.transpose() * (cg.point_hand - lk.position_mm));
@@ -123,6 +126,11 @@ quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compi
     for (int c = 0; c < g.contacts(); ++c)
       g.jacobian_mm.block<3, 1>(3 * c, static_cast<Eigen::Index>(k)) = (at[1].col(c) - at[0].col(c)) / (2.0 * kDifferenceStep);
   }
+  if (!missing.empty()) {  // no pushes at all: the hull indices cannot be evaluated
+    g.pushes.clear();
+    g.tangents.clear();
+    if (no_normal) *no_normal = missing;
+  }
   if (const auto axis = common_revolute_axis(task, poses)) {
     bool in_plane = true;
     for (const auto& p : g.pushes) in_plane = in_plane && std::abs(p.dot(*axis)) <= kInPlane;
@@ -142,36 +150,58 @@ quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compi
   return g;
 }
 
+void check_quality_criteria(const grammar::TaskSpec& task) {
+  const auto zero = compiler::forward_kinematics(task.hand, {});
+  for (const auto& spec : task.quality.criteria) {
+    const std::map<std::string, double>& params = spec.parameters;  // the defaults filled in by the grammar
+    const bool hull = spec.index == "force_closure" || spec.index == "grasp_volume";
+    if (hull) {
+      for (const auto& c : task.contacts) {
+        const grammar::PatchSpec* op = grammar::find_patch(task.object.patches, c.object_patch);
+        if (!hand_patch(task, c).patch.is_surface() && !(op && op->patch.is_surface()))
+          throw grammar::SpecError(spec.where, spec.index + " needs each contact's normal, and contact " + c.name() +
+                                                   " has none (neither of its patches is a surface)");
+      }
+      // Joints about parallel axes stay parallel whatever the angles: the zero pose decides.
+      if (params.at("cone_generators") < 3 && !common_revolute_axis(task, zero))
+        throw grammar::SpecError(spec.where, "cone_generators 2 is the planar cone, and no grasp of this task is planar: the joints that "
+                                             "carry its contacts are not all revolute about parallel axes (a cone in space takes 3 or more)");
+    }
+    const double bound = quality::make_quality_index(spec.index, params)->upper_bound();
+    if (spec.threshold > bound)
+      throw grammar::SpecError(spec.where, "threshold " + grammar::format_number(spec.threshold) + " can never be met: " + spec.index +
+                                               " is at most " + four_digits(bound) + (hull ? " (sqrt(1 + mu^2))" : ""));
+  }
+}
+
 QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Configuration& cfg) {
   QualityReport r;
-  quality::GraspGeometry g;
-  std::string unusable;  // why the grasp has no geometry the indices can read
-  try {
-    g = grasp_geometry(task, cfg);
-  } catch (const std::invalid_argument& e) {
-    unusable = e.what();
-  }
+  std::string no_normal;
+  const quality::GraspGeometry g = grasp_geometry(task, cfg, &no_normal);
   r.frame = quality::wrench_frame(g);
-  r.accepted = unusable.empty();
+  r.accepted = true;
   double value = 0.0;
   for (const auto& spec : task.quality.criteria) {
     CriterionResult c;
     c.criterion = spec;
-    if (spec.index == "force_closure" || spec.index == "grasp_volume") {
-      c.criterion.parameters.try_emplace("mu", quality::kDefaultMu);
-      c.criterion.parameters.try_emplace("cone_generators", quality::kDefaultConeGenerators);
-    }
-    if (!unusable.empty()) {
-      c.reason = unusable;
-    } else if (r.frame.dims == 6 && c.criterion.parameters.count("cone_generators") && c.criterion.parameters.at("cone_generators") < 3) {
+    const bool hull = spec.index == "force_closure" || spec.index == "grasp_volume";
+    if (hull && r.frame.dims == 3) c.criterion.parameters["cone_generators"] = 2;  // the plane's cone, as used
+    if (hull && !no_normal.empty()) {
+      c.reason = no_normal;
+    } else if (hull && r.frame.dims == 6 && c.criterion.parameters.at("cone_generators") < 3) {
       c.reason = "cone_generators 2 is the planar cone, and this grasp is not planar (its contacts' joints are not all revolute about "
                  "parallel axes orthogonal to every contact normal)";
     } else {
-      const quality::IndexValue v = quality::make_quality_index(spec.index, c.criterion.parameters)->Eval(g);
-      c.value = v.value;
-      c.reason = v.reason;
-      c.meets_threshold = v.value >= spec.threshold;
-      value += spec.weight * v.value;
+      try {
+        const quality::IndexValue v = quality::make_quality_index(spec.index, c.criterion.parameters)->Eval(g);
+        c.value = v.value;
+        c.reason = v.reason;
+        c.meets_threshold = v.value >= spec.threshold;
+        value += spec.weight * v.value;
+      } catch (const std::runtime_error& e) {  // qhull failed on these wrenches: said, not thrown
+        const std::string what = e.what();
+        c.reason = what.substr(0, what.find('\n'));
+      }
     }
     r.accepted = r.accepted && c.meets_threshold;
     r.criteria.push_back(std::move(c));
@@ -218,10 +248,10 @@ std::string quality_summary(const QualityReport& r) {
   for (std::size_t k = 0; k < r.criteria.size(); ++k) {
     const CriterionResult& c = r.criteria[k];
     s += (k == 0 ? ": " : ", ") + c.criterion.index + " " + (c.value ? four_digits(*c.value) : std::string("not evaluated"));
-    s += c.meets_threshold ? "" : " (below its threshold " + grammar::format_number(c.criterion.threshold) + ")";
+    if (c.value && !c.meets_threshold) s += " (below its threshold " + grammar::format_number(c.criterion.threshold) + ")";
   }
   if (r.accepted) s += "; accepted, value " + four_digits(*r.value);
-  else s += "; not accepted";
+  else s += "; not accepted (another grasp may be: the optimize stage, which would search for one, has not landed; see quality.json)";
   return s;
 }
 

@@ -55,7 +55,7 @@ PipelineResult run_pipeline(const CompiledTask& task, const std::vector<std::uni
       if (out.has(name)) inputs.push_back(name);
     const StageOutcome o = stage->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    static const char* names[] = {"ok", "infeasible", "limit", "unreachable"};
+    static const char* names[] = {"ok", "infeasible", "limit", "unreachable", "rejected"};
     nlohmann::ordered_json entry = {{"stage", stage->name()}, {"status", names[static_cast<int>(o.status)]}};
     if (o.seed) entry["seed"] = *o.seed;
     entry["inputs"] = inputs;

@@ -20,7 +20,10 @@ class QualityStage final : public Stage {
     const QualityReport report = evaluate_quality(task, cfg);
     ctx.out.write("quality.json", quality_json(task, report));
     StageOutcome o;
-    o.message = quality_summary(report);
+    // A grasp below a threshold is an outcome, not a failure of the stage: quality.json says
+    // why, and the run exits 4 (nothing is claimed of the task: another grasp may meet them).
+    o.status = report.accepted ? StageStatus::kOk : StageStatus::kRejected;
+    o.message = report.accepted ? quality_summary(report) : "quality: " + quality_summary(report);  // a failing stage's line is not prefixed
     return o;
   }
 };

@@ -6,6 +6,7 @@ Usage: cli_test.py TASKGRASP_BINARY SOURCE_DIR
 """
 import hashlib
 import json
+import math
 import os
 import pathlib
 import shutil
@@ -37,20 +38,25 @@ with tempfile.TemporaryDirectory() as tmp:
     check(set(g["joints"]) >= {"index.mcp.flexion", "thumb.base"}, "joints by name")
     # Deterministic: the same run twice writes the same bytes; only timings.json differs.
     solve("examples/default.yaml", tmp / "b")
-    for n in ("grasp.json", "quality.json", "manifest.json"):
+    for n in ("grasp.json", "manifest.json"):
         check((tmp / "a" / n).read_bytes() == (tmp / "b" / n).read_bytes(), f"two runs with the same seed write the same {n}")
     check("seconds" not in g["stats"], "no time in grasp.json")
     t = json.loads((tmp / "a/timings.json").read_text())
-    check([s["stage"] for s in t["stages"]] == ["solve", "quality"] and t["stages"][0]["solver_seconds"] >= 0,
-          f"timings.json has the solve and quality stages' times ({t})")
-    # The quality stage: the task's criteria at the grasp (thesis ch.4). Two hard fingers hold
-    # no torque about the line through them, so the pinch has no force closure, and the object
-    # spins about that line with the joints still: both indices 0, each saying why.
-    q = json.loads((tmp / "a/quality.json").read_text())
+    check([s["stage"] for s in t["stages"]] == ["solve"] and t["stages"][0]["solver_seconds"] >= 0,
+          f"timings.json has the solve stage's times ({t})")
+    check(not (tmp / "a/quality.json").exists(), "solve runs the solve stage only")
+    # The quality stage (run): the task's criteria at the grasp (thesis ch.4). Two hard fingers
+    # hold no torque about the line through them, so the pinch has no force closure, and the
+    # object spins about that line with the joints still: both indices 0, each saying why.
+    r = run_verb("run", "examples/default.yaml", tmp / "qa")
+    run_verb("run", "examples/default.yaml", tmp / "qb")
+    check((tmp / "qa/quality.json").read_bytes() == (tmp / "qb/quality.json").read_bytes(), "two runs write the same quality.json")
+    q = json.loads((tmp / "qa/quality.json").read_text())
     jsonschema.validate(q, quality_schema)
-    m = json.loads((tmp / "a/manifest.json").read_text())
-    check([(s["stage"], s["inputs"], s["outputs"]) for s in m["stages"]] ==
-          [("solve", [], ["grasp.json"]), ("quality", ["grasp.json"], ["quality.json"])], f"the manifest's stages ({m['stages']})")
+    m = json.loads((tmp / "qa/manifest.json").read_text())
+    check([(s["stage"], s["status"], s["inputs"], s["outputs"]) for s in m["stages"]] ==
+          [("compile", "ok", [], ["system.eqs", "system.canonical.eqs", "planner.yaml", "summary.json"]), ("solve", "ok", [], ["grasp.json"]),
+           ("quality", "ok", ["grasp.json"], ["quality.json"])], f"the manifest's stages ({m['stages']})")
     check([(c["index"], c["value"], c["reason"], c["meets_threshold"]) for c in q["criteria"]] ==
           [("force_closure", 0.0, "the primitive wrenches span 5 of 6 dimensions (no force closure)", True),
            ("manipulability", 0.0, "the object can move with the joints still (the contacts do not hold it)", True)],
@@ -66,13 +72,49 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0 and q["wrench_frame"]["dims"] == 3 and q["wrench_frame"]["plane_normal"] == [0.0, 0.0, 1.0],
           f"the circles grasp is planar ({r.stderr} {q['wrench_frame']})")
     fc = q["criteria"][0]
-    check(fc["index"] == "force_closure" and 0 < fc["value"] <= 1 and fc["reason"] == "", f"the circles grasp has force closure ({fc})")
+    check(fc["index"] == "force_closure" and 0 < fc["value"] <= math.sqrt(2) and fc["reason"] == "", f"the circles grasp has force closure ({fc})")
     check(q["accepted"] == all(c["meets_threshold"] for c in q["criteria"]), "accepted when every threshold is met")
+    # A grasp below a threshold: exit 4 (nothing is claimed of the task: another grasp may meet
+    # it), the manifest's status "rejected", quality.json beside grasp.json saying which.
+    strict = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
+    (tmp / "strict.yaml").write_text(strict.replace("{index: manipulability, threshold: 0,", "{index: manipulability, threshold: 0.5,"))
+    r = run_verb("run", tmp / "strict.yaml", tmp / "strict")
+    q = json.loads((tmp / "strict/quality.json").read_text())
+    m = json.loads((tmp / "strict/manifest.json").read_text())
+    check(r.returncode == 4 and m["stages"][-1]["stage"] == "quality" and m["stages"][-1]["status"] == "rejected"
+          and not q["accepted"] and q["value"] is None and not q["criteria"][1]["meets_threshold"]
+          and "manipulability 0 (below its threshold 0.5); not accepted" in r.stderr,
+          f"a grasp below its threshold: exit 4, rejected ({r.returncode}: {r.stderr.strip()} {m['stages'][-1]})")
+    # What no grasp of the task can give is refused before any stage, by validate as by run, at
+    # the criterion: a hull index on a contact without a normal (a probe's point fingertip on the
+    # scalpel's end line was an internal error after the solve), the planar cone on the SA hand,
+    # a threshold above the index's largest value.
+    pinch = strict.replace("{index: manipulability, threshold: 0.5,", "{index: manipulability, threshold: 0,")
+    for label, text, why in (
+            ("no_normal", "kind: task\nname: t\nhand: hands/planar2.yaml\nobject: objects/scalpel.yaml\ncontacts:\n"
+             "  - {hand: f1.tip, object: handle.end}\n  - {hand: f2.tip, object: handle.left}\n"
+             "quality:\n  criteria:\n    - {index: isotropy}\n    - {index: grasp_volume}\n",
+             "no_normal.yaml:11:7: error: grasp_volume needs each contact's normal, and contact f1.tip~handle.end has none (neither of its patches is a surface)"),
+            ("planar_cone", pinch.replace("cone_generators: 8", "cone_generators: 2"),
+             "error: cone_generators 2 is the planar cone, and no grasp of this task is planar"),
+            ("unreachable_threshold", pinch.replace("{index: manipulability, threshold: 0,", "{index: manipulability, threshold: 2,"),
+             "error: threshold 2 can never be met: manipulability is at most 1")):
+        (tmp / f"{label}.yaml").write_text(text)
+        for verb in ("validate", "run"):
+            args = [exe, "-I", str(root / "specs"), verb, str(tmp / f"{label}.yaml")] + (["-o", str(tmp / label)] if verb == "run" else [])
+            r = subprocess.run(args, capture_output=True, text=True)
+            check(r.returncode == 2 and why in r.stderr and not (tmp / label).exists(), f"{verb} {label}: exit 2 at the criterion ({r.returncode}: {r.stderr.strip()})")
+    # A quality block without criteria runs nothing, and says so (a probe's `quality: {}` was
+    # silent).
+    (tmp / "empty_quality.yaml").write_text(pinch[:pinch.index("quality:")] + "quality: {combination: serial}\n" + pinch[pinch.index("stages:"):])
+    r = subprocess.run([exe, "validate", str(tmp / "empty_quality.yaml")], capture_output=True, text=True)
+    check(r.returncode == 0 and "warning: the quality block has no criteria: no quality stage runs" in r.stderr,
+          f"an empty quality block warns ({r.returncode}: {r.stderr.strip()})")
     # A task without criteria has no quality stage.
     plain = (root / "examples/default.yaml").read_text().replace("../specs/", str(root / "specs") + "/")
     plain = plain[:plain.index("quality:")] + plain[plain.index("stages:"):]
     (tmp / "plain.yaml").write_text(plain)
-    r = solve(tmp / "plain.yaml", tmp / "plain")
+    r = run_verb("run", tmp / "plain.yaml", tmp / "plain")
     check(r.returncode == 0 and not (tmp / "plain/quality.json").exists() and "quality" not in r.stdout,
           f"no quality.json without criteria ({r.stdout})")
     # --force replaces the run as written, never a change made to it since.

@@ -12,8 +12,17 @@
 namespace taskgrasp::quality {
 namespace {
 
+// The cone parameters the grammar fills in when a criterion names none: mu 1, 8 edges.
+std::map<std::string, double> with_cone(const std::string& index, std::map<std::string, double> p) {
+  if (index == "force_closure" || index == "grasp_volume") {
+    p.try_emplace("mu", 1.0);
+    p.try_emplace("cone_generators", 8);
+  }
+  return p;
+}
+
 double eval(const std::string& index, const GraspGeometry& g, std::map<std::string, double> p = {}) {
-  return make_quality_index(index, p)->Eval(g).value;
+  return make_quality_index(index, with_cone(index, std::move(p)))->Eval(g).value;
 }
 
 // Contacts at `points` pushing towards the origin, each point moved by its own two (in a
@@ -22,43 +31,55 @@ GraspGeometry pushing_to_origin(const std::vector<Eigen::Vector3d>& points, bool
   GraspGeometry g;
   for (const auto& p : points) {
     g.points_mm.push_back(p);
-    g.pushes.push_back(-p.normalized());
+    g.pushes.push_back(-(planar ? Eigen::Vector3d(p.x(), p.y(), 0) : p).normalized());  // towards the normal through the origin
   }
   g.jacobian_mm = Eigen::MatrixXd::Identity(3 * static_cast<int>(points.size()), 3 * static_cast<int>(points.size()));
   if (planar) g.plane_normal = Eigen::Vector3d::UnitZ();
   return g;
 }
 
-// Planar, two antipodal contacts at (+-1, 0), mu = 1: the four primitive wrenches are
-// (+-1, +-1, +-1)/sqrt(2) with an even number of minus signs... a regular tetrahedron about the
-// origin of circumradius sqrt(3/2), so its inradius (epsilon) is sqrt(3/2)/3 = 1/sqrt(6) and its
-// volume, with edge 2, is 2^3/(6 sqrt(2)) = 2 sqrt(2)/3.
+// Planar, two antipodal contacts at (+-1, 0), mu = 1: the four primitive wrenches (unit normal
+// component) are (+-1, +-1, +-1) with an even number of minus signs, a regular tetrahedron about
+// the origin of circumradius sqrt(3): its inradius (epsilon) is sqrt(3)/3 = 1/sqrt(3), and its
+// volume, with edge 2 sqrt(2), is (2 sqrt(2))^3 / (6 sqrt(2)) = 8/3.
 TEST(ForceClosure, PlanarAntipodalPairIsTheRegularTetrahedron) {
   const GraspGeometry g = pushing_to_origin({{1, 0, 0}, {-1, 0, 0}}, true);
-  EXPECT_NEAR(eval("force_closure", g, {{"mu", 1}}), 1.0 / std::sqrt(6.0), 1e-12);
-  EXPECT_NEAR(eval("grasp_volume", g, {{"mu", 1}}), 2.0 * std::sqrt(2.0) / 3.0, 1e-12);
-  // The same pair in millimetres, 40 mm apart, elsewhere in the plane: the same numbers.
-  const GraspGeometry h = pushing_to_origin({{20, 0, 0}, {-20, 0, 0}}, true);
-  EXPECT_NEAR(eval("force_closure", h, {{"mu", 1}}), 1.0 / std::sqrt(6.0), 1e-12);
+  EXPECT_NEAR(eval("force_closure", g, {{"mu", 1}}), 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(eval("grasp_volume", g, {{"mu", 1}}), 8.0 / 3.0, 1e-12);
+  // The same pair in millimetres, 40 mm apart, elsewhere in the plane and at two heights
+  // along its normal (which a planar grasp's torques do not see): the same numbers.
+  const GraspGeometry h = pushing_to_origin({{20, 0, 4}, {-20, 0, -4}}, true);
+  EXPECT_NEAR(eval("force_closure", h, {{"mu", 1}}), 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(wrench_frame(h).rho_mm, 20.0, 1e-12);
 }
 
-// Below mu = 0 there is no cone; with a smaller mu the cone narrows and so does epsilon.
+// A wider cone only adds wrenches: epsilon and the volume never fall as mu grows (a probe found
+// them falling beyond mu = 2 with unit-length edges, whose normal part shrinks as the cone
+// opens).
 TEST(ForceClosure, GrowsWithFriction) {
   const double s = std::sqrt(3.0) / 2;
   const GraspGeometry g = pushing_to_origin({{1, 0, 0}, {-0.5, s, 0}, {-0.5, -s, 0}}, false);
-  const double low = eval("force_closure", g, {{"mu", 0.2}});
-  const double mid = eval("force_closure", g, {{"mu", 0.5}});
-  const double high = eval("force_closure", g, {{"mu", 1.0}});
-  EXPECT_GT(low, 0.0);  // three contacts at 120 deg on a circle, with friction: closure
-  EXPECT_LT(low, mid);
-  EXPECT_LT(mid, high);
-  EXPECT_LE(high, 1.0);
+  const GraspGeometry planar = pushing_to_origin({{1, 0, 0}, {-0.5, s, 0}, {-0.5, -s, 0}}, true);
+  double last = 0.0, last_volume = 0.0, last_planar = 0.0;
+  for (const double mu : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 100.0}) {
+    SCOPED_TRACE(mu);
+    const double e = eval("force_closure", g, {{"mu", mu}});
+    const double v = eval("grasp_volume", g, {{"mu", mu}});
+    const double p = eval("force_closure", planar, {{"mu", mu}});
+    EXPECT_GT(e, last);  // three contacts at 120 deg on a circle, with friction: closure
+    EXPECT_GT(v, last_volume);
+    EXPECT_GE(p, last_planar);
+    EXPECT_LE(e, std::sqrt(1 + mu * mu));
+    last = e;
+    last_volume = v;
+    last_planar = p;
+  }
 }
 
 // Two hard fingers cannot resist a torque about the line through them: 5 of 6 dimensions.
 TEST(ForceClosure, TwoContactsInSpaceSpanFiveDimensions) {
   const GraspGeometry g = pushing_to_origin({{0, 0, 1}, {0, 0, -1}}, false);
-  const IndexValue v = make_quality_index("force_closure", {})->Eval(g);
+  const IndexValue v = make_quality_index("force_closure", with_cone("force_closure", {}))->Eval(g);
   EXPECT_EQ(v.value, 0.0);
   EXPECT_EQ(v.reason, "the primitive wrenches span 5 of 6 dimensions (no force closure)");
   EXPECT_EQ(eval("grasp_volume", g), 0.0);
@@ -74,12 +95,12 @@ TEST(ForceClosure, ContactsPushingOneWayDoNotEncloseTheOrigin) {
     g.pushes.push_back((Eigen::Vector3d(5, 5, 20) - p).normalized());  // up, towards a point above
   }
   g.jacobian_mm = Eigen::MatrixXd::Zero(12, 0);
-  const IndexValue v = make_quality_index("force_closure", {{"mu", 0.5}})->Eval(g);
+  const IndexValue v = make_quality_index("force_closure", with_cone("force_closure", {{"mu", 0.5}}))->Eval(g);
   EXPECT_EQ(v.value, 0.0);
   EXPECT_EQ(v.reason, "the origin is not inside the hull of the primitive wrenches (no force closure)");
   EXPECT_GT(eval("grasp_volume", g, {{"mu", 0.5}}), 0.0);  // full-dimensional, off the origin
   for (auto& p : g.pushes) p = Eigen::Vector3d::UnitZ();
-  EXPECT_EQ(make_quality_index("grasp_volume", {{"mu", 0.5}})->Eval(g).reason,
+  EXPECT_EQ(make_quality_index("grasp_volume", with_cone("grasp_volume", {{"mu", 0.5}}))->Eval(g).reason,
             "the primitive wrenches span 5 of 6 dimensions (no force closure)");
 }
 
@@ -148,7 +169,8 @@ TEST(Manipulability, DegenerateGraspsSayWhy) {
 TEST(QualityIndex, MisuseIsAnException) {
   EXPECT_THROW(make_quality_index("force_closur", {}), std::invalid_argument);
   EXPECT_THROW(make_quality_index("isotropy", {{"mu", 1}}), std::invalid_argument);
-  EXPECT_THROW(make_quality_index("force_closure", {{"cone_generators", 2.5}}), std::invalid_argument);
+  EXPECT_THROW(make_quality_index("force_closure", {{"mu", 1}, {"cone_generators", 2.5}}), std::invalid_argument);
+  EXPECT_THROW(make_quality_index("force_closure", {{"mu", 1}}), std::invalid_argument);  // no cone_generators
   GraspGeometry g = pushing_to_origin({{1, 0, 0}, {-1, 0, 0}}, false);
   g.pushes[0] *= 2.0;  // not unit
   EXPECT_THROW(make_quality_index("isotropy", {})->Eval(g), std::invalid_argument);
@@ -156,7 +178,7 @@ TEST(QualityIndex, MisuseIsAnException) {
   g.jacobian_mm.resize(5, 6);  // not 3 rows per contact
   EXPECT_THROW(make_quality_index("manipulability", {})->Eval(g), std::invalid_argument);
   // A spatial grasp takes a cone of 3 edges or more.
-  EXPECT_THROW(make_quality_index("force_closure", {{"cone_generators", 2}})->Eval(pushing_to_origin({{1, 0, 0}, {-1, 0, 0}}, false)),
+  EXPECT_THROW(make_quality_index("force_closure", {{"mu", 1}, {"cone_generators", 2}})->Eval(pushing_to_origin({{1, 0, 0}, {-1, 0, 0}}, false)),
                std::invalid_argument);
 }
 

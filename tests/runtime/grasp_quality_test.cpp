@@ -95,19 +95,18 @@ TEST(GraspQuality, PlanarConeOnASpatialGraspIsNotEvaluated) {
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
   auto task = testing::planted_task(hand, {"index.tip", "thumb.tip", "middle.tip"}, compiler::random_angles(hand, 4), cfg);
-  task.quality.criteria.push_back({"force_closure", {{"cone_generators", 2}}, 0.0, 1.0, {}});
+  task.quality.criteria.push_back({"force_closure", {{"mu", 1}, {"cone_generators", 2}}, 0.0, 1.0, {}});
   task.quality.criteria.push_back({"isotropy", {}, 0.0, 1.0, {}});
   const runtime::QualityReport r = runtime::evaluate_quality(task, cfg);
   EXPECT_FALSE(r.criteria[0].value);
   EXPECT_NE(r.criteria[0].reason.find("cone_generators 2 is the planar cone"), std::string::npos);
-  EXPECT_EQ(r.criteria[0].criterion.parameters.at("mu"), 1.0);  // the default, in effect
   EXPECT_TRUE(r.criteria[1].value);
   EXPECT_FALSE(r.accepted);
   EXPECT_FALSE(r.value);
 }
 
-// A contact between two curves has no normal: no index can be evaluated, each says why, and
-// the grasp is not accepted (rather than the stage failing after the solve).
+// A contact between two curves has no normal: the hull indices cannot be evaluated and say why
+// (the stage once failed after the solve, exit 70), the others can; the grasp is not accepted.
 TEST(GraspQuality, ContactBetweenTwoCurvesIsNotEvaluated) {
   const auto hand = testing::load_hand("specs/hands/sah.yaml");
   compiler::Configuration cfg;
@@ -117,13 +116,12 @@ TEST(GraspQuality, ContactBetweenTwoCurvesIsNotEvaluated) {
     if (p.name == task.contacts[0].hand_patch) p.patch = line;
   for (auto& p : task.object.patches)
     if (p.name == task.contacts[0].object_patch) p.patch = line;
-  task.quality.criteria.push_back({"force_closure", {}, 0.0, 1.0, {}});
+  task.quality.criteria.push_back({"force_closure", {{"mu", 1}, {"cone_generators", 8}}, 0.0, 1.0, {}});
   task.quality.criteria.push_back({"manipulability", {}, 0.0, 1.0, {}});
   const runtime::QualityReport r = runtime::evaluate_quality(task, cfg);
-  for (const auto& c : r.criteria) {
-    EXPECT_FALSE(c.value);
-    EXPECT_EQ(c.reason, "contact " + task.contacts[0].name() + " has no normal (both its patches are curves): the quality indices need one");
-  }
+  EXPECT_FALSE(r.criteria[0].value);
+  EXPECT_EQ(r.criteria[0].reason, "contact " + task.contacts[0].name() + " has no normal (neither of its patches is a surface)");
+  EXPECT_TRUE(r.criteria[1].value);  // manipulability needs the points only
   EXPECT_FALSE(r.accepted);
 }
 

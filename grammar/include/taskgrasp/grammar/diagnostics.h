@@ -55,6 +55,10 @@ class SpecError : public std::runtime_error {
   /// The full report: "file:line:col: error: message" plus one "  included from" line per
   /// link; then the same for each of more(), and a note if the load stopped at its limit.
   std::string report() const;
+  /// report() with `warnings` among its lines in the order of the file: within one file by
+  /// line and column, a warning in another file than the next error before it, as raised
+  /// (a compiler's order, so that a warning at line 3 is not read after an error at line 40).
+  std::string report_with(const std::vector<Diagnostic>& warnings) const;
 
   /// The errors after this one in the same load, in the order of the file (empty unless the
   /// load went on after errors). `stopped`: there were more than the load's limit; these are

@@ -163,7 +163,12 @@ struct ContactSpec {
 
 /// One quality index of ch.4 with its threshold l_i and weight w_i.
 struct QualityCriterionSpec {
+  /// The friction cone of force_closure and grasp_volume where a criterion names none: the
+  /// thesis's (§4.4: mu = 1, 45-degree cones; 8 edges for cones in space).
+  static constexpr double kDefaultMu = 1.0;
+  static constexpr int kDefaultConeGenerators = 8;
   std::string index;  ///< "force_closure", "manipulability", ...
+  /// As written, with the defaults above filled in for force_closure and grasp_volume.
   std::map<std::string, double> parameters;
   double threshold = 0.0;
   double weight = 1.0;

@@ -23,7 +23,9 @@ namespace taskgrasp::quality {
 
 struct GraspGeometry {
   std::vector<Eigen::Vector3d> points_mm;  ///< contact points, palm frame
-  std::vector<Eigen::Vector3d> pushes;     ///< unit, into the object: each contact's normal force direction
+  /// Unit, into the object: each contact's normal force direction. Empty when a contact has no
+  /// normal: the indices that need them (the wrench hulls) then cannot be evaluated.
+  std::vector<Eigen::Vector3d> pushes;
   /// Unit, orthogonal to its push: where the first edge of each contact's linearised friction
   /// cone leans. The runtime takes a direction of the object's patch there, so the cone turns
   /// with the object, not with the frame it is written in. Empty: the palm axis least aligned
@@ -45,7 +47,8 @@ struct GraspGeometry {
 };
 
 /// The frame of a grasp's wrenches and twists (see above). For a planar grasp, `basis`'s first
-/// two columns span the plane and its third is the plane normal; otherwise it is the identity.
+/// two columns span the plane and its third is the plane normal, and rho is measured in the
+/// plane; otherwise the basis is the identity.
 struct WrenchFrame {
   Eigen::Vector3d reference_mm = Eigen::Vector3d::Zero();  ///< the contacts' centroid
   double rho_mm = 1.0;                                     ///< largest distance from it to a contact (1 for a single point)
@@ -65,9 +68,11 @@ Eigen::MatrixXd grasp_matrix(const GraspGeometry& g, const WrenchFrame& f);
 Eigen::MatrixXd contact_jacobian(const GraspGeometry& g, const WrenchFrame& f);
 
 /// The primitive wrenches of the linearised friction cones (dims x n*edges): each contact's
-/// cone of half-angle atan(mu) about its push, spanned by `generators` unit-force edges evenly
-/// spaced about it (in a plane: its two edges, whatever `generators` says). Every column has a
-/// force of unit length, so a wrench's force part is at most 1 and its torque part at most 1.
+/// cone of half-angle atan(mu) about its push, spanned by `generators` edges evenly spaced
+/// about it (in a plane: its two edges, whatever `generators` says), each a force of unit
+/// normal component, push + mu * tangent (Ferrari and Canny's L1 model: contact forces whose
+/// normal components sum to at most 1). A wider cone only adds wrenches: every index of the
+/// hull grows with mu. A force part is at most sqrt(1 + mu^2) long, and so is a torque part.
 Eigen::MatrixXd primitive_wrenches(const GraspGeometry& g, const WrenchFrame& f, double mu, int generators);
 
 /// The number of edges primitive_wrenches() gives each contact.

@@ -1,10 +1,11 @@
 // The grasp quality indices of thesis ch.4, each a QualityIndex evaluated on a GraspGeometry.
 //
-//  - force_closure: Ferrari and Canny's epsilon in the grasp's wrench frame (grasp_geometry.h):
-//    the distance from the origin to the nearest facet of the hull of the primitive wrenches,
-//    unit forces along `cone_generators` edges of each contact's friction cone (coefficient
-//    `mu`). 0 without force closure; at most 1 (a force part of unit length bounds every
-//    wrench the hull holds). Thesis Figs. 4.7 and 4.10, normalised to [0, 1].
+//  - force_closure: Ferrari and Canny's epsilon (L1) in the grasp's wrench frame
+//    (grasp_geometry.h): the distance from the origin to the nearest facet of the hull of the
+//    primitive wrenches, forces of unit normal component along `cone_generators` edges of each
+//    contact's friction cone (coefficient `mu`): the largest wrench, in its worst direction,
+//    that contact forces whose normal components sum to 1 resist. 0 without force closure; at
+//    most sqrt(1 + mu^2); never smaller for a larger mu. Thesis Figs. 4.7 and 4.10.
 //  - grasp_volume: the volume of that hull (in the same dimensionless wrench space), 0 unless
 //    the wrenches span it.
 //  - isotropy: the smallest singular value of the grasp matrix over its largest: how evenly
@@ -50,13 +51,9 @@ class QualityIndex {
 /// The index names make_quality_index knows, in the spec language's order.
 const std::vector<std::string>& quality_index_names();
 
-/// Friction parameters of force_closure and grasp_volume when a criterion names none: the
-/// thesis's (§4.4: mu = 1, 45-degree cones; 8 edges for cones in space).
-inline constexpr double kDefaultMu = 1.0;
-inline constexpr int kDefaultConeGenerators = 8;
-
-/// The index `name` with its parameters (`mu`, `cone_generators`; missing ones default).
-/// Throws std::invalid_argument for an unknown name or a parameter the index does not take.
+/// The index `name` with its parameters (force_closure and grasp_volume: `mu` and
+/// `cone_generators`, both required; the others none). Throws std::invalid_argument for an
+/// unknown name, a parameter missing, or one the index does not take.
 std::unique_ptr<QualityIndex> make_quality_index(const std::string& name, const std::map<std::string, double>& parameters);
 
 }  // namespace taskgrasp::quality

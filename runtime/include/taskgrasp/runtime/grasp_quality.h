@@ -25,11 +25,12 @@ namespace taskgrasp::runtime {
 /// the hand Jacobian of the contact points with respect to the independent joint angles
 /// (central differences of the forward kinematics, couplings applied), and the plane of a
 /// planar grasp: one whose hand's joints are all revolute about parallel axes and whose pushes
-/// all lie orthogonal to them. Throws std::invalid_argument for a contact without a normal.
-quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compiler::Configuration& config);
+/// all lie orthogonal to them. Where a contact has no normal (neither patch a surface), the
+/// geometry has no pushes and `no_normal` (if given) says which contact.
+quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compiler::Configuration& config, std::string* no_normal = nullptr);
 
 struct CriterionResult {
-  grammar::QualityCriterionSpec criterion;  ///< with the parameters in effect (defaults filled in)
+  grammar::QualityCriterionSpec criterion;  ///< with the parameters in effect (a planar grasp's cone has 2 edges)
   std::optional<double> value;              ///< none when the index cannot be evaluated here
   std::string reason;                       ///< why the value is 0, or why there is none
   bool meets_threshold = false;
@@ -42,8 +43,16 @@ struct QualityReport {
   std::optional<double> value;      ///< w.q when accepted
 };
 
-/// Evaluates `task`'s criteria at `config`. A grasp grasp_geometry cannot describe (a contact
-/// between two curves has no normal) has every criterion unevaluated, with that reason.
+/// What a criterion asks that no grasp of the task can give, as a grammar::SpecError at the
+/// criterion: a hull index (force_closure, grasp_volume) with a contact between two patches
+/// that are not surfaces, the planar cone (cone_generators 2) on a hand whose contact joints
+/// are not all revolute about parallel axes, a threshold above the index's largest value.
+/// compile_task calls it, so validate and every verb refuse the task alike.
+void check_quality_criteria(const grammar::TaskSpec& task);
+
+/// Evaluates `task`'s criteria at `config`. A criterion that cannot be evaluated there (a hull
+/// index and a contact without a normal, the planar cone on a grasp in space, qhull failing)
+/// has no value, says why, and the grasp is not accepted.
 QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Configuration& config);
 
 /// The artefact text (stable key order, shortest round-trip numbers).

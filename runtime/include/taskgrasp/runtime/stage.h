@@ -24,6 +24,7 @@ enum class StageStatus {
   kInfeasible,  ///< proven to have no answer (exit 3)
   kLimit,       ///< a time or size limit was reached without an answer (exit 4)
   kUnreachable, ///< the plan stage's goal, a solved grasp, cannot be reached by the arm (exit 4: another grasp may be)
+  kRejected,    ///< the solved grasp does not meet the task's quality thresholds (exit 4: another grasp may)
 };
 
 struct StageOutcome {
