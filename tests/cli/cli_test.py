@@ -206,6 +206,12 @@ with tempfile.TemporaryDirectory() as tmp:
         check(r.returncode == 2 and len(lines) == 2 and lines[0].endswith("warning: index.dip follows index.pip (a coupling of hand 'sah'); the value written here is ignored")
               and "error: plan.goal.retreat must not be negative" in lines[1] and not (tmp / "both").exists(),
               f"{verb} prints the warning before the error ({r.returncode}: {r.stderr.strip()})")
+    # Warnings and errors together in the order of the file (the warnings once came first, so a
+    # warning at line 11 was read before an error at line 7).
+    (tmp / "in_order.yaml").write_text(both.read_text().replace("object: side.q1}", "object: side.q1, region: {s: [0.8, 0.2]}}"))
+    r = subprocess.run([exe, "validate", str(tmp / "in_order.yaml")], capture_output=True, text=True)
+    kinds = [l.split(": ")[1] + " " + l.split(":")[1] for l in r.stderr.splitlines()]
+    check(r.returncode == 2 and kinds == ["error 7", "warning 11", "error 11"], f"warnings among the errors, in the file's order ({r.stderr.strip()})")
     # Bad input: exit 2, file:line:col, no output directory.
     bad = tmp / "bad.yaml"
     bad.write_text("kind: task\nname: x\nhand: nowhere.yaml\n")
