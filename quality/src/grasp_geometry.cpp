@@ -36,7 +36,8 @@ void GraspGeometry::check() const {
   for (const auto& p : pushes)
     if (!(std::abs(p.norm() - 1.0) <= kUnitTolerance)) throw std::invalid_argument("a contact's push must be a unit vector");
   if (!tangents.empty()) {
-    if (tangents.size() != points_mm.size()) throw std::invalid_argument("a grasp geometry with tangents needs one per contact point");
+    if (tangents.size() != points_mm.size() || pushes.size() != points_mm.size())
+      throw std::invalid_argument("a grasp geometry with tangents needs one, and a push, per contact point");
     for (std::size_t c = 0; c < tangents.size(); ++c)
       if (!(std::abs(tangents[c].norm() - 1.0) <= kUnitTolerance && std::abs(tangents[c].dot(pushes[c])) <= 1e-9))
         throw std::invalid_argument("a contact's tangent must be a unit vector orthogonal to its push");

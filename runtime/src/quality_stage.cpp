@@ -14,9 +14,8 @@ class QualityStage final : public Stage {
   std::vector<std::string> outputs() const override { return {"quality.json"}; }
   StageOutcome run(StageContext& ctx) const override {
     const grammar::TaskSpec& task = ctx.task.task();
+    // Read as any reader of the run would, and re-verified there: every contact holds.
     const compiler::Configuration cfg = read_grasp_json(ctx.out.read("grasp.json"), "grasp.json", &task);
-    for (const auto& c : task.contacts)
-      if (!cfg.contact_params.count(c.name())) throw UsageError("grasp.json: it has no contact " + c.name() + " of task '" + task.name + "'");
     const QualityReport report = evaluate_quality(task, cfg);
     ctx.out.write("quality.json", quality_json(task, report));
     StageOutcome o;
