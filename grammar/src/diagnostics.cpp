@@ -40,6 +40,12 @@ std::string error_lines(const SourceLocation& where, const std::string& message,
   return out;
 }
 
+// An error and those attached after it, depth first, in report order.
+void flatten(const SpecError& e, std::vector<const SpecError*>& out) {
+  out.push_back(&e);
+  for (const auto& m : e.more()) flatten(m, out);
+}
+
 bool before(const SourceLocation& a, const SourceLocation& b) {
   return a.file == b.file && (a.line < b.line || (a.line == b.line && a.column < b.column));
 }
@@ -49,8 +55,8 @@ bool before(const SourceLocation& a, const SourceLocation& b) {
 std::string SpecError::report() const { return report_with({}); }
 
 std::string SpecError::report_with(const std::vector<Diagnostic>& warnings) const {
-  std::vector<const SpecError*> errors = {this};
-  for (const auto& e : more_) errors.push_back(&e);
+  std::vector<const SpecError*> errors;
+  flatten(*this, errors);
   std::string out;
   std::size_t w = 0;
   auto line = [&out](const std::string& text) { out += (out.empty() ? "" : "\n") + text; };
@@ -59,8 +65,6 @@ std::string SpecError::report_with(const std::vector<Diagnostic>& warnings) cons
     for (; w < warnings.size() && (warnings[w].where.file != e->where_.file || before(warnings[w].where, e->where_)); ++w)
       line(warnings[w].str());
     line(error_lines(e->where_, e->message_, e->chain_));
-    if (e != this)
-      for (const auto& m : e->more_) line(m.report());  // an attached error's own (none, from a load)
   }
   for (; w < warnings.size(); ++w) line(warnings[w].str());
   if (stopped_) line(display_path(where_.file) + ": note: there are more errors; these are the first " + std::to_string(1 + more_.size()));

@@ -15,11 +15,13 @@ std::string format_number(double x) {
   return std::string(buf, res.ptr);
 }
 
-std::string format_degrees(double rad) {
+std::string format_significant(double x, int digits) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", rad * 180.0 / std::numbers::pi);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
   return buf;
 }
+
+std::string format_degrees(double rad) { return format_significant(rad * 180.0 / std::numbers::pi, 6); }
 
 std::optional<double> parse_number(std::string_view text) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);

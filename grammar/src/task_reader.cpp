@@ -534,8 +534,8 @@ void read_contacts(const MapReader& r, bool hand_ok, bool object_ok, const std::
 // a planar hand, tasks/planar/circles.yaml, thesis Fig. 4.9; 3 or more span a cone in space).
 // The other indices take none.
 void check_parameters(const std::string& index, const Value& ps) {
-  const bool cone = index == "force_closure" || index == "grasp_volume";
-  const std::vector<std::string> known = cone ? std::vector<std::string>{"mu", "cone_generators"} : std::vector<std::string>{};
+  const std::vector<std::string> known =
+      QualityCriterionSpec::takes_cone(index) ? std::vector<std::string>{"mu", "cone_generators"} : std::vector<std::string>{};
   for (const auto& e : ps.entries) {
     if (std::find(known.begin(), known.end(), e.key) == known.end()) {
       if (known.empty())
@@ -547,8 +547,9 @@ void check_parameters(const std::string& index, const Value& ps) {
     if (e.key == "mu" && !(read_number(e.value, "mu") > 0)) throw SpecError(e.value.where, "the friction coefficient mu must be positive");
     // 16 edges approximate the cone to 2%; the wrench hull's cost grows steeply with more (a
     // probe's 256 ran 88 s into a qhull failure, 1000000 past 10 minutes and 1.2 GB).
-    if (e.key == "cone_generators" && (read_int(e.value, "cone_generators") < 2 || read_int(e.value, "cone_generators") > 16))
-      throw SpecError(e.value.where, "cone_generators must be a whole number from 2 to 16");
+    if (e.key == "cone_generators")
+      if (const int n = read_int(e.value, "cone_generators"); n < 2 || n > 16)
+        throw SpecError(e.value.where, "cone_generators must be a whole number from 2 to 16");
   }
 }
 
@@ -582,7 +583,7 @@ void read_quality(const MapReader& r, TaskSpec& t, ReadContext& ctx) {
             check_parameters(s.index, *ps);
             for (const auto& e : ps->entries) s.parameters[e.key] = read_number(e.value, e.key);
           }
-          if (s.index == "force_closure" || s.index == "grasp_volume") {  // the cone in effect: planner.yaml and diff see it
+          if (QualityCriterionSpec::takes_cone(s.index)) {  // the cone in effect: planner.yaml and diff see it
             s.parameters.try_emplace("mu", QualityCriterionSpec::kDefaultMu);
             s.parameters.try_emplace("cone_generators", QualityCriterionSpec::kDefaultConeGenerators);
           }

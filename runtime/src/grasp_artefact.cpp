@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace taskgrasp::runtime {
 namespace {
@@ -250,16 +249,11 @@ compiler::Configuration read_grasp_json(const std::string& text, const std::stri
     if (!c.contact_params.count(k.name()))
       throw UsageError(name + ": it has no contact " + k.name() + " of task '" + for_task->name + "' (a grasp.json gives every contact)");
   const GraspCheck check = check_grasp(*for_task, c);
-  if (!check.ok()) {
-    auto three = [](double x) {
-      char digits[32];
-      std::snprintf(digits, sizeof digits, "%.3g", x);
-      return std::string(digits);
-    };
-    throw UsageError(name + ": its contacts do not hold at its configuration (largest gap " + three(check.max_gap_mm) + " mm, normal misalignment " +
-                     three(check.max_misalignment) + ", relative equation residual " + three(check.max_relative_residual) +
+  if (!check.ok())
+    throw UsageError(name + ": its contacts do not hold at its configuration (largest gap " + grammar::format_significant(check.max_gap_mm, 3) +
+                     " mm, normal misalignment " + grammar::format_significant(check.max_misalignment, 3) + ", relative equation residual " +
+                     grammar::format_significant(check.max_relative_residual, 3) +
                      "; a grasp the solve stage writes is within 1e-6 of each): not a grasp of task '" + for_task->name + "'");
-  }
   return c;
 }
 

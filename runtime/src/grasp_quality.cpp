@@ -12,7 +12,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace taskgrasp::runtime {
@@ -81,11 +80,7 @@ Eigen::Vector3d cone_tangent(const grammar::TaskSpec& task, const compiler::Conf
 }
 
 // Four significant digits: the stage's line, not the artefact (which has every digit).
-std::string four_digits(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
+std::string four_digits(double x) { return grammar::format_significant(x, 4); }
 
 }  // namespace
 
@@ -151,10 +146,11 @@ quality::GraspGeometry grasp_geometry(const grammar::TaskSpec& task, const compi
 }
 
 void check_quality_criteria(const grammar::TaskSpec& task) {
+  if (task.quality.criteria.empty()) return;  // every approach task: nothing to place
   const auto zero = compiler::forward_kinematics(task.hand, {});
   for (const auto& spec : task.quality.criteria) {
     const std::map<std::string, double>& params = spec.parameters;  // the defaults filled in by the grammar
-    const bool hull = spec.index == "force_closure" || spec.index == "grasp_volume";
+    const bool hull = grammar::QualityCriterionSpec::takes_cone(spec.index);
     if (hull) {
       for (const auto& c : task.contacts) {
         const grammar::PatchSpec* op = grammar::find_patch(task.object.patches, c.object_patch);
@@ -184,7 +180,7 @@ QualityReport evaluate_quality(const grammar::TaskSpec& task, const compiler::Co
   for (const auto& spec : task.quality.criteria) {
     CriterionResult c;
     c.criterion = spec;
-    const bool hull = spec.index == "force_closure" || spec.index == "grasp_volume";
+    const bool hull = grammar::QualityCriterionSpec::takes_cone(spec.index);
     if (hull && r.frame.dims == 3) c.criterion.parameters["cone_generators"] = 2;  // the plane's cone, as used
     if (hull && !no_normal.empty()) {
       c.reason = no_normal;

@@ -28,6 +28,9 @@ double evaluate_expression(std::string_view expression, const NumberLookup& look
 /// Shortest decimal text that parses back to exactly `x` (std::to_chars), e.g. 0.1, 145.43, 1e-07.
 std::string format_number(double x);
 
+/// A number for a message line, `digits` significant digits (%g): "30", "0.3512", "1.1e-16".
+std::string format_significant(double x, int digits);
+
 /// An angle in radians as degrees for a message, six significant digits, no unit: "133.5".
 std::string format_degrees(double rad);
 

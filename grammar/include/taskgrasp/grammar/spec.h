@@ -167,6 +167,8 @@ struct QualityCriterionSpec {
   /// thesis's (§4.4: mu = 1, 45-degree cones; 8 edges for cones in space).
   static constexpr double kDefaultMu = 1.0;
   static constexpr int kDefaultConeGenerators = 8;
+  /// The indices of a wrench hull, which take the cone's `mu` and `cone_generators`.
+  static bool takes_cone(const std::string& index) { return index == "force_closure" || index == "grasp_volume"; }
   std::string index;  ///< "force_closure", "manipulability", ...
   /// As written, with the defaults above filled in for force_closure and grasp_volume.
   std::map<std::string, double> parameters;
